@@ -1,0 +1,70 @@
+// Feature detection against one random orientation of the Gauss sphere.
+// Usage: detect_features [mesh [level [seed]]]   (default: fandisk.off 2 0)
+// Exit codes: 0 success, 1 bad arguments, 2 unreadable or unsuitable mesh.
+
+#include <CGAL/Gaussian_sphere_sampling.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef boost::graph_traits<Mesh>::edge_descriptor edge_descriptor;
+typedef boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+typedef boost::graph_traits<Mesh>::face_descriptor face_descriptor;
+namespace GSS = CGAL::Gaussian_sphere_sampling;
+
+int main(int argc, char** argv)
+{
+  const std::string path = argc > 1 ? argv[1] : std::string(GSS_DATA_DIR) + "/fandisk.off";
+  std::size_t level = 2;
+  unsigned int seed = 0;
+  try {
+    if(argc > 2) level = std::stoul(argv[2]);
+    if(argc > 3) seed = unsigned(std::stoul(argv[3]));
+  } catch(const std::exception&) {
+    std::cerr << "error: level and seed must be non-negative integers\n";
+    return 1;
+  }
+  if(level > GSS::Gauss_sphere<K>::max_level) {
+    std::cerr << "error: level " << level << " exceeds " << GSS::Gauss_sphere<K>::max_level << "\n";
+    return 1;
+  }
+
+  Mesh mesh;
+  if(!CGAL::IO::read_polygon_mesh(path, mesh) || is_empty(mesh) || !CGAL::is_triangle_mesh(mesh)) {
+    std::cerr << "error: " << path << " is not a readable, non-empty triangle mesh\n";
+    return 2;
+  }
+
+  auto is_feature = mesh.add_property_map<edge_descriptor, bool>("e:is_feature", false).first;
+  auto degree = mesh.add_property_map<vertex_descriptor, std::size_t>("v:feature_degree", 0).first;
+  auto gauss_triangle = mesh.add_property_map<face_descriptor, std::size_t>("f:gauss_triangle", 0).first;
+
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t feature_edges = GSS::detect_feature_edges(
+    mesh, is_feature,
+    CGAL::parameters::gauss_sphere_level(level).random_seed(seed)
+      .vertex_feature_degree_map(degree).face_gauss_triangle_map(gauss_triangle));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::size_t feature_vertices = 0;
+  for(vertex_descriptor v : vertices(mesh))
+    feature_vertices += (get(degree, v) > 2);
+
+  std::cout << "mesh: " << path << "\n"
+            << "vertices: " << num_vertices(mesh) << ", faces: " << num_faces(mesh) << ", edges: " << num_edges(mesh) << "\n"
+            << "Gauss sphere: level " << level << ", " << GSS::Gauss_sphere<K>(level).number_of_triangles()
+            << " triangles, epsilon " << GSS::Gauss_sphere<K>::epsilon(level) << " degrees, seed " << seed << "\n"
+            << "feature edges: " << feature_edges << "\n"
+            << "feature vertices: " << feature_vertices << "\n"
+            << "time: " << seconds * 1000 << " ms\n";
+  return 0;
+}

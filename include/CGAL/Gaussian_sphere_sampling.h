@@ -1,0 +1,15 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_H
+
+/// \file Gaussian_sphere_sampling.h
+/// Includes the whole public interface of the package.
+
+#include <CGAL/Gaussian_sphere_sampling/named_parameters.h>
+#include <CGAL/Gaussian_sphere_sampling/Gauss_sphere.h>
+#include <CGAL/Gaussian_sphere_sampling/detect_feature_edges.h>
+#include <CGAL/Gaussian_sphere_sampling/compute_feature_persistence.h>
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_H

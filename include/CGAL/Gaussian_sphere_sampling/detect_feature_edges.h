@@ -1,0 +1,157 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_DETECT_FEATURE_EDGES_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_DETECT_FEATURE_EDGES_H
+
+#include <CGAL/Gaussian_sphere_sampling/internal/classify_faces.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/parameters.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/property_map.h>
+#include <CGAL/tags.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Gaussian_sphere_sampling {
+
+/*!
+\ingroup PkgGaussianSphereSamplingRef
+
+\brief detects the feature edges of a triangle mesh against one orientation of
+the Gauss sphere (paper, Section 4).
+
+Each face is mapped to the Gauss triangle that its normal pierces. An edge is a
+*feature edge* when its two faces pierce different Gauss triangles, and every
+edge on the mesh boundary is a feature edge. A vertex with more than two incident
+feature edges is a *feature vertex*.
+
+A degenerate face (zero area, or so thin that the sine of its angle at its first
+vertex is below 1e-10) has no reliable normal: it takes the Gauss triangle of its
+neighbour across its longest edge, so that it never creates a feature edge of
+its own.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (needs
+TBB): the face normals and the point location run in parallel; the result is the
+same.
+\tparam TriangleMesh a model of `FaceListGraph` and `EdgeListGraph`
+\tparam EdgeIsFeatureMap a model of `WritablePropertyMap` with
+`boost::graph_traits<TriangleMesh>::%edge_descriptor` as key and `bool` as value
+\tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+
+\param tm the input triangle mesh
+\param edge_is_feature_map receives `true` for every feature edge and `false`
+for every other edge
+\param np an optional sequence of \ref bgl_namedparameters "Named Parameters"
+among the ones listed below
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{gauss_sphere_level}
+    \cgalParamDescription{the subdivision level of the Gauss sphere}
+    \cgalParamType{`std::size_t`, at most `Gauss_sphere::max_level` (8)}
+    \cgalParamDefault{2 (128 Gauss triangles, \f$ \epsilon \f$ = 33.6 degrees)}
+    \cgalParamExtra{ignored when `gauss_sphere` is given}
+  \cgalParamNEnd
+  \cgalParamNBegin{random_seed}
+    \cgalParamDescription{the seed of the random orientation of the Gauss sphere}
+    \cgalParamType{`unsigned int`}
+    \cgalParamDefault{0; the same seed gives the same result}
+    \cgalParamExtra{ignored when `gauss_sphere` is given}
+  \cgalParamNEnd
+  \cgalParamNBegin{gauss_sphere}
+    \cgalParamDescription{an already oriented sphere to classify against}
+    \cgalParamType{`Gauss_sphere<GeomTraits>`}
+    \cgalParamDefault{`Gauss_sphere<GeomTraits>(level, rng)` with `level` from
+                      `gauss_sphere_level` and `rng` seeded by `random_seed`}
+  \cgalParamNEnd
+  \cgalParamNBegin{face_gauss_triangle_map}
+    \cgalParamDescription{receives, for each face, the Gauss triangle its normal
+                          pierces (or inherits, for a degenerate face)}
+    \cgalParamType{a model of `WritablePropertyMap` with
+                   `boost::graph_traits<TriangleMesh>::%face_descriptor` as key and
+                   `std::size_t` as value}
+    \cgalParamDefault{unused}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_feature_degree_map}
+    \cgalParamDescription{receives, for each vertex, its number of incident
+                          feature edges; feature vertices have more than two}
+    \cgalParamType{a model of `WritablePropertyMap` with
+                   `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and
+                   `std::size_t` as value}
+    \cgalParamDefault{unused}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_point_map}
+    \cgalParamDescription{a property map associating points to the vertices of `tm`}
+    \cgalParamType{a model of `ReadablePropertyMap` with
+                   `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and
+                   `%Point_3` as value type}
+    \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+  \cgalParamNEnd
+  \cgalParamNBegin{geom_traits}
+    \cgalParamDescription{an instance of a geometric traits class}
+    \cgalParamType{a class model of `Kernel`}
+    \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_index_map}
+    \cgalParamDescription{a property map associating to each vertex of `tm` a unique index between `0` and `num_vertices(tm) - 1`}
+    \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and `std::size_t` as value type}
+    \cgalParamDefault{an automatically indexed internal map}
+  \cgalParamNEnd
+  \cgalParamNBegin{face_index_map}
+    \cgalParamDescription{a property map associating to each face of `tm` a unique index between `0` and `num_faces(tm) - 1`}
+    \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%face_descriptor` as key and `std::size_t` as value type}
+    \cgalParamDefault{an automatically indexed internal map}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\returns the number of feature edges
+
+\pre `CGAL::is_triangle_mesh(tm)`
+
+\cgalHeading{Complexity}
+Linear in the size of the mesh: `O(level)` per face, `O(1)` per edge.
+
+\sa `compute_feature_persistence()`
+*/
+template <typename ConcurrencyTag = CGAL::Sequential_tag,
+          typename TriangleMesh,
+          typename EdgeIsFeatureMap,
+          typename CGAL_NP_TEMPLATE_PARAMETERS>
+std::size_t detect_feature_edges(const TriangleMesh& tm,
+                                 EdgeIsFeatureMap edge_is_feature_map,
+                                 const CGAL_NP_CLASS& np = parameters::default_values())
+{
+  using parameters::get_parameter;
+  using parameters::is_default_parameter;
+  CGAL_precondition(CGAL::is_triangle_mesh(tm));
+
+  const auto arrays = internal::mesh_arrays_from_parameters<ConcurrencyTag>(tm, np);
+  const auto sphere = internal::sphere_from_parameters<TriangleMesh>(np);
+
+  std::vector<std::size_t> pierced;
+  internal::classify_faces<ConcurrencyTag>(arrays, sphere, pierced);
+  std::vector<char> edge_is_feature;
+  std::vector<std::size_t> degree;
+  const std::size_t count = internal::mark_feature_edges(arrays, pierced, edge_is_feature, degree);
+
+  for(std::size_t e = 0; e < arrays.edges.size(); ++e)
+    put(edge_is_feature_map, arrays.edges[e], edge_is_feature[e] != 0);
+  if constexpr(!is_default_parameter<CGAL_NP_CLASS, internal_np::face_gauss_triangle_t>::value) {
+    auto face_map = get_parameter(np, internal_np::face_gauss_triangle);
+    for(std::size_t f = 0; f < arrays.faces.size(); ++f)
+      put(face_map, arrays.faces[f], pierced[f]);
+  }
+  if constexpr(!is_default_parameter<CGAL_NP_CLASS, internal_np::vertex_feature_degree_t>::value) {
+    auto degree_map = get_parameter(np, internal_np::vertex_feature_degree);
+    for(std::size_t v = 0; v < arrays.vertices.size(); ++v)
+      put(degree_map, arrays.vertices[v], degree[v]);
+  }
+  return count;
+}
+
+} // namespace Gaussian_sphere_sampling
+} // namespace CGAL
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_DETECT_FEATURE_EDGES_H

@@ -1,0 +1,49 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_PARALLEL_FOR_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_PARALLEL_FOR_H
+
+#include <CGAL/assertions.h>
+#include <CGAL/tags.h>
+
+#include <cstddef>
+#include <type_traits>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#  include <tbb/blocked_range.h>
+#  include <tbb/parallel_for.h>
+#endif
+
+namespace CGAL {
+namespace Gaussian_sphere_sampling {
+namespace internal {
+
+// Calls f(i) for i in [0, n), in parallel with CGAL::Parallel_tag. f must only
+// write to the i-th element of its outputs, so that the result does not depend
+// on the schedule.
+template <typename ConcurrencyTag, typename F>
+void for_each_index(std::size_t n, const F& f)
+{
+#ifndef CGAL_LINKED_WITH_TBB
+  CGAL_static_assertion_msg(!(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value),
+                            "Parallel_tag is enabled but TBB is unavailable.");
+#else
+  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for(std::size_t i = r.begin(); i != r.end(); ++i)
+                          f(i);
+                      });
+    return;
+  }
+#endif
+  for(std::size_t i = 0; i < n; ++i)
+    f(i);
+}
+
+} // namespace internal
+} // namespace Gaussian_sphere_sampling
+} // namespace CGAL
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_PARALLEL_FOR_H

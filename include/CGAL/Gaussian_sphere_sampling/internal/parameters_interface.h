@@ -1,0 +1,13 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The named parameters this package adds to CGAL's list. No include guard: like
+// CGAL's own list, this file is expanded once for each meaning given to the
+// macro CGAL_add_named_parameter (tag enum, member function, free function).
+// Were the package merged into CGAL, these lines would move into
+// CGAL/STL_Extension/internal/parameters_interface.h and the overlay that
+// includes this file would go.
+
+CGAL_add_named_parameter(gauss_sphere_level_t, gauss_sphere_level, gauss_sphere_level)
+CGAL_add_named_parameter(gauss_sphere_t, gauss_sphere, gauss_sphere)
+CGAL_add_named_parameter(face_gauss_triangle_t, face_gauss_triangle, face_gauss_triangle_map)

@@ -1,0 +1,25 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_NAMED_PARAMETERS_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_NAMED_PARAMETERS_H
+
+/// \file named_parameters.h
+/// Makes the package's named parameters (`gauss_sphere_level`, `gauss_sphere`,
+/// `face_gauss_triangle_map`) members of
+/// `CGAL::parameters`, chainable with CGAL's own in any order. They are added to
+/// CGAL's list by an overlay header in
+/// `include/CGAL/Gaussian_sphere_sampling/internal/np_overlay/`, which must come
+/// before CGAL's headers on the include path; the CMake target
+/// `CGAL::Gaussian_sphere_sampling` puts it there. `vertex_feature_degree_map`
+/// is CGAL's own (from `Polygon_mesh_processing::detect_sharp_edges()`), with
+/// the same meaning.
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_NAMED_PARAMETERS_REGISTERED
+#  error "Gaussian_sphere_sampling: its named parameters are not registered with CGAL. Put <prefix>/include/CGAL/Gaussian_sphere_sampling/internal/np_overlay on the include path before CGAL's headers (linking the CMake target CGAL::Gaussian_sphere_sampling does this)."
+#endif
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_NAMED_PARAMETERS_H

@@ -1,0 +1,20 @@
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+# One executable for the whole suite: CGAL translation units compile slowly, so
+# the test cases share one link and ctest runs each of them as its own test.
+add_executable(test_gaussian_sphere_sampling
+  test_main.cpp
+  test_gauss_sphere.cpp
+  test_feature_detection.cpp
+  test_persistence.cpp)
+gss_program(test_gaussian_sphere_sampling)
+target_link_libraries(test_gaussian_sphere_sampling PRIVATE Catch2::Catch2)
+catch_discover_tests(test_gaussian_sphere_sampling)
+
+# The installed package, found by another project with find_package.
+add_test(NAME install_and_find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/find_package_consumer
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/find_package_consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/find_package_consumer/run.cmake)
