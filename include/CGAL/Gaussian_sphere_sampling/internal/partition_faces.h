@@ -1,0 +1,85 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Stage 2 of the approximation (paper, Section 6): the feature edges cut the
+// mesh into featureless regions, the partitions.
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_PARTITION_FACES_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_PARTITION_FACES_H
+
+#include <CGAL/Gaussian_sphere_sampling/internal/Mesh_arrays.h>
+
+#include <cstddef>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Gaussian_sphere_sampling {
+namespace internal {
+
+// Disjoint sets over 0..n-1 with union by size and path halving: near-constant
+// time per operation, whatever order the edges are visited in (the paper's
+// reason for union-find over a flooding front).
+class Union_find
+{
+public:
+  explicit Union_find(std::size_t n) : parent_(n), size_(n, 1) { std::iota(parent_.begin(), parent_.end(), 0); }
+
+  std::size_t find(std::size_t i)
+  {
+    while(parent_[i] != i) {
+      parent_[i] = parent_[parent_[i]];
+      i = parent_[i];
+    }
+    return i;
+  }
+
+  void unite(std::size_t i, std::size_t j)
+  {
+    i = find(i);
+    j = find(j);
+    if(i == j)
+      return;
+    if(size_[i] < size_[j])
+      std::swap(i, j);
+    parent_[j] = i;
+    size_[i] += size_[j];
+  }
+
+private:
+  std::vector<std::size_t> parent_, size_;
+};
+
+// Fills partition[f] with the partition of face f: faces joined by a chain of
+// non-feature edges share a partition. Partitions are numbered 0, 1, ... in
+// the order of their first face, so that the numbering is deterministic.
+// Returns the number of partitions.
+template <typename TriangleMesh, typename GeomTraits>
+std::size_t partition_faces(const Mesh_arrays<TriangleMesh, GeomTraits>& a,
+                            const std::vector<char>& edge_is_feature,
+                            std::vector<std::size_t>& partition)
+{
+  const std::size_t n = a.faces.size();
+  Union_find sets(n);
+  for(std::size_t e = 0; e < a.edge_table.size(); ++e)
+    if(!edge_is_feature[e])
+      sets.unite(a.edge_table[e].face[0], a.edge_table[e].face[1]);
+
+  std::vector<std::size_t> number_of_root(n, npos);
+  partition.resize(n);
+  std::size_t count = 0;
+  for(std::size_t f = 0; f < n; ++f) {
+    std::size_t& number = number_of_root[sets.find(f)];
+    if(number == npos)
+      number = count++;
+    partition[f] = number;
+  }
+  return count;
+}
+
+} // namespace internal
+} // namespace Gaussian_sphere_sampling
+} // namespace CGAL
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_PARTITION_FACES_H
