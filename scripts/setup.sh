@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Quick start, command 1: on a fresh Debian 12 machine, as root, installs what is
-# missing, builds in Release into build/ and runs the main job on fandisk.
+# missing, builds in Release into build/ and runs the main job: the approximation of fandisk.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 . scripts/common.sh
 gss_prepare
-./build/bin/detect_features data/meshes/fandisk.off
+./build/bin/approximate_surface_mesh data/meshes/fandisk.off 2

@@ -1,7 +1,7 @@
 // Throughput of face classification on a mesh of at least a million faces,
-// against the cost of computing the face normals alone: the normals are the
-// memory-bound floor that any classification has to pay, and the goal is that
-// classification costs at most twice as much.
+// against the cost of computing the face normals alone: the floor that any
+// classification has to pay. The goal is that classification costs at most
+// twice as much.
 //
 // Usage: classification_throughput [mesh] [--faces N] [--runs N] [--output FILE.md]
 
@@ -12,8 +12,8 @@
 #include <CGAL/subdivision_method_3.h>
 #include <CGAL/tags.h>
 
-// After the mesh headers: Mesh_arrays.h calls CGAL::faces() and the like
-// qualified, which finds only the overloads declared before it.
+// After the mesh headers: internal/Mesh_arrays.h calls CGAL::faces() and
+// CGAL::edges() qualified, which finds only the overloads declared before it.
 #include <CGAL/Gaussian_sphere_sampling/detect_feature_edges.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/classify_faces.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Mesh_arrays.h>
@@ -33,6 +33,7 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -179,27 +180,35 @@ int main(int argc, char** argv)
   std::string filename = GSS_DATA_DIR "/fandisk.off", output;
   std::size_t target_faces = 1000000;
   int runs = 5;
-  for(int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if((arg == "--faces" || arg == "--runs" || arg == "--output") && i + 1 < argc) {
-      const std::string value = argv[++i];
-      if(arg == "--faces") target_faces = std::stoul(value);
-      else if(arg == "--runs") runs = (std::max)(1, std::stoi(value));
-      else output = value;
-    } else if(arg.compare(0, 2, "--") == 0) {
-      std::cerr << "usage: " << argv[0] << " [mesh] [--faces N] [--runs N] [--output FILE.md]\n";
-      return EXIT_FAILURE;
-    } else {
-      filename = arg;
+  try {
+    for(int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      if((arg == "--faces" || arg == "--runs" || arg == "--output") && i + 1 < argc) {
+        const std::string value = argv[++i];
+        if(arg == "--faces") target_faces = std::stoul(value);
+        else if(arg == "--runs") runs = (std::max)(1, std::stoi(value));
+        else output = value;
+      } else if(arg.compare(0, 2, "--") == 0) {
+        throw std::invalid_argument(arg);
+      } else {
+        filename = arg;
+      }
     }
+  } catch(const std::exception&) {
+    std::cerr << "usage: " << argv[0] << " [mesh] [--faces N] [--runs N] [--output FILE.md]\n";
+    return EXIT_FAILURE;
   }
+  // On a shared machine the load tells how far the times can be trusted.
+  std::string load_1, load_5, load_15;
+  std::ifstream("/proc/loadavg") >> load_1 >> load_5 >> load_15;
+  const std::string load_average = load_1 + " / " + load_5 + " / " + load_15 + " (1 / 5 / 15 min)";
 
   Mesh mesh;
   if(!std::ifstream(filename)) {
     std::cerr << "error: cannot open mesh file " << filename << "\n";
     return EXIT_FAILURE;
   }
-  if(!CGAL::IO::read_polygon_mesh(filename, mesh) || is_empty(mesh) || !CGAL::is_triangle_mesh(mesh)) {
+  if(!CGAL::IO::read_polygon_mesh(filename, mesh) || num_faces(mesh) == 0 || !CGAL::is_triangle_mesh(mesh)) {
     std::cerr << "error: " << filename << " is not a readable non-empty triangle mesh\n";
     return EXIT_FAILURE;
   }
@@ -216,11 +225,11 @@ int main(int argc, char** argv)
             << n << " faces\n";
   const Edge_map edge_map = mesh.add_property_map<edge_descriptor, bool>("e:gss_is_feature", false).first;
 
-  // Two memory regimes. By default glibc maps each large block afresh and
-  // unmaps it on free, so that every call pays the first touch of all its
-  // arrays: page faults, expensive in virtual machines. With unmapping disabled
-  // the calls reuse pages already mapped, as a long-running application does:
-  // what remains is the work of the algorithm.
+  // Two memory regimes. By default glibc maps each block larger than its mmap
+  // threshold (32 MiB at most) afresh and unmaps it on free, so that every call
+  // pays the page faults of the first touch of its arrays, expensive in virtual
+  // machines. With unmapping disabled the calls reuse pages already mapped, as
+  // in a long-running application: what remains is the work of the algorithm.
   std::cerr << "fresh memory\n";
   const std::vector<Row> fresh = run_suite(mesh, edge_map, runs);
   std::vector<Row> reused;
@@ -247,12 +256,13 @@ int main(int argc, char** argv)
      << "- Mesh: `" << filename.substr(filename.find_last_of('/') + 1) << "`, " << input_faces
      << " faces, " << iterations << " Loop subdivision iterations: **" << n << " faces**, "
      << num_edges(mesh) << " edges, " << num_vertices(mesh) << " vertices\n"
-     << "- Times: median of " << runs << " runs after one warm-up run, wall clock\n"
+     << "- Times: median of " << runs << " runs after one warm-up run, wall clock; "
+     << "load average before the run: " << load_average << "\n"
      << "- Peak memory (getrusage ru_maxrss): " << std::setprecision(0) << mesh_memory
      << " MiB after loading and subdividing, " << peak_memory_mib() << " MiB at the end\n\n"
      << "*Fresh memory*: glibc's default, every call maps its large arrays afresh and pays "
         "the page faults of their first touch. *Reused memory*: unmapping disabled "
-        "(`mallopt`), the calls reuse pages already mapped. "
+        "(`mallopt(M_MMAP_MAX, 0)`), the calls reuse pages already mapped. "
         "Ratio: time of the step over the time of (a), the sequential face normals, "
         "in the same regime.\n\n";
 

@@ -1,5 +1,5 @@
 # Each example is also run by the test suite on one of CGAL's real meshes.
-foreach(example detect_features feature_persistence)
+foreach(example detect_features feature_persistence approximate_surface_mesh)
   add_executable(${example} ${example}.cpp)
   gss_program(${example})
 endforeach()
@@ -9,6 +9,10 @@ if(GSS_BUILD_TESTS)
            COMMAND detect_features ${GSS_DATA_DIR}/fandisk.off 3 1)
   set_tests_properties(example_detect_features PROPERTIES
     PASS_REGULAR_EXPRESSION "feature edges: [1-9][0-9]*")
+  add_test(NAME example_approximate_surface_mesh
+           COMMAND approximate_surface_mesh ${GSS_DATA_DIR}/fandisk.off 2 0)
+  set_tests_properties(example_approximate_surface_mesh PROPERTIES
+    PASS_REGULAR_EXPRESSION "output: [1-9][0-9]* vertices, [1-9][0-9]* faces, 2-manifold and oriented")
   add_test(NAME example_feature_persistence
            COMMAND feature_persistence ${GSS_DATA_DIR}/triceratops.off 3 50)
   set_tests_properties(example_feature_persistence PROPERTIES

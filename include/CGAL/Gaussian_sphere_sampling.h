@@ -11,5 +11,6 @@
 #include <CGAL/Gaussian_sphere_sampling/Gauss_sphere.h>
 #include <CGAL/Gaussian_sphere_sampling/detect_feature_edges.h>
 #include <CGAL/Gaussian_sphere_sampling/compute_feature_persistence.h>
+#include <CGAL/Gaussian_sphere_sampling/approximate_triangle_mesh.h>
 
 #endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_H

@@ -8,7 +8,8 @@ add_executable(test_gaussian_sphere_sampling
   test_gauss_sphere.cpp
   test_feature_detection.cpp
   test_persistence.cpp
-  test_approximation_stages.cpp)
+  test_approximation_stages.cpp
+  test_approximation.cpp)
 gss_program(test_gaussian_sphere_sampling)
 target_link_libraries(test_gaussian_sphere_sampling PRIVATE Catch2::Catch2)
 catch_discover_tests(test_gaussian_sphere_sampling)

@@ -11,3 +11,5 @@
 CGAL_add_named_parameter(gauss_sphere_level_t, gauss_sphere_level, gauss_sphere_level)
 CGAL_add_named_parameter(gauss_sphere_t, gauss_sphere, gauss_sphere)
 CGAL_add_named_parameter(face_gauss_triangle_t, face_gauss_triangle, face_gauss_triangle_map)
+CGAL_add_named_parameter(max_normal_deviation_t, max_normal_deviation, max_normal_deviation)
+CGAL_add_named_parameter(anchor_vertices_t, anchor_vertices, anchor_vertices)

@@ -1,0 +1,307 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_APPROXIMATE_TRIANGLE_MESH_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_APPROXIMATE_TRIANGLE_MESH_H
+
+#include <CGAL/Gaussian_sphere_sampling/internal/approximation_iteration.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/parameters.h>
+
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Random.h>
+#include <CGAL/Real_timer.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/tags.h>
+
+#include <array>
+#include <cstddef>
+#include <iostream>
+#include <iterator>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Gaussian_sphere_sampling {
+
+/*!
+\ingroup PkgGaussianSphereSamplingRef
+What a visitor of `approximate_triangle_mesh()` is told after each iteration.
+*/
+struct Approximation_iteration
+{
+  std::size_t iteration;          ///< 1 for the first
+  std::size_t vertices;           ///< vertices after the iteration
+  std::size_t faces;              ///< faces after the iteration
+  std::size_t feature_edges;      ///< feature edges found in the iteration's input
+  std::size_t feature_vertices;   ///< feature vertices after the cleanup of Figure 7
+  std::size_t promoted_vertices;  ///< vertices promoted to keep holes and polygons
+  std::size_t kept_vertices;      ///< vertices kept because removing them would break the surface
+  double seconds;                 ///< wall-clock time of the iteration
+  double seconds_classification;  ///< of which classification
+  double seconds_cleanup;         ///< of which partition cleanup and feature vertices
+  double seconds_triangulation;   ///< of which wiring, triangulation and self-intersection repair
+};
+
+/*!
+\ingroup PkgGaussianSphereSamplingRef
+The default visitor of `approximate_triangle_mesh()`: does nothing. A visitor is
+any class with `void operator()(const Approximation_iteration&)`.
+*/
+struct Null_approximation_visitor
+{
+  void operator()(const Approximation_iteration&) const {}
+};
+
+namespace internal {
+
+constexpr std::size_t default_max_iterations = 32;
+
+template <typename TriangleMesh, typename GeomTraits>
+struct Approximation
+{
+  Working_mesh<GeomTraits> mesh;
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> input_vertices;
+};
+
+// The level of the Gauss sphere: gauss_sphere_level, or the coarsest level
+// whose epsilon is at most max_normal_deviation (degrees).
+template <typename GeomTraits, typename NamedParameters>
+std::size_t approximation_level(const NamedParameters& np)
+{
+  using parameters::get_parameter;
+  using parameters::is_default_parameter;
+  if constexpr(!is_default_parameter<NamedParameters, internal_np::max_normal_deviation_t>::value) {
+    const double degrees = get_parameter(np, internal_np::max_normal_deviation);
+    if(!(degrees > 0))
+      throw std::invalid_argument("max_normal_deviation must be a positive angle in degrees");
+    for(std::size_t level = 0; level < Gauss_sphere<GeomTraits>::max_level; ++level)
+      if(Gauss_sphere<GeomTraits>::epsilon(level) <= degrees)
+        return level;
+    return Gauss_sphere<GeomTraits>::max_level;
+  } else {
+    return gauss_sphere_level(np);
+  }
+}
+
+// Algorithm 1 of the paper: iterate, each time with a new random orientation
+// of the sphere, until an iteration removes no vertex.
+template <typename ConcurrencyTag, typename TriangleMesh, typename NamedParameters>
+Approximation<TriangleMesh, typename Parameter_types<TriangleMesh, NamedParameters>::Geom_traits>
+approximate(const TriangleMesh& tm, const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename Parameter_types<TriangleMesh, NamedParameters>::Geom_traits Geom_traits;
+  if(faces(tm).empty())
+    throw std::invalid_argument("approximate_triangle_mesh: the input has no face");
+  if(!CGAL::is_triangle_mesh(tm))
+    throw std::invalid_argument("approximate_triangle_mesh: the input must be a triangle mesh");
+
+  const std::size_t level = approximation_level<Geom_traits>(np);
+  const std::size_t max_iterations =
+    choose_parameter(get_parameter(np, internal_np::number_of_iterations), default_max_iterations);
+  const int verbose = choose_parameter(get_parameter(np, internal_np::verbose_level), 0);
+  auto visitor = choose_parameter(get_parameter(np, internal_np::visitor), Null_approximation_visitor());
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+
+  Approximation<TriangleMesh, Geom_traits> result;
+  result.mesh = make_working_mesh<Geom_traits>(tm, vpm, result.input_vertices);
+  if(!CGAL::is_valid_polygon_mesh(result.mesh.mesh))
+    throw std::invalid_argument("approximate_triangle_mesh: the input is not a valid polygon mesh");
+  {
+    std::vector<typename Working_mesh<Geom_traits>::Halfedge> pinched;
+    CGAL::Polygon_mesh_processing::non_manifold_vertices(result.mesh.mesh, std::back_inserter(pinched));
+    if(!pinched.empty())
+      throw std::invalid_argument("approximate_triangle_mesh: the input has non-manifold vertices");
+  }
+
+  CGAL::Random rng(random_seed(np));
+  Gauss_sphere<Geom_traits> sphere(level, rng);
+  for(std::size_t i = 1; i <= max_iterations && num_faces(result.mesh.mesh) > 0; ++i) {
+    if(i > 1)
+      sphere.set_random_rotation(rng);
+    CGAL::Real_timer timer;
+    timer.start();
+    const std::size_t before = num_vertices(result.mesh.mesh);
+    const Iteration_statistics s = approximate_once<ConcurrencyTag>(result.mesh, sphere);
+    const Approximation_iteration report{i, num_vertices(result.mesh.mesh), num_faces(result.mesh.mesh),
+                                         s.feature_edges, s.feature_vertices, s.promoted_vertices,
+                                         s.contraction.kept_for_validity, timer.time(),
+                                         s.seconds_classification, s.seconds_cleanup, s.seconds_triangulation};
+    visitor(report);
+    if(verbose > 0)
+      std::cerr << "iteration " << i << ": " << report.vertices << " vertices, " << report.faces << " faces, "
+                << report.seconds << " s\n";
+    if(report.vertices == before)
+      break;  // the vertex set converged
+  }
+  return result;
+}
+
+template <typename Approximation>
+bool is_valid_approximation(const Approximation& a)
+{
+  const auto& m = a.mesh.mesh;
+  std::vector<typename boost::graph_traits<std::decay_t<decltype(m)>>::halfedge_descriptor> pinched;
+  CGAL::Polygon_mesh_processing::non_manifold_vertices(m, std::back_inserter(pinched));
+  return CGAL::is_valid_polygon_mesh(m) && CGAL::is_triangle_mesh(m) && pinched.empty();
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgGaussianSphereSamplingRef
+
+\brief approximates a triangle mesh by sampling its Gaussian sphere (the paper's
+Algorithm 1).
+
+Each iteration maps the faces to a randomly rotated Gauss sphere, partitions
+the mesh along the feature edges, removes the noise configurations of the
+paper's Figure 7, takes the feature vertices as the vertices of the output,
+wires them around each partition and triangulates each partition. The next
+iteration starts from the output, until an iteration removes no vertex.
+
+Unlike the paper, no hole is ever filled, and the output keeps the topology of
+the input: each connected component keeps its Euler characteristic and its
+boundary cycles. Every output vertex is an input vertex, with the same
+coordinates.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (the
+classification runs in parallel with TBB)
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+
+\param tm the input triangle mesh, 2-manifold and oriented
+\param np an optional sequence of \ref bgl_namedparameters "Named Parameters"
+among the ones listed below
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{gauss_sphere_level}
+    \cgalParamDescription{the subdivision level of the Gauss sphere}
+    \cgalParamType{`std::size_t`, at most 8}
+    \cgalParamDefault{2}
+  \cgalParamNEnd
+  \cgalParamNBegin{max_normal_deviation}
+    \cgalParamDescription{instead of the level, the largest angle in degrees
+                          between two normals of one Gauss triangle: the
+                          coarsest level whose \f$ \epsilon \f$ meets it is used
+                          (level 8 when none does)}
+    \cgalParamType{`double`, positive}
+    \cgalParamDefault{unused}
+  \cgalParamNEnd
+  \cgalParamNBegin{number_of_iterations}
+    \cgalParamDescription{the most iterations}
+    \cgalParamType{`std::size_t`}
+    \cgalParamDefault{32; iterations stop earlier when one removes no vertex}
+  \cgalParamNEnd
+  \cgalParamNBegin{random_seed}
+    \cgalParamDescription{the seed of the orientations of the Gauss sphere}
+    \cgalParamType{`unsigned int`}
+    \cgalParamDefault{0; the same seed gives the same output}
+  \cgalParamNEnd
+  \cgalParamNBegin{anchors}
+    \cgalParamDescription{receives the points of the output vertices}
+    \cgalParamType{an output iterator with `Point_3` as value type}
+    \cgalParamDefault{unused}
+  \cgalParamNEnd
+  \cgalParamNBegin{triangles}
+    \cgalParamDescription{receives the output triangles, as indices into the anchors}
+    \cgalParamType{an output iterator with `std::array<std::size_t, 3>` as value type}
+    \cgalParamDefault{unused}
+  \cgalParamNEnd
+  \cgalParamNBegin{anchor_vertices}
+    \cgalParamDescription{receives, for each anchor in the same order, the input vertex it is}
+    \cgalParamType{an output iterator with `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as value type}
+    \cgalParamDefault{unused}
+  \cgalParamNEnd
+  \cgalParamNBegin{visitor}
+    \cgalParamDescription{called with an `Approximation_iteration` after each iteration}
+    \cgalParamType{a class with `void operator()(const Approximation_iteration&)`}
+    \cgalParamDefault{`Null_approximation_visitor`}
+  \cgalParamNEnd
+  \cgalParamNBegin{verbose_level}
+    \cgalParamDescription{1 prints one line per iteration on `std::cerr`}
+    \cgalParamType{`int`}
+    \cgalParamDefault{0}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_point_map}
+    \cgalParamDescription{a property map associating points to the vertices of `tm`}
+    \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and `%Point_3` as value type}
+    \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+  \cgalParamNEnd
+  \cgalParamNBegin{geom_traits}
+    \cgalParamDescription{an instance of a geometric traits class}
+    \cgalParamType{a class model of `Kernel`}
+    \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\returns `true` if the output is a 2-manifold, oriented triangle mesh.
+
+\throws std::invalid_argument if `tm` has no face, is not a valid triangle
+mesh, has a non-manifold vertex, or for a non-positive `max_normal_deviation`.
+
+\cgalHeading{Complexity}
+Each iteration is `O(n log n)` in the number `n` of vertices of its input (the
+flooding is a Dijkstra search); iterations after the first work on the
+output of the previous one.
+*/
+template <typename ConcurrencyTag = CGAL::Sequential_tag,
+          typename TriangleMesh,
+          typename CGAL_NP_TEMPLATE_PARAMETERS>
+bool approximate_triangle_mesh(const TriangleMesh& tm, const CGAL_NP_CLASS& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto a = internal::approximate<ConcurrencyTag>(tm, np);
+  const auto& m = a.mesh.mesh;
+  typedef typename std::remove_cv<typename std::remove_reference<decltype(m)>::type>::type Mesh;
+
+  auto anchors = choose_parameter(get_parameter(np, internal_np::anchors), CGAL::Emptyset_iterator());
+  auto triangles = choose_parameter(get_parameter(np, internal_np::triangles), CGAL::Emptyset_iterator());
+  auto anchor_vertices = choose_parameter(get_parameter(np, internal_np::anchor_vertices), CGAL::Emptyset_iterator());
+  for(typename Mesh::Vertex_index v : vertices(m)) {
+    *anchors++ = m.point(v);
+    *anchor_vertices++ = a.input_vertices[get(a.mesh.input, v)];
+  }
+  for(typename Mesh::Face_index f : faces(m)) {
+    std::array<std::size_t, 3> t;
+    std::size_t i = 0;
+    for(typename Mesh::Vertex_index v : vertices_around_face(m.halfedge(f), m))
+      t[i++] = v.idx();  // indices into the anchors: the mesh has no garbage
+    *triangles++ = t;
+  }
+  return internal::is_valid_approximation(a);
+}
+
+/*!
+\ingroup PkgGaussianSphereSamplingRef
+
+\brief approximates `tm` as `approximate_triangle_mesh(tm, np)` does and writes
+the result into `output`, which is cleared first.
+
+\tparam OutputMesh a model of `MutableFaceGraph`; its vertex point map takes
+the input's points.
+
+\returns `true` if the output is a 2-manifold, oriented triangle mesh.
+*/
+template <typename ConcurrencyTag = CGAL::Sequential_tag,
+          typename TriangleMesh,
+          typename OutputMesh,
+          typename CGAL_NP_TEMPLATE_PARAMETERS>
+bool approximate_triangle_mesh_into(const TriangleMesh& tm, OutputMesh& output,
+                                    const CGAL_NP_CLASS& np = parameters::default_values())
+{
+  const auto a = internal::approximate<ConcurrencyTag>(tm, np);
+  clear(output);
+  CGAL::copy_face_graph(a.mesh.mesh, output);
+  return internal::is_valid_approximation(a);
+}
+
+} // namespace Gaussian_sphere_sampling
+} // namespace CGAL
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_APPROXIMATE_TRIANGLE_MESH_H

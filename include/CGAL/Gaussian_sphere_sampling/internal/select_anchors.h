@@ -1,0 +1,102 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Stage 3 of the approximation: the feature vertices, which become the
+// vertices (anchors) of the output.
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_SELECT_ANCHORS_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_SELECT_ANCHORS_H
+
+#include <CGAL/Gaussian_sphere_sampling/internal/Feature_graph.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/classify_faces.h>
+
+#include <CGAL/number_utils.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Gaussian_sphere_sampling {
+namespace internal {
+
+// Feature vertices: more than two feature edges (paper, Section 4), which
+// includes the vertices where a partition boundary meets the mesh boundary.
+// Then every partition boundary cycle with fewer than three of them (after the
+// cleanup, only cycles along the mesh boundary, such as a hole inside one
+// partition) gets vertices promoted until it has three, each at the
+// middle, by length, of the longest stretch between two anchors: a polygon
+// needs three vertices, and a hole must stay a hole. Returns the number of
+// promoted vertices.
+template <typename Mesh>
+std::size_t select_anchors(const Feature_graph<Mesh>& g, std::vector<char>& is_anchor)
+{
+  typedef typename Mesh::Vertex_index Vertex;
+  typedef typename Mesh::Halfedge_index Halfedge;
+  const Mesh& m = *g.mesh;
+  is_anchor.assign(m.number_of_vertices(), 0);
+  for(Vertex v : vertices(m))
+    is_anchor[v.idx()] = is_feature_vertex(g.degree(v));
+
+  std::size_t promoted = 0;
+  for(const std::vector<Halfedge>& cycle : partition_boundary_cycles(g)) {
+    const std::size_t n = cycle.size();
+    // arc[i]: length along the cycle from target(cycle[0]) to target(cycle[i])
+    std::vector<double> arc(n + 1, 0);
+    for(std::size_t i = 1; i <= n; ++i) {
+      const Halfedge h = cycle[i % n];
+      arc[i] = arc[i - 1] + CGAL::sqrt(CGAL::to_double(
+                 CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h)))));
+    }
+    auto corners = [&] {
+      std::vector<std::size_t> c;
+      for(std::size_t i = 0; i < n; ++i)
+        if(is_anchor[m.target(cycle[i]).idx()])
+          c.push_back(i);
+      return c;
+    };
+    std::vector<std::size_t> c = corners();
+    if(c.empty() && n >= 3) {
+      is_anchor[m.target(cycle[0]).idx()] = 1;
+      ++promoted;
+      c = corners();
+    }
+    while(c.size() < 3 && c.size() < n) {
+      // the longest stretch between consecutive corners, from c[k] to c[k+1]
+      std::size_t best = 0;
+      double best_length = -1;
+      for(std::size_t k = 0; k < c.size(); ++k) {
+        const std::size_t a = c[k], b = c[(k + 1) % c.size()];
+        const double l = b > a ? arc[b] - arc[a] : arc[n] - arc[a] + arc[b];
+        if(l > best_length) {
+          best_length = l;
+          best = k;
+        }
+      }
+      const std::size_t a = c[best], b = c[(best + 1) % c.size()];
+      const std::size_t steps = b > a ? b - a : n - a + b;
+      if(steps < 2)
+        break;  // no vertex strictly between: the cycle is as small as it gets
+      std::size_t middle = (a + 1) % n;
+      double middle_gap = -1;
+      for(std::size_t s = 1; s < steps; ++s) {
+        const std::size_t i = (a + s) % n;
+        const double along = i >= a ? arc[i] - arc[a] : arc[n] - arc[a] + arc[i];
+        const double gap = -CGAL::abs(along - best_length / 2);
+        if(gap > middle_gap) {
+          middle_gap = gap;
+          middle = i;
+        }
+      }
+      is_anchor[m.target(cycle[middle]).idx()] = 1;
+      ++promoted;
+      c = corners();
+    }
+  }
+  return promoted;
+}
+
+} // namespace internal
+} // namespace Gaussian_sphere_sampling
+} // namespace CGAL
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_SELECT_ANCHORS_H

@@ -1,0 +1,328 @@
+// Tests of the surface approximation end to end (paper, Algorithm 1) on CGAL's
+// real meshes and on shapes made here.
+
+#include "test_meshes.h"
+
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <tuple>
+
+using namespace gss_test;
+
+namespace {
+
+typedef boost::graph_traits<Surface_mesh>::halfedge_descriptor SM_halfedge;
+
+struct Output
+{
+  bool valid;
+  std::vector<Point_3> anchors;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::vector<SM_vertex> anchor_vertices;
+  std::vector<std::size_t> vertices_per_iteration;
+  Surface_mesh mesh;
+};
+
+Output approximate(const Surface_mesh& m, std::size_t level, unsigned seed = 0)
+{
+  Output o;
+  o.valid = GSS::approximate_triangle_mesh(
+    m, params::gauss_sphere_level(level).random_seed(seed)
+         .anchors(std::back_inserter(o.anchors)).triangles(std::back_inserter(o.triangles))
+         .anchor_vertices(std::back_inserter(o.anchor_vertices))
+         .visitor([&](const GSS::Approximation_iteration& it) { o.vertices_per_iteration.push_back(it.vertices); }));
+  REQUIRE(PMP::is_polygon_soup_a_polygon_mesh(o.triangles));
+  PMP::polygon_soup_to_polygon_mesh(o.anchors, o.triangles, o.mesh);
+  return o;
+}
+
+// Per connected component: Euler characteristic and number of boundary cycles,
+// keyed by a vertex of the input component so that input and output compare.
+typedef std::map<std::size_t, std::pair<long, std::size_t>> Topology;
+
+template <typename VertexKey>
+Topology topology(const Surface_mesh& m, const VertexKey& key)
+{
+  auto cc = get(CGAL::dynamic_face_property_t<std::size_t>(), m);
+  const std::size_t n = PMP::connected_components(m, cc);
+  std::vector<long> V(n, 0), E(n, 0), F(n, 0);
+  std::vector<std::size_t> cycles(n, 0), key_of(n, std::size_t(-1));
+  for(SM_face f : faces(m))
+    ++F[get(cc, f)];
+  for(SM_edge e : edges(m)) {
+    SM_halfedge h = halfedge(e, m);
+    if(is_border(h, m))
+      h = opposite(h, m);
+    ++E[get(cc, face(h, m))];
+  }
+  for(SM_vertex v : vertices(m)) {
+    const std::size_t c = get(cc, face(halfedge(v, m), m) == Surface_mesh::null_face()
+                                    ? face(opposite(halfedge(v, m), m), m) : face(halfedge(v, m), m));
+    ++V[c];
+    key_of[c] = (std::min)(key_of[c], key(v));
+  }
+  std::set<SM_halfedge> seen;
+  for(SM_halfedge h : halfedges(m))
+    if(is_border(h, m) && !seen.count(h)) {
+      for(SM_halfedge g : halfedges_around_face(h, m))
+        seen.insert(g);
+      ++cycles[get(cc, face(opposite(h, m), m))];
+    }
+  Topology t;
+  for(std::size_t c = 0; c < n; ++c)
+    t[key_of[c]] = {V[c] - E[c] + F[c], cycles[c]};
+  return t;
+}
+
+// The same, for the output, keyed by the input component of its vertices.
+Topology output_topology(const Surface_mesh& input, const Output& o)
+{
+  auto cc = get(CGAL::dynamic_face_property_t<std::size_t>(), input);
+  PMP::connected_components(input, cc);
+  std::map<std::size_t, std::size_t> smallest_input_vertex_of_component;
+  // the key of an input component is its smallest vertex index (see topology())
+  const Topology in = topology(input, [](SM_vertex v) { return std::size_t(v.idx()); });
+  auto component_of_input_vertex = [&](SM_vertex v) {
+    SM_halfedge h = halfedge(v, input);
+    if(is_border(h, input))
+      h = opposite(h, input);
+    return get(cc, face(h, input));
+  };
+  for(SM_vertex v : vertices(input)) {
+    const std::size_t c = component_of_input_vertex(v);
+    auto it = smallest_input_vertex_of_component.find(c);
+    if(it == smallest_input_vertex_of_component.end() || v.idx() < it->second)
+      smallest_input_vertex_of_component[c] = v.idx();
+  }
+  return topology(o.mesh, [&](SM_vertex v) {
+    return smallest_input_vertex_of_component[component_of_input_vertex(o.anchor_vertices[v.idx()])];
+  });
+}
+
+void check_output(const Surface_mesh& input, const Output& o, bool input_self_intersects)
+{
+  CHECK(o.valid);
+  CHECK(num_faces(o.mesh) == o.triangles.size());
+  CHECK(o.anchors.size() < num_vertices(input));
+  CHECK(CGAL::is_closed(o.mesh) == CGAL::is_closed(input));
+
+  // every output vertex is a distinct input vertex, with the same coordinates
+  std::set<SM_vertex> distinct(o.anchor_vertices.begin(), o.anchor_vertices.end());
+  CHECK(distinct.size() == o.anchors.size());
+  std::size_t moved = 0;
+  for(std::size_t i = 0; i < o.anchors.size(); ++i)
+    moved += !(o.anchors[i] == input.point(o.anchor_vertices[i]));
+  CHECK(moved == 0);
+
+  // the topology of each connected component
+  const Topology in = topology(input, [](SM_vertex v) { return std::size_t(v.idx()); });
+  CHECK(output_topology(input, o) == in);
+
+  std::size_t degenerate = 0;
+  for(SM_face f : faces(o.mesh))
+    degenerate += PMP::is_degenerate_triangle_face(f, o.mesh);
+  CHECK(degenerate == 0);
+  if(!input_self_intersects)
+    CHECK_FALSE(PMP::does_self_intersect(o.mesh));
+
+  // oriented like the input
+  if(CGAL::is_closed(input))
+    CHECK((PMP::volume(o.mesh) > 0) == (PMP::volume(input) > 0));
+  std::size_t agree = 0;
+  for(SM_face f : faces(o.mesh)) {
+    const Vector_3 n = PMP::compute_face_normal(f, o.mesh);
+    Vector_3 around(0, 0, 0);
+    for(SM_vertex v : vertices_around_face(halfedge(f, o.mesh), o.mesh))
+      around = around + PMP::compute_vertex_normal(o.anchor_vertices[v.idx()], input);
+    agree += (n * around > 0);
+  }
+  CHECK(agree >= 0.9 * num_faces(o.mesh));
+
+  // the vertex count never grows
+  REQUIRE(!o.vertices_per_iteration.empty());
+  CHECK(o.vertices_per_iteration.front() <= num_vertices(input));
+  for(std::size_t i = 1; i < o.vertices_per_iteration.size(); ++i)
+    CHECK(o.vertices_per_iteration[i] <= o.vertices_per_iteration[i - 1]);
+  CHECK(o.vertices_per_iteration.back() == o.anchors.size());
+}
+
+Surface_mesh unit_sphere(int subdivisions)
+{
+  Surface_mesh m;
+  CGAL::make_icosahedron(m, Point_3(0, 0, 0), 1.0);
+  CGAL::Subdivision_method_3::Loop_subdivision(m, params::number_of_iterations(subdivisions));
+  for(SM_vertex v : vertices(m)) {
+    const Vector_3 d = m.point(v) - CGAL::ORIGIN;
+    m.point(v) = CGAL::ORIGIN + d / std::sqrt(d.squared_length());
+  }
+  return m;
+}
+
+Surface_mesh torus(int n, int k, double R, double r)
+{
+  Soup soup;
+  const double two_pi = 6.283185307179586;
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < k; ++j) {
+      const double u = two_pi * i / n, v = two_pi * j / k;
+      soup.points.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+    }
+  auto id = [&](int i, int j) { return std::size_t(((i + n) % n) * k + (j + k) % k); };
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < k; ++j) {
+      soup.triangles.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
+      soup.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
+    }
+  return to_mesh<Surface_mesh>(soup);
+}
+
+} // namespace
+
+TEST_CASE("Approximation of CGAL's real meshes at levels 1 to 4", "[approximation][real]")
+{
+  for(const char* name : {"fandisk.off", "triceratops.off", "bunny00.off", "armadillo.off", "elephant.off",
+                          "knot1.off", "mech-holes-shark.off", "elephant-with-holes.off"}) {
+    const Surface_mesh input = read_data_mesh<Surface_mesh>(name);
+    const bool self_intersects = PMP::does_self_intersect(input);
+    for(std::size_t level = 1; level <= 4; ++level) {
+      INFO(name << " at level " << level);
+      const Output o = approximate(input, level, 1);
+      check_output(input, o, self_intersects);
+    }
+  }
+}
+
+TEST_CASE("The paper's meshes: fewer vertices at coarser levels", "[approximation][real]")
+{
+  for(const char* name : {"fandisk.off", "triceratops.off"}) {
+    const Surface_mesh input = read_data_mesh<Surface_mesh>(name);
+    std::size_t previous = num_vertices(input);
+    for(std::size_t level = 4; level >= 1; --level) {
+      const std::size_t n = approximate(input, level).anchors.size();
+      INFO(name << " level " << level << ": " << n << " vertices");
+      CHECK(n < previous);
+      previous = n;
+    }
+  }
+}
+
+TEST_CASE("Approximation is deterministic for a seed and generic over the mesh type", "[approximation][generic]")
+{
+  const Surface_mesh sm = read_data_mesh<Surface_mesh>("fandisk.off");
+  const Polyhedron poly = read_data_mesh<Polyhedron>("fandisk.off");
+  const Output a = approximate(sm, 2, 5), b = approximate(sm, 2, 5);
+  CHECK(a.anchors == b.anchors);
+  CHECK(a.triangles == b.triangles);
+  std::vector<Point_3> pa;
+  std::vector<std::array<std::size_t, 3>> ta;
+  REQUIRE(GSS::approximate_triangle_mesh(poly, params::random_seed(5).gauss_sphere_level(2)
+                                           .anchors(std::back_inserter(pa)).triangles(std::back_inserter(ta))));
+  CHECK(std::set<Point_3>(pa.begin(), pa.end()) == std::set<Point_3>(a.anchors.begin(), a.anchors.end()));
+  CHECK(ta.size() == a.triangles.size());
+  // into an output mesh of another type
+  Polyhedron out;
+  REQUIRE(GSS::approximate_triangle_mesh_into(sm, out, params::random_seed(5).gauss_sphere_level(2)));
+  CHECK(num_vertices(out) == a.anchors.size());
+  CHECK(num_faces(out) == a.triangles.size());
+  // the parallel classification changes nothing
+  std::vector<Point_3> pp;
+  REQUIRE(GSS::approximate_triangle_mesh<CGAL::Parallel_tag>(
+    sm, params::random_seed(5).gauss_sphere_level(2).anchors(std::back_inserter(pp))));
+  CHECK(pp == a.anchors);
+}
+
+TEST_CASE("max_normal_deviation picks the coarsest level meeting it", "[approximation][parameters]")
+{
+  const Surface_mesh sm = read_data_mesh<Surface_mesh>("fandisk.off");
+  const Output level3 = approximate(sm, 3, 0);
+  std::vector<Point_3> p;
+  GSS::approximate_triangle_mesh(sm, params::max_normal_deviation(20.0).anchors(std::back_inserter(p)));
+  CHECK(p == level3.anchors);  // epsilon(3) = 17.3 <= 20 < 33.6 = epsilon(2)
+  CHECK_THROWS_AS(GSS::approximate_triangle_mesh(sm, params::max_normal_deviation(0.0)), std::invalid_argument);
+}
+
+TEST_CASE("A cube keeps exactly its 8 corners at every level", "[approximation][synthetic]")
+{
+  const Surface_mesh cube = to_mesh<Surface_mesh>(subdivided_cube(6));
+  for(std::size_t level = 0; level <= 5; ++level)
+    for(unsigned seed = 0; seed < 3; ++seed) {
+      INFO("level " << level << " seed " << seed);
+      const Output o = approximate(cube, level, seed);
+      check_output(cube, o, false);
+      CHECK(o.anchors.size() == 8);
+      CHECK(o.triangles.size() == 12);
+      for(const Point_3& p : o.anchors)
+        CHECK(((p.x() == 0 || p.x() == 6) && (p.y() == 0 || p.y() == 6) && (p.z() == 0 || p.z() == 6)));
+    }
+}
+
+TEST_CASE("A sphere samples the Gauss sphere, a torus twice as densely", "[approximation][synthetic]")
+{
+  // Sample size follows the total absolute Gaussian curvature (paper,
+  // Section 3): 4 pi for the sphere, whose Gauss map is one to one, 8 pi for a
+  // torus. On the sphere every Gauss vertex where k Gauss triangles meet maps to
+  // a junction of k partitions, which feature vertices split into up to k - 2
+  // meeting points of three, so that between one and three output vertices
+  // remain per Gauss vertex (measured: 2.4 at level 1, 1.9 at level 3).
+  const Surface_mesh sphere = unit_sphere(4);
+  const Surface_mesh ring = torus(160, 64, 3.0, 1.0);
+  for(std::size_t level = 1; level <= 3; ++level) {
+    const double gauss_vertices = double((std::size_t(1) << (2 * (level + 1))) + 2);
+    const Output s = approximate(sphere, level, 3);
+    const Output t = approximate(ring, level, 3);
+    INFO("level " << level << ": sphere " << s.anchors.size() << ", torus " << t.anchors.size()
+                  << ", Gauss vertices " << gauss_vertices);
+    check_output(sphere, s, false);
+    check_output(ring, t, false);
+    CHECK(s.anchors.size() >= 1.0 * gauss_vertices);
+    CHECK(s.anchors.size() <= 3.0 * gauss_vertices);
+    CHECK(double(t.anchors.size()) / s.anchors.size() > 1.3);
+    CHECK(double(t.anchors.size()) / s.anchors.size() < 4.0);
+  }
+}
+
+TEST_CASE("Meshes the algorithm cannot approximate are refused clearly", "[approximation][errors]")
+{
+  Surface_mesh empty;
+  CHECK_THROWS_AS(GSS::approximate_triangle_mesh(empty), std::invalid_argument);
+  Surface_mesh quad;
+  quad.add_face(quad.add_vertex(Point_3(0, 0, 0)), quad.add_vertex(Point_3(1, 0, 0)),
+                quad.add_vertex(Point_3(1, 1, 0)), quad.add_vertex(Point_3(0, 1, 0)));
+  CHECK_THROWS_AS(GSS::approximate_triangle_mesh(quad), std::invalid_argument);
+  // Two tetrahedra sharing one vertex: a non-manifold (pinched) vertex, made
+  // by pointing the halfedges of one tetrahedron's apex to the other's.
+  Surface_mesh pinched;
+  CGAL::make_tetrahedron(Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(0, 1, 0), Point_3(0, 0, 1), pinched);
+  auto at_origin = [&](const std::vector<SM_vertex>& vs) {
+    return *std::find_if(vs.begin(), vs.end(), [&](SM_vertex v) { return pinched.point(v) == CGAL::ORIGIN; });
+  };
+  const SM_vertex shared = at_origin(std::vector<SM_vertex>(vertices(pinched).begin(), vertices(pinched).end()));
+  Surface_mesh other;
+  CGAL::make_tetrahedron(Point_3(0, 0, 0), Point_3(-1, 0, 0), Point_3(0, -1, 0), Point_3(0, 0, -1), other);
+  std::vector<std::pair<SM_vertex, SM_vertex>> v2v;
+  CGAL::copy_face_graph(other, pinched, params::vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
+  std::vector<SM_vertex> copied;
+  for(const auto& p : v2v)
+    copied.push_back(p.second);
+  const SM_vertex apex = at_origin(copied);
+  REQUIRE(pinched.point(apex) == pinched.point(shared));
+  std::vector<SM_halfedge> to_apex;
+  for(SM_halfedge h : halfedges_around_target(apex, pinched))
+    to_apex.push_back(h);
+  for(SM_halfedge h : to_apex)
+    pinched.set_target(h, shared);
+  pinched.remove_vertex(apex);
+  pinched.collect_garbage();
+  REQUIRE(num_vertices(pinched) == 7);
+  CHECK_THROWS_AS(GSS::approximate_triangle_mesh(pinched), std::invalid_argument);
+}
