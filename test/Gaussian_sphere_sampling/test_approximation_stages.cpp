@@ -85,3 +85,179 @@ TEST_CASE("Partitions: the featureless regions of real meshes", "[stages][partit
     }
   }
 }
+
+// ---------------------------------------------------------------------------
+// The cleanup of Figure 7, the feature vertices and the contraction, on a flat
+// 8 x 8 grid whose feature edges are set by hand.
+
+#include <CGAL/Gaussian_sphere_sampling/internal/clean_feature_graph.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/contract_partitions.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/select_anchors.h>
+
+namespace {
+
+typedef GSS::internal::Feature_graph<Surface_mesh> Graph;
+const int grid_size = 8;
+
+SM_vertex grid_vertex(int i, int j) { return SM_vertex(i * (grid_size + 1) + j); }
+
+// A grid whose only feature edges are its boundary edges.
+struct Grid
+{
+  Surface_mesh mesh = to_mesh<Surface_mesh>(open_grid(grid_size, false));
+  Graph graph{mesh, std::vector<char>(num_edges(mesh), 0)};
+
+  Grid()
+  {
+    for(SM_edge e : edges(mesh))
+      graph.set_feature(e, is_border(e, mesh));
+  }
+
+  SM_edge edge_between(int i0, int j0, int i1, int j1) const
+  {
+    const auto h = mesh.halfedge(grid_vertex(i0, j0), grid_vertex(i1, j1));
+    REQUIRE(h != Surface_mesh::null_halfedge());
+    return mesh.edge(h);
+  }
+
+  // Marks the path through the given grid points (consecutive points adjacent).
+  void add_path(const std::vector<std::pair<int, int>>& points)
+  {
+    for(std::size_t k = 1; k < points.size(); ++k)
+      graph.set_feature(edge_between(points[k - 1].first, points[k - 1].second, points[k].first, points[k].second), true);
+  }
+
+  std::size_t features() const
+  {
+    std::size_t n = 0;
+    for(char f : graph.is_feature)
+      n += f;
+    return n;
+  }
+};
+
+std::vector<std::pair<int, int>> straight(int i0, int j0, int i1, int j1)
+{
+  std::vector<std::pair<int, int>> p;
+  const int steps = std::abs(i1 - i0) + std::abs(j1 - j0);
+  for(int s = 0; s <= steps; ++s)
+    p.emplace_back(i0 + (i1 - i0) * s / steps, j0 + (j1 - j0) * s / steps);
+  return p;
+}
+
+} // namespace
+
+TEST_CASE("Cleanup (c): a dangling path of feature edges goes", "[stages][cleanup]")
+{
+  Grid g;
+  g.add_path(straight(0, 4, 5, 4));  // from the boundary into the interior, ending nowhere
+  REQUIRE(g.features() == 32 + 5);
+  const auto stats = GSS::internal::clean_feature_graph(g.graph);
+  CHECK(stats.dangling_edges == 5);
+  CHECK(g.features() == 32);  // the mesh boundary stays
+  for(SM_vertex v : vertices(g.mesh))
+    CHECK(g.graph.degree(v) == (is_border(v, g.mesh) ? 2u : 0u));
+}
+
+TEST_CASE("Cleanup (a): a partition bounded by one feature vertex merges with its neighbour", "[stages][cleanup]")
+{
+  Grid g;
+  g.add_path(straight(0, 4, 3, 4));  // from the boundary to the loop's feature vertex (3,4)
+  g.add_path({{3, 4}, {3, 5}, {4, 5}, {5, 5}, {5, 4}, {5, 3}, {4, 3}, {3, 3}, {3, 4}});  // a loop through (3,4)
+  REQUIRE(g.graph.degree(grid_vertex(3, 4)) == 3);
+  const auto stats = GSS::internal::clean_feature_graph(g.graph);
+  CHECK(stats.loop_edges == 8);
+  CHECK(stats.dangling_edges == 3);  // then the path to the loop dangles
+  CHECK(g.features() == 32);
+}
+
+TEST_CASE("Cleanup (a): an island with no feature vertex merges too", "[stages][cleanup]")
+{
+  Grid g;
+  g.add_path({{3, 3}, {3, 4}, {4, 4}, {4, 3}, {3, 3}});
+  const auto stats = GSS::internal::clean_feature_graph(g.graph);
+  CHECK(stats.loop_edges == 4);
+  CHECK(g.features() == 32);
+}
+
+TEST_CASE("Cleanup (b) and (d): of two paths between two feature vertices the shorter goes", "[stages][cleanup]")
+{
+  Grid g;
+  g.add_path(straight(0, 4, 2, 4));                                 // boundary to u = (2,4)
+  g.add_path(straight(6, 4, 8, 4));                                 // v = (6,4) to boundary
+  g.add_path(straight(2, 4, 6, 4));                                 // the short path u-v, length 4
+  g.add_path({{2, 4}, {2, 5}, {2, 6}, {3, 6}, {4, 6}, {5, 6}, {6, 6}, {6, 5}, {6, 4}});  // the long one, length 8
+  REQUIRE(g.graph.degree(grid_vertex(2, 4)) == 3);
+  const auto stats = GSS::internal::clean_feature_graph(g.graph);
+  CHECK(stats.digon_edges == 4);
+  CHECK_FALSE(g.graph.feature(g.edge_between(3, 4, 4, 4)));
+  CHECK(g.graph.feature(g.edge_between(4, 6, 5, 6)));
+  // (d): u and v keep two feature edges each, so they are feature vertices no more
+  CHECK(g.graph.degree(grid_vertex(2, 4)) == 2);
+  CHECK(g.graph.degree(grid_vertex(6, 4)) == 2);
+  CHECK(g.features() == 32 + 2 + 2 + 8);
+}
+
+TEST_CASE("Feature vertices: a boundary with none gets three, evenly spaced", "[stages][anchors]")
+{
+  Grid g;
+  std::vector<char> anchor;
+  CHECK(GSS::internal::select_anchors(g.graph, anchor) == 3);
+  std::vector<Point_3> chosen;
+  for(SM_vertex v : vertices(g.mesh))
+    if(anchor[v.idx()]) {
+      CHECK(bool(is_border(v, g.mesh)));
+      chosen.push_back(g.mesh.point(v));
+    }
+  REQUIRE(chosen.size() == 3);
+  // along a perimeter of 32, a third is 10.7; no two within 8 of each other
+  for(int a = 0; a < 3; ++a)
+    for(int b = a + 1; b < 3; ++b) {
+      const double along = std::abs(chosen[a].x() - chosen[b].x()) + std::abs(chosen[a].y() - chosen[b].y());
+      CHECK(along >= 6.0);  // manhattan distance is at most the arc length, and at least half of it here
+    }
+}
+
+TEST_CASE("Feature vertices: a partition boundary meeting the mesh boundary", "[stages][anchors]")
+{
+  Grid g;
+  g.add_path(straight(0, 4, 8, 4));  // cuts the grid in two
+  std::vector<char> anchor;
+  CHECK(GSS::internal::select_anchors(g.graph, anchor) == 2);  // one more on each half's boundary
+  CHECK(anchor[grid_vertex(0, 4).idx()]);
+  CHECK(anchor[grid_vertex(8, 4).idx()]);
+  std::size_t count = 0;
+  for(char a : anchor)
+    count += a;
+  CHECK(count == 4);
+}
+
+TEST_CASE("Contraction: a flat square with four corner anchors becomes two triangles", "[stages][triangulation]")
+{
+  Grid g;
+  std::vector<char> anchor(num_vertices(g.mesh), 0);
+  for(SM_vertex v : {grid_vertex(0, 0), grid_vertex(0, 8), grid_vertex(8, 0), grid_vertex(8, 8)})
+    anchor[v.idx()] = 1;
+  auto input = g.mesh.add_property_map<SM_vertex, std::size_t>("v:gss_input", 0).first;
+  for(SM_vertex v : vertices(g.mesh))
+    put(input, v, v.idx());
+  GSS::internal::Partition_contraction<Surface_mesh> contraction(g.mesh, g.graph, anchor, input);
+  const auto stats = contraction.run();
+  CHECK(stats.kept_for_validity == 0);
+  CHECK(stats.collapses == 81 - 4);
+  // the boundary became the four wires between the corners (feature flags are
+  // by edge index, which garbage collection renumbers: count before it)
+  std::size_t border = 0;
+  for(SM_edge e : edges(g.mesh))
+    border += is_border(e, g.mesh) && g.graph.feature(e);
+  CHECK(border == 4);
+  g.mesh.collect_garbage();
+  CHECK(num_vertices(g.mesh) == 4);
+  CHECK(num_faces(g.mesh) == 2);
+  CHECK(CGAL::is_valid_polygon_mesh(g.mesh));
+  std::set<std::size_t> kept;
+  for(SM_vertex v : vertices(g.mesh))
+    kept.insert(get(input, v));
+  CHECK(kept == std::set<std::size_t>{grid_vertex(0, 0).idx(), grid_vertex(0, 8).idx(), grid_vertex(8, 0).idx(),
+                                      grid_vertex(8, 8).idx()});
+}
