@@ -55,7 +55,8 @@ int main(int argc, char** argv)
               iteration_vertices.push_back(it.vertices);
               if(std::getenv("GSS_TRACE"))
                 std::cerr << "it " << it.iteration << " v " << it.vertices << " fe " << it.feature_edges << " fv " << it.feature_vertices
-                          << " promoted " << it.promoted_vertices << " kept " << it.kept_vertices << "\n";
+                          << " promoted " << it.promoted_vertices << " kept " << it.kept_vertices
+                          << " repairs " << it.repair_rounds << "\n";
             }));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

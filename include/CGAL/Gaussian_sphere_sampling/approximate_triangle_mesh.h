@@ -38,6 +38,7 @@ struct Approximation_iteration
   std::size_t feature_vertices;   ///< feature vertices after the cleanup of Figure 7
   std::size_t promoted_vertices;  ///< vertices promoted to keep holes and polygons
   std::size_t kept_vertices;      ///< vertices kept because removing them would break the surface
+  std::size_t repair_rounds;      ///< contractions redone to remove self-intersections
   double seconds;                 ///< wall-clock time of the iteration
   double seconds_classification;  ///< of which classification
   double seconds_cleanup;         ///< of which partition cleanup and feature vertices
@@ -129,7 +130,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     const Iteration_statistics s = approximate_once<ConcurrencyTag>(result.mesh, sphere);
     const Approximation_iteration report{i, num_vertices(result.mesh.mesh), num_faces(result.mesh.mesh),
                                          s.feature_edges, s.feature_vertices, s.promoted_vertices,
-                                         s.contraction.kept_for_validity, timer.time(),
+                                         s.contraction.kept_for_validity, s.repair_rounds, timer.time(),
                                          s.seconds_classification, s.seconds_cleanup, s.seconds_triangulation};
     visitor(report);
     if(verbose > 0)

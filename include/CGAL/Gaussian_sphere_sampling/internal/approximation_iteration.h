@@ -19,8 +19,11 @@
 #include <CGAL/Real_timer.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <iterator>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -109,12 +112,29 @@ Iteration_statistics approximate_once(Working_mesh<GeomTraits>& w, const Gauss_s
         stats.seconds_triangulation = timer.time();
         break;
       }
-      // Keep every vertex of the cells of the corners of intersecting faces.
+      // Two faces that are both faces of this iteration's input intersected
+      // already there: nothing to repair. Otherwise keep every vertex of the
+      // cells of the corners of the intersecting faces.
+      auto triple = [](const Mesh& mesh, const typename Working_mesh<GeomTraits>::Mesh::template
+                         Property_map<typename Mesh::Vertex_index, std::size_t>& input, Face f) {
+        std::array<std::size_t, 3> t;
+        std::size_t i = 0;
+        for(auto v : vertices_around_face(mesh.halfedge(f), mesh))
+          t[i++] = get(input, v);
+        std::sort(t.begin(), t.end());
+        return t;
+      };
+      std::set<std::array<std::size_t, 3>> input_faces;
+      for(Face f : faces(before.mesh))
+        input_faces.insert(triple(before.mesh, before.input, f));
       std::vector<char> corner(anchors.size(), 0);
-      for(const auto& fp : pairs)
+      for(const auto& fp : pairs) {
+        if(input_faces.count(triple(w.mesh, w.input, fp.first)) && input_faces.count(triple(w.mesh, w.input, fp.second)))
+          continue;
         for(Face f : {fp.first, fp.second})
           for(auto v : vertices_around_face(w.mesh.halfedge(f), w.mesh))
             corner[number_of(get(w.input, v))] = 1;
+      }
       std::size_t added = 0;
       for(std::size_t v = 0; v < anchors.size(); ++v) {
         std::size_t r = v;
