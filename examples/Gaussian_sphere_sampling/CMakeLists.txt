@@ -18,3 +18,7 @@ if(GSS_BUILD_TESTS)
   set_tests_properties(example_feature_persistence PROPERTIES
     PASS_REGULAR_EXPRESSION "persistent edges: [1-9][0-9]*")
 endif()
+
+# The command-line tool.
+add_executable(gsa gsa/gsa.cpp)
+gss_program(gsa)

@@ -20,3 +20,8 @@ add_test(NAME install_and_find_package
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/find_package_consumer
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/find_package_consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/find_package_consumer/run.cmake)
+
+# The command-line tool, end to end, with bad input of every kind.
+add_test(NAME gsa_command_line
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_gsa.sh $<TARGET_FILE:gsa> ${GSS_DATA_DIR}
+                 ${PROJECT_BINARY_DIR}/gsa_cli_test)

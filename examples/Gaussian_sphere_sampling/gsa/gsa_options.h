@@ -1,0 +1,102 @@
+// Command-line parsing of gsa: strict, so that a bad value is refused by name
+// before any work starts.
+
+#ifndef GSA_OPTIONS_H
+#define GSA_OPTIONS_H
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gsa {
+
+// Exit codes, as documented in `gsa --help`.
+enum Exit_code { success = 0, usage_error = 1, input_error = 2, output_error = 3, algorithm_error = 4 };
+
+struct Usage_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+// Positional arguments and --flags (with a value, or alone for switches).
+class Arguments
+{
+public:
+  Arguments(int argc, char** argv, int first, const std::vector<std::string>& switches,
+            const std::vector<std::string>& valued)
+  {
+    for(int i = first; i < argc; ++i) {
+      const std::string a = argv[i];
+      if(a == "--help" || a == "-h") {
+        help = true;
+      } else if(a.rfind("--", 0) == 0) {
+        if(contains(switches, a)) {
+          flags[a] = "";
+        } else if(contains(valued, a)) {
+          if(i + 1 >= argc)
+            throw Usage_error("option " + a + " needs a value");
+          flags[a] = argv[++i];
+        } else {
+          throw Usage_error("unknown option " + a);
+        }
+      } else {
+        positional.push_back(a);
+      }
+    }
+  }
+
+  bool has(const std::string& flag) const { return flags.count(flag) != 0; }
+  std::string text(const std::string& flag, const std::string& fallback = "") const
+  {
+    auto it = flags.find(flag);
+    return it == flags.end() ? fallback : it->second;
+  }
+
+  // An integer in [lo, hi], or the fallback when the flag is absent.
+  long integer(const std::string& flag, long fallback, long lo, long hi) const
+  {
+    if(!has(flag))
+      return fallback;
+    const std::string& s = flags.at(flag);
+    char* end = nullptr;
+    errno = 0;
+    const long v = std::strtol(s.c_str(), &end, 10);
+    if(s.empty() || *end != '\0' || errno != 0 || v < lo || v > hi)
+      throw Usage_error(flag + " takes an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                        ", not '" + s + "'");
+    return v;
+  }
+
+  // A number in (lo, hi].
+  double number(const std::string& flag, double lo, double hi) const
+  {
+    const std::string& s = flags.at(flag);
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if(s.empty() || *end != '\0' || !std::isfinite(v) || !(v > lo) || v > hi)
+      throw Usage_error(flag + " takes a number greater than " + std::to_string(lo) + " and at most " +
+                        std::to_string(hi) + ", not '" + s + "'");
+    return v;
+  }
+
+  bool help = false;
+  std::vector<std::string> positional;
+
+private:
+  static bool contains(const std::vector<std::string>& v, const std::string& s)
+  {
+    for(const std::string& x : v)
+      if(x == s)
+        return true;
+    return false;
+  }
+  std::map<std::string, std::string> flags;
+};
+
+} // namespace gsa
+
+#endif // GSA_OPTIONS_H
