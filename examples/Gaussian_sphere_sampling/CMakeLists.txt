@@ -1,18 +1,27 @@
 # Each example is also run by the test suite on one of CGAL's real meshes.
-foreach(example detect_features feature_persistence approximate_surface_mesh)
+foreach(example detect_features feature_persistence approximate_surface_mesh approximate_polyhedron
+                user_property_maps)
   add_executable(${example} ${example}.cpp)
   gss_program(${example})
 endforeach()
 
 if(GSS_BUILD_TESTS)
   add_test(NAME example_detect_features
-           COMMAND detect_features ${GSS_DATA_DIR}/fandisk.off 3 1)
+           COMMAND detect_features ${GSS_DATA_DIR}/fandisk.off 3 1 ${PROJECT_BINARY_DIR}/fandisk_gauss_triangles.ply)
   set_tests_properties(example_detect_features PROPERTIES
     PASS_REGULAR_EXPRESSION "feature edges: [1-9][0-9]*")
   add_test(NAME example_approximate_surface_mesh
            COMMAND approximate_surface_mesh ${GSS_DATA_DIR}/fandisk.off 2 0)
   set_tests_properties(example_approximate_surface_mesh PROPERTIES
     PASS_REGULAR_EXPRESSION "output: [1-9][0-9]* vertices, [1-9][0-9]* faces, 2-manifold and oriented")
+  add_test(NAME example_approximate_polyhedron
+           COMMAND approximate_polyhedron ${GSS_DATA_DIR}/triceratops.off 2)
+  set_tests_properties(example_approximate_polyhedron PROPERTIES
+    PASS_REGULAR_EXPRESSION "Surface_mesh: [1-9][0-9]* vertices, [1-9][0-9]* faces, 2-manifold and oriented")
+  add_test(NAME example_user_property_maps
+           COMMAND user_property_maps ${GSS_DATA_DIR}/fandisk.off 3)
+  set_tests_properties(example_user_property_maps PROPERTIES
+    PASS_REGULAR_EXPRESSION "stretched: [1-9][0-9]* feature vertices, [1-9][0-9]* Gauss triangles pierced")
   add_test(NAME example_feature_persistence
            COMMAND feature_persistence ${GSS_DATA_DIR}/triceratops.off 3 50)
   set_tests_properties(example_feature_persistence PROPERTIES

@@ -1,6 +1,9 @@
 // Feature detection against one random orientation of the Gauss sphere.
-// Usage: detect_features [mesh [level [seed]]]   (default: fandisk.off 2 0)
-// Exit codes: 0 success, 1 bad arguments, 2 unreadable or unsuitable mesh.
+// Usage: detect_features [mesh [level [seed [output.ply]]]]   (default: fandisk.off 2 0)
+// With output.ply, writes the mesh with each face coloured by the Gauss
+// triangle its normal pierces, as in the paper's Figure 3.
+// Exit codes: 0 success, 1 bad arguments, 2 unreadable or unsuitable mesh,
+// 3 output not written.
 
 #include <CGAL/Gaussian_sphere_sampling.h>
 
@@ -8,8 +11,10 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/IO/Color.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -66,5 +71,24 @@ int main(int argc, char** argv)
             << "feature edges: " << feature_edges << "\n"
             << "feature vertices: " << feature_vertices << "\n"
             << "time: " << seconds * 1000 << " ms\n";
+
+  if(argc > 4) {
+    // A colour per Gauss triangle, spread over the hues by a golden-ratio walk.
+    auto color = mesh.add_property_map<face_descriptor, CGAL::IO::Color>("f:color").first;
+    for(face_descriptor f : faces(mesh)) {
+      const std::size_t t = get(gauss_triangle, f);
+      const double h = (t * 0.618033988749895 - std::floor(t * 0.618033988749895));
+      put(color, f, CGAL::IO::Color((unsigned char)(128 + 127 * std::sin(6.2832 * h)),
+                                    (unsigned char)(128 + 127 * std::sin(6.2832 * (h + 0.33))),
+                                    (unsigned char)(128 + 127 * std::sin(6.2832 * (h + 0.67)))));
+    }
+    mesh.remove_property_map(is_feature);
+    mesh.remove_property_map(degree);
+    mesh.remove_property_map(gauss_triangle);
+    if(!CGAL::IO::write_polygon_mesh(argv[4], mesh, CGAL::parameters::stream_precision(17))) {
+      std::cerr << "error: cannot write " << argv[4] << "\n";
+      return 3;
+    }
+  }
   return 0;
 }
