@@ -57,7 +57,7 @@ struct Null_approximation_visitor
 
 namespace internal {
 
-constexpr std::size_t default_max_iterations = 32;
+constexpr std::size_t default_max_iterations = 100;
 
 template <typename TriangleMesh, typename GeomTraits>
 struct Approximation
@@ -196,7 +196,7 @@ among the ones listed below
   \cgalParamNBegin{number_of_iterations}
     \cgalParamDescription{the most iterations}
     \cgalParamType{`std::size_t`}
-    \cgalParamDefault{32; iterations stop earlier when one removes no vertex}
+    \cgalParamDefault{100; iterations stop earlier when one removes no vertex}
   \cgalParamNEnd
   \cgalParamNBegin{random_seed}
     \cgalParamDescription{the seed of the orientations of the Gauss sphere}

@@ -127,23 +127,42 @@ std::size_t detect_feature_edges(const TriangleMesh& tm,
   using parameters::is_default_parameter;
   CGAL_precondition(CGAL::is_triangle_mesh(tm));
 
-  const auto arrays = internal::mesh_arrays_from_parameters<ConcurrencyTag>(tm, np);
+  // One orientation: the edges are read once, straight from the mesh, so the
+  // edge table that persistence reuses over many orientations is not built.
+  const auto arrays = internal::mesh_arrays_from_parameters<ConcurrencyTag>(tm, np, false);
   const auto sphere = internal::sphere_from_parameters<TriangleMesh>(np);
-
   std::vector<std::size_t> pierced;
   internal::classify_faces<ConcurrencyTag>(arrays, sphere, pierced);
-  std::vector<char> edge_is_feature;
-  std::vector<std::size_t> degree;
-  const std::size_t count = internal::mark_feature_edges(arrays, pierced, edge_is_feature, degree);
 
-  for(std::size_t e = 0; e < arrays.edges.size(); ++e)
-    put(edge_is_feature_map, arrays.edges[e], edge_is_feature[e] != 0);
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  constexpr bool wants_degree = !is_default_parameter<CGAL_NP_CLASS, internal_np::vertex_feature_degree_t>::value;
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  std::vector<std::size_t> degree(wants_degree ? arrays.vertices.size() : 0, 0);
+  std::size_t count = 0;
+  for(auto e : edges(tm)) {
+    auto h = halfedge(e, tm);
+    if(is_border(h, tm))
+      h = opposite(h, tm);
+    const auto g = face(opposite(h, tm), tm);
+    const bool feature = internal::is_feature_edge(
+      get(fim, face(h, tm)), g == Graph_traits::null_face() ? internal::npos : std::size_t(get(fim, g)), pierced);
+    put(edge_is_feature_map, e, feature);
+    count += feature;
+    if constexpr(wants_degree) {
+      if(feature) {
+        ++degree[get(vim, source(h, tm))];
+        ++degree[get(vim, target(h, tm))];
+      }
+    }
+  }
+
   if constexpr(!is_default_parameter<CGAL_NP_CLASS, internal_np::face_gauss_triangle_t>::value) {
     auto face_map = get_parameter(np, internal_np::face_gauss_triangle);
     for(std::size_t f = 0; f < arrays.faces.size(); ++f)
       put(face_map, arrays.faces[f], pierced[f]);
   }
-  if constexpr(!is_default_parameter<CGAL_NP_CLASS, internal_np::vertex_feature_degree_t>::value) {
+  if constexpr(wants_degree) {
     auto degree_map = get_parameter(np, internal_np::vertex_feature_degree);
     for(std::size_t v = 0; v < arrays.vertices.size(); ++v)
       put(degree_map, arrays.vertices[v], degree[v]);

@@ -75,11 +75,13 @@ inline bool is_degenerate_normal(const std::array<double, 3>& a, const std::arra
   return !(na > 1e-10 * max_abs(a) * max_abs(b));
 }
 
+// With `with_edge_table` false, `edges` and `edge_table` stay empty: a single
+// classification reads the edges once straight from the mesh instead.
 template <typename ConcurrencyTag, typename TriangleMesh, typename VertexPointMap,
           typename VertexIndexMap, typename FaceIndexMap, typename GeomTraits>
 Mesh_arrays<TriangleMesh, GeomTraits>
 make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
-                 const GeomTraits& gt)
+                 const GeomTraits& gt, bool with_edge_table = true)
 {
   typedef Mesh_arrays<TriangleMesh, GeomTraits> Arrays;
   typedef typename Arrays::Vector_3 Vector_3;
@@ -115,6 +117,7 @@ make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim,
     }
   });
 
+  if(with_edge_table) {
   a.edges.reserve(num_edges(tm));
   a.edge_table.reserve(num_edges(tm));
   for(auto e : edges(tm)) {
@@ -126,6 +129,7 @@ make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim,
     a.edge_table.push_back({{{get(fim, face(h, tm)),
                               g == boost::graph_traits<TriangleMesh>::null_face() ? npos : std::size_t(get(fim, g))}},
                             {{get(vim, source(h, tm)), get(vim, target(h, tm))}}});
+  }
   }
 
   for(std::size_t i = 0; i < a.faces.size(); ++i) {

@@ -76,7 +76,7 @@ Iteration_statistics approximate_once(Working_mesh<GeomTraits>& w, const Gauss_s
   timer.reset();
   stats.cleanup = clean_feature_graph(features);
   std::vector<char> is_anchor;
-  stats.promoted_vertices = select_anchors(features, is_anchor);
+  stats.promoted_vertices = select_anchors(features, is_anchor, sphere.epsilon());
   for(char a : is_anchor)
     stats.feature_vertices += a;
   stats.feature_vertices -= stats.promoted_vertices;

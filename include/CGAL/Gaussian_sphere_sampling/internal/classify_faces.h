@@ -71,10 +71,16 @@ void classify_faces(const Mesh_arrays<TriangleMesh, GeomTraits>& a,
 // Paper, Section 4 and Section 6 "Handling meshes with boundaries": an edge is a
 // feature edge when its faces pierce different Gauss triangles, or when it lies
 // on the mesh boundary.
+// `second_face` is npos for a boundary edge.
+inline bool is_feature_edge(std::size_t face, std::size_t second_face, const std::vector<std::size_t>& pierced)
+{
+  return second_face == npos || pierced[face] != pierced[second_face];
+}
+
 template <typename Edge>
 bool is_feature_edge(const Edge& e, const std::vector<std::size_t>& pierced)
 {
-  return e.face[1] == npos || pierced[e.face[0]] != pierced[e.face[1]];
+  return is_feature_edge(e.face[0], e.face[1], pierced);
 }
 
 // Feature edge flags by edge number, the number of feature edges incident to

@@ -67,7 +67,7 @@ sphere_from_parameters(const NamedParameters& np)
 
 template <typename ConcurrencyTag, typename TriangleMesh, typename NamedParameters>
 Mesh_arrays<TriangleMesh, typename Parameter_types<TriangleMesh, NamedParameters>::Geom_traits>
-mesh_arrays_from_parameters(const TriangleMesh& tm, const NamedParameters& np)
+mesh_arrays_from_parameters(const TriangleMesh& tm, const NamedParameters& np, bool with_edge_table = true)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -77,7 +77,7 @@ mesh_arrays_from_parameters(const TriangleMesh& tm, const NamedParameters& np)
                                     get_const_property_map(CGAL::vertex_point, tm));
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  return make_mesh_arrays<ConcurrencyTag>(tm, vpm, vim, fim, gt);
+  return make_mesh_arrays<ConcurrencyTag>(tm, vpm, vim, fim, gt, with_edge_table);
 }
 
 } // namespace internal

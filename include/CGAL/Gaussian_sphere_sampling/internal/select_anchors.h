@@ -12,12 +12,65 @@
 
 #include <CGAL/number_utils.h>
 
+#include <cmath>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
+
+// Chord subdivision of the stretches of `cycle` between consecutive corners
+// that run along the mesh boundary (see select_anchors()).
+template <typename Mesh>
+std::size_t subdivide_boundary_chords(const Mesh& m, const std::vector<typename Mesh::Halfedge_index>& cycle,
+                                      const std::vector<std::size_t>& corners, double epsilon_degrees,
+                                      std::vector<char>& is_anchor)
+{
+  typedef typename Kernel_traits<typename Mesh::Point>::Kernel K;
+  const double ratio = std::tan(epsilon_degrees * 3.14159265358979323846 / 720) / 2;
+  const std::size_t n = cycle.size();
+  std::size_t promoted = 0;
+  for(std::size_t k = 0; k < corners.size(); ++k) {
+    const std::size_t a = corners[k], b = corners[(k + 1) % corners.size()];
+    const std::size_t steps = b > a ? b - a : n - a + b;
+    bool on_boundary = true;
+    for(std::size_t s = 1; s <= steps && on_boundary; ++s)
+      on_boundary = m.is_border(m.edge(cycle[(a + s) % n]));
+    if(!on_boundary)
+      continue;
+    // stretches still to check, as (start, number of steps) along the cycle
+    std::vector<std::pair<std::size_t, std::size_t>> todo{{a, steps}};
+    while(!todo.empty()) {
+      const auto [start, length] = todo.back();
+      todo.pop_back();
+      if(length < 2)
+        continue;
+      const auto& p = m.point(m.target(cycle[start]));
+      const auto& q = m.point(m.target(cycle[(start + length) % n]));
+      const double chord = CGAL::sqrt(CGAL::to_double(CGAL::squared_distance(p, q)));
+      double farthest = -1;
+      std::size_t at = 0;
+      for(std::size_t s = 1; s < length; ++s) {
+        const auto& r = m.point(m.target(cycle[(start + s) % n]));
+        const double d = chord > 0 ? CGAL::to_double(CGAL::squared_distance(r, typename K::Segment_3(p, q)))
+                                   : CGAL::to_double(CGAL::squared_distance(r, p));
+        if(d > farthest) {
+          farthest = d;
+          at = s;
+        }
+      }
+      if(!(CGAL::sqrt(farthest) > ratio * chord))
+        continue;
+      is_anchor[m.target(cycle[(start + at) % n]).idx()] = 1;
+      ++promoted;
+      todo.emplace_back(start, at);
+      todo.emplace_back((start + at) % n, length - at);
+    }
+  }
+  return promoted;
+}
 
 // Feature vertices: more than two feature edges (paper, Section 4), which
 // includes the vertices where a partition boundary meets the mesh boundary.
@@ -25,10 +78,16 @@ namespace internal {
 // cleanup, only cycles along the mesh boundary, such as a hole inside one
 // partition) gets vertices promoted until it has three, each at the
 // middle, by length, of the longest stretch between two anchors: a polygon
-// needs three vertices, and a hole must stay a hole. Returns the number of
-// promoted vertices.
+// needs three vertices, and a hole must stay a hole.
+// Last, the stretches of the mesh boundary between two anchors are subdivided
+// as VSA subdivides chords: at the vertex farthest from the chord, while that
+// distance exceeds tan(epsilon/4)/2 of the chord's length, the sagitta of an
+// arc turning by epsilon. The normals say nothing of how the boundary curves
+// within a surface; this bounds it at the sphere's angular resolution.
+// Returns the number of promoted vertices.
 template <typename Mesh>
-std::size_t select_anchors(const Feature_graph<Mesh>& g, std::vector<char>& is_anchor)
+std::size_t select_anchors(const Feature_graph<Mesh>& g, std::vector<char>& is_anchor,
+                           double epsilon_degrees = 0)
 {
   typedef typename Mesh::Vertex_index Vertex;
   typedef typename Mesh::Halfedge_index Halfedge;
@@ -91,6 +150,8 @@ std::size_t select_anchors(const Feature_graph<Mesh>& g, std::vector<char>& is_a
       ++promoted;
       c = corners();
     }
+    if(epsilon_degrees > 0 && c.size() >= 2)
+      promoted += subdivide_boundary_chords(m, cycle, c, epsilon_degrees, is_anchor);
   }
   return promoted;
 }
