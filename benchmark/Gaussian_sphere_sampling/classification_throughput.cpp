@@ -5,6 +5,8 @@
 //
 // Usage: classification_throughput [mesh] [--faces N] [--runs N] [--output FILE.md]
 
+#include "benchmark_machine.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
@@ -78,25 +80,6 @@ double median_seconds(int runs, const F& f)
   }
   std::sort(seconds.begin(), seconds.end());
   return seconds[seconds.size() / 2];
-}
-
-// The value of the first "key : value" line of a /proc file starting with key.
-std::string first_value(const char* file, const std::string& key)
-{
-  std::ifstream in(file);
-  for(std::string line; std::getline(in, line);)
-    if(line.compare(0, key.size(), key) == 0) {
-      const std::size_t start = line.find_first_not_of(" \t", line.find(':') + 1);
-      return start == std::string::npos ? "" : line.substr(start);
-    }
-  return "unknown";
-}
-
-double peak_memory_mib()
-{
-  rusage usage;
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
 typedef Mesh::Property_map<edge_descriptor, bool> Edge_map;
@@ -220,7 +203,7 @@ int main(int argc, char** argv)
   if(iterations > 0)
     CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(iterations));
   const std::size_t n = num_faces(mesh);
-  const double mesh_memory = peak_memory_mib();
+  const double mesh_memory = gss_benchmark::peak_memory_mib();
   std::cerr << filename << ": " << input_faces << " faces, " << iterations << " Loop iterations, "
             << n << " faces\n";
   const Edge_map edge_map = mesh.add_property_map<edge_descriptor, bool>("e:gss_is_feature", false).first;
@@ -242,24 +225,17 @@ int main(int argc, char** argv)
 
   // The report, in Markdown.
   std::ostringstream md;
-  const std::time_t now = std::time(nullptr);
-  char date[64];
-  std::strftime(date, sizeof(date), "%Y-%m-%d %H:%M %Z", std::localtime(&now));
-  const double mem_total_gib = std::atof(first_value("/proc/meminfo", "MemTotal").c_str()) / (1024.0 * 1024.0);
   md << std::fixed;
   md << "# Classification throughput\n\n"
      << "Produced by `benchmark/Gaussian_sphere_sampling/classification_throughput.cpp`.\n\n"
-     << "- Date: " << date << "\n"
-     << "- CPU: " << first_value("/proc/cpuinfo", "model name") << ", "
-     << std::thread::hardware_concurrency() << " hardware threads\n"
-     << "- Memory: " << std::setprecision(1) << mem_total_gib << " GiB\n"
+     << gss_benchmark::machine_lines()
      << "- Mesh: `" << filename.substr(filename.find_last_of('/') + 1) << "`, " << input_faces
      << " faces, " << iterations << " Loop subdivision iterations: **" << n << " faces**, "
      << num_edges(mesh) << " edges, " << num_vertices(mesh) << " vertices\n"
      << "- Times: median of " << runs << " runs after one warm-up run, wall clock; "
      << "load average before the run: " << load_average << "\n"
      << "- Peak memory (getrusage ru_maxrss): " << std::setprecision(0) << mesh_memory
-     << " MiB after loading and subdividing, " << peak_memory_mib() << " MiB at the end\n\n"
+     << " MiB after loading and subdividing, " << gss_benchmark::peak_memory_mib() << " MiB at the end\n\n"
      << "*Fresh memory*: glibc's default, every call maps its large arrays afresh and pays "
         "the page faults of their first touch. *Reused memory*: unmapping disabled "
         "(`mallopt(M_MMAP_MAX, 0)`), the calls reuse pages already mapped. "

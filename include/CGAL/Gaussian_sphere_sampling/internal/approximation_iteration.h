@@ -89,6 +89,7 @@ Iteration_statistics approximate_once(Working_mesh<GeomTraits>& w, const Gauss_s
   timer.reset();
   const Working_mesh<GeomTraits> before = w;
   std::vector<char> anchors = is_anchor;
+  std::set<std::array<std::size_t, 3>> input_faces;  // built on the first repair only
   for(;;) {
     w = before;
     Feature_graph<Mesh> g = features;
@@ -124,9 +125,9 @@ Iteration_statistics approximate_once(Working_mesh<GeomTraits>& w, const Gauss_s
         std::sort(t.begin(), t.end());
         return t;
       };
-      std::set<std::array<std::size_t, 3>> input_faces;
-      for(Face f : faces(before.mesh))
-        input_faces.insert(triple(before.mesh, before.input, f));
+      if(input_faces.empty())
+        for(Face f : faces(before.mesh))
+          input_faces.insert(triple(before.mesh, before.input, f));
       std::vector<char> corner(anchors.size(), 0);
       for(const auto& fp : pairs) {
         if(input_faces.count(triple(w.mesh, w.input, fp.first)) && input_faces.count(triple(w.mesh, w.input, fp.second)))

@@ -74,6 +74,11 @@ public:
       vertex_of_local_[v.idx()] = v;
     }
     collapsed_into_.assign(n, npos);
+    // Whether a vertex lies on feature edges does not change during the
+    // contraction (merged edges stay features), so it is read once.
+    chain_.assign(n, 0);
+    for(Vertex v : vertices(m))
+      chain_[v.idx()] = g.degree(v) > 0;
   }
 
   ~Partition_contraction() { m_.remove_property_map(local_); }
@@ -126,7 +131,7 @@ public:
   const std::vector<std::size_t>& collapsed_into() const { return collapsed_into_; }
 
 private:
-  bool is_chain(Vertex v) const { return g_.degree(v) > 0; }
+  bool is_chain(Vertex v) const { return chain_[get(local_, v)] != 0; }
 
   // Multi-source Dijkstra from the anchors. Vertices on feature edges are
   // reached only along feature edges, so that a boundary path is shared between
@@ -158,7 +163,7 @@ private:
         for(Halfedge h : halfedges_around_source(vx, m_)) {
           const Vertex vy = m_.target(h);
           const std::size_t y = get(local_, vy);
-          if(anchor_[y] || (is_chain(vy) && !g_.feature(h)))
+          if(anchor_[y] || (!g_.feature(h) && chain_[y]))
             continue;
           const double d = dist_[x] + length(h);
           if(d < dist_[y]) {
@@ -260,6 +265,7 @@ private:
   std::vector<Vertex> vertex_of_local_;
   std::vector<double> dist_;
   std::vector<std::size_t> parent_, depth_, collapsed_into_;
+  std::vector<char> chain_;
 };
 
 } // namespace internal
