@@ -8,7 +8,6 @@
 #include <CGAL/Gaussian_sphere_sampling/internal/parameters.h>
 
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Random.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/boost/graph/helpers.h>

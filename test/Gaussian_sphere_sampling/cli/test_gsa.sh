@@ -87,10 +87,8 @@ expect 2 "1e150" o.off -- "$gsa" approximate huge.off o.off
 expect 1 "input file" - -- "$gsa" approximate in.off in.off
 expect 1 "input file" - -- "$gsa" approximate in.off ./in.off
 expect 3 "does not exist" nowhere/o.off -- "$gsa" approximate in.off nowhere/o.off
-if [ "$(id -u)" -ne 0 ]; then
-  mkdir -p locked && chmod 500 locked
-  expect 3 "cannot write" locked/o.off -- "$gsa" approximate in.off locked/o.off
-fi
+# a folder nobody may write to, root included
+expect 3 "cannot write" /proc/gsa-o.off -- "$gsa" approximate in.off /proc/gsa-o.off
 expect 1 "extension" o.xyz -- "$gsa" approximate in.off o.xyz
 expect 1 "extension" o.off -- "$gsa" approximate in.xyz o.off
 expect 1 "--level" o.off -- "$gsa" approximate in.off o.off --level -1

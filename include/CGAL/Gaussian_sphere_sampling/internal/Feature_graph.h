@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace CGAL {

@@ -118,18 +118,18 @@ make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim,
   });
 
   if(with_edge_table) {
-  a.edges.reserve(num_edges(tm));
-  a.edge_table.reserve(num_edges(tm));
-  for(auto e : edges(tm)) {
-    halfedge_descriptor h = halfedge(e, tm);
-    if(is_border(h, tm))
-      h = opposite(h, tm);
-    const auto g = face(opposite(h, tm), tm);
-    a.edges.push_back(e);
-    a.edge_table.push_back({{{get(fim, face(h, tm)),
-                              g == boost::graph_traits<TriangleMesh>::null_face() ? npos : std::size_t(get(fim, g))}},
-                            {{get(vim, source(h, tm)), get(vim, target(h, tm))}}});
-  }
+    a.edges.reserve(num_edges(tm));
+    a.edge_table.reserve(num_edges(tm));
+    for(auto e : edges(tm)) {
+      halfedge_descriptor h = halfedge(e, tm);
+      if(is_border(h, tm))
+        h = opposite(h, tm);
+      const auto g = face(opposite(h, tm), tm);
+      a.edges.push_back(e);
+      a.edge_table.push_back({{{get(fim, face(h, tm)),
+                                g == boost::graph_traits<TriangleMesh>::null_face() ? npos : std::size_t(get(fim, g))}},
+                              {{get(vim, source(h, tm)), get(vim, target(h, tm))}}});
+    }
   }
 
   for(std::size_t i = 0; i < a.faces.size(); ++i) {

@@ -39,7 +39,7 @@ struct Iteration_statistics
   std::size_t promoted_vertices = 0;     // to keep holes and polygons at least triangles
   Contraction_statistics contraction;
   std::size_t repair_rounds = 0;         // contractions redone to remove self-intersections
-  double seconds_classification = 0, seconds_cleanup = 0, seconds_triangulation = 0, seconds_repair = 0;
+  double seconds_classification = 0, seconds_cleanup = 0, seconds_triangulation = 0;  // repair included
 };
 
 // The feature edges of the working mesh against `sphere`, by edge index.
