@@ -539,14 +539,8 @@ int main(int argc, char** argv)
            << fixed(r->errors.hausdorff, 3) << " |\n";
     }
 
-  std::cout << md.str();
-  if(!output.empty()) {
-    std::ofstream out(output);
-    if(!(out << md.str())) {
-      std::cerr << "error: cannot write " << output << "\n";
-      return EXIT_FAILURE;
-    }
-  }
+  if(!gss_benchmark::publish_report(md.str(), output))
+    return EXIT_FAILURE;
   if(!csv.empty()) {
     std::ofstream out(csv);
     out << "mesh,input_vertices,input_faces,bbox_diagonal,level,ours_vertices,ours_faces,ours_iterations,"

@@ -9,6 +9,7 @@
 #include <ctime>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -47,6 +48,21 @@ inline std::string machine_lines()
      << " hardware threads\n"
      << "- Memory: " << std::fixed << std::setprecision(1) << mem_total_gib << " GiB\n";
   return md.str();
+}
+
+// Prints the report, and writes it to `path` unless empty; false if it could
+// not be written.
+inline bool publish_report(const std::string& report, const std::string& path)
+{
+  std::cout << report;
+  if(path.empty())
+    return true;
+  std::ofstream out(path);
+  if(!(out << report)) {
+    std::cerr << "error: cannot write " << path << "\n";
+    return false;
+  }
+  return true;
 }
 
 } // namespace gss_benchmark

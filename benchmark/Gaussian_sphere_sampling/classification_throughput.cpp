@@ -270,13 +270,7 @@ int main(int argc, char** argv)
   for(const std::string level : {"1", "2", "3", "4"})
     md << "| " << level << " | " << goal(fresh, level) << (both ? " " + goal(reused, level) : "") << "\n";
 
-  std::cout << md.str();
-  if(!output.empty()) {
-    std::ofstream out(output);
-    if(!(out << md.str())) {
-      std::cerr << "error: cannot write " << output << "\n";
-      return EXIT_FAILURE;
-    }
-  }
+  if(!gss_benchmark::publish_report(md.str(), output))
+    return EXIT_FAILURE;
   return EXIT_SUCCESS;
 }

@@ -177,11 +177,7 @@ int approximate(const Arguments& args)
          << ", \"cleanup\": " << cleanup << ", \"triangulation\": " << triangulation << "},\n"
          << "  \"hausdorff_percent_of_diagonal\": " << d.hausdorff_percent
          << ",\n  \"mean_distance_percent_of_diagonal\": " << d.mean_percent << "\n}\n";
-    write_atomically(stats_path, [&](const std::string& temporary) {
-      std::ofstream f(temporary);
-      f << json.str();
-      return bool(f.flush());
-    });
+    write_text(stats_path, json.str());
   }
   return success;
 }
@@ -208,11 +204,7 @@ int features(const Arguments& args)
             << '\n';
   mesh.remove_property_map(is_feature);
   write_mesh(output, mesh);
-  write_atomically(polylines, [&](const std::string& temporary) {
-    std::ofstream f(temporary);
-    f << lines.str();
-    return bool(f.flush());
-  });
+  write_text(polylines, lines.str());
   std::cout << input << ": " << n << " feature edges, " << partitions << " partitions\n"
             << "wrote " << output << " and " << polylines << "\n";
   return success;

@@ -173,6 +173,15 @@ void write_atomically(const std::string& path, const Write& write)
   }
 }
 
+inline void write_text(const std::string& path, const std::string& text)
+{
+  write_atomically(path, [&](const std::string& temporary) {
+    std::ofstream f(temporary);
+    f << text;
+    return bool(f.flush());
+  });
+}
+
 // Exact coordinates: 17 significant digits in text formats, binary PLY and STL.
 inline void write_mesh(const std::string& path, const Mesh& mesh)
 {
