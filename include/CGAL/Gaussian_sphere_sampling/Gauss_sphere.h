@@ -64,7 +64,9 @@ rotated data for that copy only.
 with respect to the stored triangulation.
 
 \cgalHeading{Memory}
-About 100 bytes per Gauss triangle: 52 MB at level 8, 0.2 MB at level 3.
+About 150 bytes per Gauss triangle (every level of the subdivision is kept for
+the descent, with cached edge-plane normals): 78 MB at level 8 (105 MB at the
+peak of construction, measured), 76 KB at level 3.
 */
 template <typename GeomTraits>
 class Gauss_sphere
