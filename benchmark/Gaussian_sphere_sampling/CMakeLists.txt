@@ -4,6 +4,12 @@ add_executable(classification_throughput classification_throughput.cpp)
 gss_program(classification_throughput)
 add_executable(approximation_quality approximation_quality.cpp)
 gss_program(approximation_quality)
+# CGAL's Garland-Heckbert policies need Eigen; without it that peer is left out.
+find_package(Eigen3 3.1.0 QUIET)
+include(CGAL_Eigen3_support)
+if(TARGET CGAL::Eigen3_support)
+  target_link_libraries(approximation_quality PRIVATE CGAL::Eigen3_support)
+endif()
 
 # Against meshoptimizer (Debian: libmeshoptimizer-dev); skipped without it.
 find_library(MESHOPT_LIB meshoptimizer)

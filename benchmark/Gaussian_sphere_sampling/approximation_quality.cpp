@@ -1,13 +1,16 @@
 // Approximation quality of approximate_triangle_mesh() against CGAL's own
-// Variational Shape Approximation (VSA) given the same number of vertices:
-// symmetric Hausdorff distance and mean distance between input and output, in
-// percent of the input's bounding-box diagonal. The goal is, at our vertex
-// count, a lower Hausdorff distance than VSA's on every mesh. The program also
+// Variational Shape Approximation (VSA) and CGAL's edge-collapse
+// simplification (Garland-Heckbert and Lindstrom-Turk policies), each given the
+// same number of vertices: symmetric Hausdorff distance and mean distance
+// between input and output, in percent of the input's bounding-box diagonal.
+// The goal is, at our vertex count, a lower Hausdorff distance than VSA's on
+// every mesh; the edge collapses are measured beside it. The program also
 // sets our vertex counts beside those of the paper's Figure 8.
 //
 // VSA's output size is driven by its number of proxies, not by a vertex count:
 // the proxy count is searched until VSA's anchors are within 3% of our vertex
-// count (or the closest count after --vsa-tries tries).
+// count (or the closest count after --vsa-tries tries). The edge collapses stop
+// exactly at our vertex count, unless they run out of collapsible edges first.
 //
 // Usage: approximation_quality [--meshes a,b,c] [--quick] [--vsa-tries N]
 //                              [--output FILE.md] [--csv FILE.csv]
@@ -27,9 +30,25 @@
 #include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_approximation/approximate_triangle_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_cost.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_placement.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/tags.h>
+
+// CGAL's Garland-Heckbert policies include <Eigen/Dense>: without Eigen 3 on
+// the include path (the CMake target does not link CGAL::Eigen3_support), the
+// program is built without them and their columns stay empty.
+#if defined(__has_include)
+#  if __has_include(<Eigen/Dense>)
+#    define GSS_HAS_GARLAND_HECKBERT 1
+#    include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_plane_policies.h>
+#  endif
+#endif
+#ifndef GSS_HAS_GARLAND_HECKBERT
+#  define GSS_HAS_GARLAND_HECKBERT 0
+#endif
 
 // After the mesh headers: internal/Mesh_arrays.h calls CGAL::faces() and
 // CGAL::edges() qualified, which finds only the overloads declared before it.
@@ -57,6 +76,7 @@
 namespace GSS = CGAL::Gaussian_sphere_sampling;
 namespace PMP = CGAL::Polygon_mesh_processing;
 namespace VSA = CGAL::Surface_mesh_approximation;
+namespace SMS = CGAL::Surface_mesh_simplification;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point_3;
 typedef CGAL::Surface_mesh<Point_3> Mesh;
@@ -64,7 +84,8 @@ typedef std::array<std::size_t, 3> Triangle;
 typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
 typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
 
-// Both approximations are timed sequentially, as VSA has no parallel version.
+// All approximations are timed sequentially, as VSA and the edge collapse have
+// no parallel version.
 // The Hausdorff distance takes Parallel_tag only where CGAL allows it: CGAL 5.5
 // refuses Parallel_tag at compile time without both TBB and METIS.
 #if defined(CGAL_LINKED_WITH_TBB) && defined(CGAL_METIS_ENABLED)
@@ -180,6 +201,18 @@ Mesh to_mesh(std::vector<Point_3> points, std::vector<Triangle> triangles, Soup_
   return m;
 }
 
+// One edge-collapse simplification of the input.
+struct Simplification
+{
+  std::size_t vertices = 0, faces = 0;
+  double seconds = 0;
+  int collapsed = 0;  // edges, as returned by edge_collapse()
+  bool run = false;
+  Errors errors;
+
+  bool measured() const { return errors.hausdorff >= 0; }
+};
+
 struct Row
 {
   std::string mesh;
@@ -202,7 +235,18 @@ struct Row
   Soup_status vsa_status = AS_IS;
   Errors vsa_errors;
 
+  // Edge collapse: Garland-Heckbert (plane quadrics) and Lindstrom-Turk
+  Simplification gh, lt;
+
   bool vsa_measured() const { return vsa_errors.hausdorff >= 0; }
+  bool beats(const Simplification& s) const
+  {
+    return s.measured() && errors.hausdorff >= 0 && errors.hausdorff < s.errors.hausdorff;
+  }
+  double ratio(const Simplification& s) const
+  {
+    return s.errors.hausdorff > 0 ? errors.hausdorff / s.errors.hausdorff : 0;
+  }
   bool same_size() const
   {
     return std::abs(double(vsa_vertices) - double(vertices)) <= vertex_count_tolerance * double(vertices);
@@ -289,6 +333,71 @@ Vsa_run search_vsa(const Mesh& m, std::size_t target, std::size_t max_tries, std
   return best;
 }
 
+// Stops the edge collapse when the mesh has no more than a given number of
+// vertices. Surface_mesh keeps collapsed vertices, marked as removed, until
+// collect_garbage(); number_of_vertices() excludes them.
+class Vertex_count_stop_predicate
+{
+public:
+  Vertex_count_stop_predicate(const Mesh& m, std::size_t target) : m_mesh(&m), m_target(target) {}
+
+  template <typename F, typename Profile>
+  bool operator()(const F& /*current_cost*/, const Profile& /*profile*/, std::size_t /*initial_edge_count*/,
+                  std::size_t /*current_edge_count*/) const
+  {
+    return m_mesh->number_of_vertices() <= m_target;
+  }
+
+private:
+  const Mesh* m_mesh;
+  std::size_t m_target;
+};
+
+enum Collapse_policy { GARLAND_HECKBERT, LINDSTROM_TURK };
+
+// Simplifies a copy of the input down to target vertices, then measures it.
+// GCC warns, wrongly, that the default Eigen matrix with which the GH policies
+// add their quadric property map may be used uninitialized.
+#if GSS_HAS_GARLAND_HECKBERT && defined(__GNUC__) && !defined(__clang__)
+#  pragma GCC diagnostic push
+#  pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+Simplification run_edge_collapse(const Input& in, std::size_t target, Collapse_policy policy)
+{
+  Simplification s;
+#if !GSS_HAS_GARLAND_HECKBERT
+  if(policy == GARLAND_HECKBERT)
+    return s;  // not built: s.run stays false
+#endif
+  Mesh m = in.mesh;
+  const Vertex_count_stop_predicate stop(m, target);
+  if(policy == GARLAND_HECKBERT) {
+#if GSS_HAS_GARLAND_HECKBERT
+    // GarlandHeckbert_policies is, in CGAL 5.5, a deprecated alias of this class.
+    typedef SMS::GarlandHeckbert_plane_policies<Mesh, K> GH_policies;
+    const auto start = std::chrono::steady_clock::now();
+    GH_policies policies(m);  // constructed inside the timing
+    s.collapsed = SMS::edge_collapse(m, stop, CGAL::parameters::get_cost(policies.get_cost())
+                                                .get_placement(policies.get_placement()));
+    s.seconds = seconds_since(start);
+#endif
+  } else {
+    const auto start = std::chrono::steady_clock::now();
+    s.collapsed = SMS::edge_collapse(m, stop, CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>())
+                                                .get_placement(SMS::LindstromTurk_placement<Mesh>()));
+    s.seconds = seconds_since(start);
+  }
+  s.run = true;
+  m.collect_garbage();
+  s.vertices = num_vertices(m);
+  s.faces = num_faces(m);
+  s.errors = measure(in, m);
+  return s;
+}
+#if GSS_HAS_GARLAND_HECKBERT && defined(__GNUC__) && !defined(__clang__)
+#  pragma GCC diagnostic pop
+#endif
+
 void run_level(const Input& in, std::size_t level, std::size_t vsa_tries, Row& row)
 {
   std::vector<Point_3> anchors;
@@ -329,6 +438,13 @@ void run_level(const Input& in, std::size_t level, std::size_t vsa_tries, Row& r
   row.vsa_errors = measure(in, to_mesh(std::move(vsa.anchors), std::move(vsa.triangles), row.vsa_status));
   std::cerr << "  VSA: " << row.vsa_vertices << " vertices, " << row.vsa_seconds << " s, Hausdorff "
             << row.vsa_errors.hausdorff << " %\n";
+
+  row.gh = run_edge_collapse(in, row.vertices, GARLAND_HECKBERT);
+  std::cerr << "  GH: " << row.gh.vertices << " vertices, " << row.gh.seconds << " s, Hausdorff "
+            << row.gh.errors.hausdorff << " %\n";
+  row.lt = run_edge_collapse(in, row.vertices, LINDSTROM_TURK);
+  std::cerr << "  LT: " << row.lt.vertices << " vertices, " << row.lt.seconds << " s, Hausdorff "
+            << row.lt.errors.hausdorff << " %\n";
 }
 
 std::string fixed(double x, int digits)
@@ -357,6 +473,15 @@ std::string notes(const Row& r)
     n.push_back("VSA: not 2-manifold");
   if(r.vertices > 0 && r.vsa_status != AS_IS)
     n.push_back(std::string("VSA: ") + to_string(r.vsa_status));
+  for(const auto& peer : {std::make_pair("GH", &r.gh), std::make_pair("LT", &r.lt)}) {
+    const Simplification& s = *peer.second;
+    if(s.run && s.vertices != r.vertices)
+      n.push_back(std::string(peer.first) + " stopped at " + std::to_string(s.vertices) + " vertices");
+    if(s.run && !s.measured())
+      n.push_back(std::string(peer.first) + ": not measured (empty or not a triangle mesh)");
+  }
+  if(r.vertices > 0 && !GSS_HAS_GARLAND_HECKBERT)
+    n.push_back("GH: not built (no Eigen 3)");
   std::string s;
   for(const std::string& x : n)
     s += (s.empty() ? "" : "; ") + x;
@@ -373,7 +498,12 @@ std::string csv_line(const Row& r)
     << r.vsa_faces << ',' << r.vsa_tries << ',' << r.vsa_seconds << ',' << r.vsa_search_seconds << ','
     << (r.vsa_manifold ? 1 : 0) << ',' << to_string(r.vsa_status) << ',' << r.vsa_errors.hausdorff << ','
     << r.vsa_errors.mean() << ',' << r.vsa_errors.mean_in_out << ',' << r.vsa_errors.mean_out_in << ','
-    << r.ratio() << ',' << (r.goal_met() ? 1 : 0) << ",\"" << r.error << "\"\n";
+    << r.ratio() << ',' << (r.goal_met() ? 1 : 0);
+  for(const Simplification* p : {&r.gh, &r.lt})
+    s << ',' << p->vertices << ',' << p->faces << ',' << p->collapsed << ',' << p->seconds << ','
+      << p->errors.hausdorff << ',' << p->errors.mean() << ',' << p->errors.mean_in_out << ','
+      << p->errors.mean_out_in << ',' << r.ratio(*p) << ',' << (r.beats(*p) ? 1 : 0);
+  s << ",\"" << r.error << "\"\n";
   return s.str();
 }
 
@@ -451,7 +581,7 @@ int main(int argc, char** argv)
 
   // The report, in Markdown.
   std::ostringstream md;
-  md << "# Approximation quality against VSA\n\n"
+  md << "# Approximation quality against VSA and edge collapse\n\n"
      << "Produced by `benchmark/Gaussian_sphere_sampling/approximation_quality.cpp`.\n\n"
      << gss_benchmark::machine_lines()
      << "- Load average before the run: " << load_average << "; whole run " << fixed(total_seconds / 60, 1)
@@ -462,7 +592,16 @@ int main(int argc, char** argv)
         "`number_of_iterations(30)`, other parameters by default; `max_number_of_proxies` searched (at most "
      << vsa_tries << " runs) until VSA's anchors are within " << fixed(100 * vertex_count_tolerance, 0)
      << " % of our vertex count, else the closest count\n"
-     << "- Times: wall clock of one call of each function (for VSA: the run kept by the search)\n"
+     << "- GH and LT: `CGAL::Surface_mesh_simplification::edge_collapse` on a copy of the input `Surface_mesh`, "
+        "with the cost and placement of `GarlandHeckbert_plane_policies<Mesh, K>` (what CGAL 5.5's deprecated "
+        "`GarlandHeckbert_policies` names; default parameters) and of `LindstromTurk_cost` / "
+        "`LindstromTurk_placement` (the defaults); stopped once `number_of_vertices()` is our vertex count, "
+        "then `collect_garbage()`"
+     << (GSS_HAS_GARLAND_HECKBERT ? "" : "; **GH not built**: CGAL's Garland-Heckbert policies need Eigen 3, "
+                                         "which was not on the include path")
+     << "\n"
+     << "- Times: wall clock of one call of each function (for VSA: the run kept by the search; for GH: with the "
+        "construction of the policies object)\n"
      << "- Hausdorff: `PMP::bounded_error_symmetric_Hausdorff_distance<" << distance_concurrency
      << ">`, error bound 1e-4 of the input's bounding-box diagonal. Mean: " << sample_size << " points sampled uniformly at random on each of the two "
         "meshes, distance to the other mesh by an AABB tree, mean of the two directions. "
@@ -472,23 +611,36 @@ int main(int argc, char** argv)
         "`PMP::repair_polygon_soup` (the notes say so)\n\n";
 
   md << "| mesh | level | ours: vertices | faces | iterations | Hausdorff % | mean % | s "
-        "| VSA: vertices | proxies | Hausdorff % | mean % | s | ratio ours / VSA | notes |\n"
-     << "|:-----|------:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|:-----|\n";
+        "| VSA: vertices | proxies | Hausdorff % | mean % | s | ratio ours / VSA "
+        "| GH: vertices | Hausdorff % | mean % | s | LT: vertices | Hausdorff % | mean % | s "
+        "| ratio ours / GH | ratio ours / LT | notes |\n"
+     << "|:-----|------:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:"
+        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|:-----|\n";
   for(const Row& r : rows) {
     md << "| " << r.mesh << " (" << r.input_vertices << " v) | " << r.level << " | ";
     if(!r.error.empty()) {
-      md << "- | - | - | - | - | - | - | - | - | - | - | - | " << notes(r) << " |\n";
+      md << "- | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | "
+         << notes(r) << " |\n";
       continue;
     }
     md << r.vertices << " | " << r.faces << " | " << r.iterations << " | " << fixed(r.errors.hausdorff, 3) << " | "
        << fixed(r.errors.mean(), 4) << " | " << fixed(r.seconds, 3) << " | " << r.vsa_vertices << " | "
        << r.vsa_proxies << " | " << fixed(r.vsa_errors.hausdorff, 3) << " | " << fixed(r.vsa_errors.mean(), 4)
-       << " | " << fixed(r.vsa_seconds, 3) << " | " << (r.vsa_measured() ? fixed(r.ratio(), 2) : "-") << " | "
-       << notes(r) << " |\n";
+       << " | " << fixed(r.vsa_seconds, 3) << " | " << (r.vsa_measured() ? fixed(r.ratio(), 2) : "-") << " | ";
+    for(const Simplification* p : {&r.gh, &r.lt}) {
+      if(p->run)
+        md << p->vertices << " | " << fixed(p->errors.hausdorff, 3) << " | " << fixed(p->errors.mean(), 4) << " | "
+           << fixed(p->seconds, 3) << " | ";
+      else
+        md << "- | - | - | - | ";
+    }
+    md << (r.gh.measured() ? fixed(r.ratio(r.gh), 2) : "-") << " | "
+       << (r.lt.measured() ? fixed(r.ratio(r.lt), 2) : "-") << " | " << notes(r) << " |\n";
   }
 
   // The goal, per pair and per mesh.
   std::size_t pairs = 0, met = 0, same_size_pairs = 0, same_size_met = 0;
+  std::size_t gh_pairs = 0, gh_beaten = 0, lt_pairs = 0, lt_beaten = 0;
   std::map<std::string, std::pair<std::size_t, std::size_t>> per_mesh;  // met, pairs
   std::vector<std::string> order;
   for(const Row& r : rows) {
@@ -501,6 +653,10 @@ int main(int argc, char** argv)
       ++met;
       ++m.first;
     }
+    gh_pairs += r.gh.measured() ? 1 : 0;
+    gh_beaten += r.beats(r.gh) ? 1 : 0;
+    lt_pairs += r.lt.measured() ? 1 : 0;
+    lt_beaten += r.beats(r.lt) ? 1 : 0;
     if(r.error.empty() && r.same_size()) {
       ++same_size_pairs;
       same_size_met += r.goal_met() ? 1 : 0;
@@ -517,7 +673,10 @@ int main(int argc, char** argv)
   md << "): goal " << (met == pairs && pairs > 0 ? "met" : "not met") << ". Of the " << same_size_pairs
      << " pairs where VSA's vertex count is within " << fixed(100 * vertex_count_tolerance, 0)
      << " % of ours, it holds for " << same_size_met
-     << "; in the others VSA has fewer vertices than ours, which favours ours.\n";
+     << "; in the others VSA has fewer vertices than ours, which favours ours. "
+     << "Against the edge collapses at our vertex count, ours has the lower Hausdorff distance in **" << gh_beaten
+     << " of " << gh_pairs << "** pairs against Garland-Heckbert and **" << lt_beaten << " of " << lt_pairs
+     << "** against Lindstrom-Turk (out of " << pairs << " mesh/level pairs).\n";
 
   // The paper's Figure 8: vertex counts at levels 3, 2 and 1.
   const std::map<std::string, std::array<std::size_t, 3>> paper = {{"triceratops", {1650, 820, 202}},
@@ -547,7 +706,14 @@ int main(int argc, char** argv)
            "ours_seconds,ours_valid,ours_output,ours_hausdorff_pct,ours_mean_pct,ours_mean_input_to_output_pct,"
            "ours_mean_output_to_input_pct,vsa_proxies,vsa_vertices,vsa_faces,vsa_tries,vsa_seconds,"
            "vsa_search_seconds,vsa_manifold,vsa_output,vsa_hausdorff_pct,vsa_mean_pct,"
-           "vsa_mean_input_to_output_pct,vsa_mean_output_to_input_pct,hausdorff_ratio_ours_vsa,goal_met,error\n";
+           "vsa_mean_input_to_output_pct,vsa_mean_output_to_input_pct,hausdorff_ratio_ours_vsa,goal_met";
+    for(const std::string p : {"gh", "lt"}) {
+      for(const char* c : {"vertices", "faces", "collapsed_edges", "seconds", "hausdorff_pct", "mean_pct",
+                           "mean_input_to_output_pct", "mean_output_to_input_pct"})
+        out << ',' << p << '_' << c;
+      out << ",hausdorff_ratio_ours_" << p << ",ours_beats_" << p;
+    }
+    out << ",error\n";
     for(const Row& r : rows)
       out << csv_line(r);
     if(!out) {
