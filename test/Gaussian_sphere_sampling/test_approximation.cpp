@@ -91,7 +91,6 @@ Topology output_topology(const Surface_mesh& input, const Output& o)
   PMP::connected_components(input, cc);
   std::map<std::size_t, std::size_t> smallest_input_vertex_of_component;
   // the key of an input component is its smallest vertex index (see topology())
-  const Topology in = topology(input, [](SM_vertex v) { return std::size_t(v.idx()); });
   auto component_of_input_vertex = [&](SM_vertex v) {
     SM_halfedge h = halfedge(v, input);
     if(is_border(h, input))

@@ -89,70 +89,71 @@ Iteration_statistics approximate_once(Working_mesh<GeomTraits>& w, const Gauss_s
   timer.reset();
   const Working_mesh<GeomTraits> before = w;
   std::vector<char> anchors = is_anchor;
-  std::set<std::array<std::size_t, 3>> input_faces;  // built on the first repair only
+
+  // The repair's look-ups, built on its first round only: the vertex number in
+  // `before` (no garbage there) of each input vertex, and the faces of `before`.
+  std::vector<std::pair<std::size_t, std::size_t>> number_by_input;
+  std::set<std::array<std::size_t, 3>> input_faces;
+  auto number_of = [&](std::size_t input) {
+    return std::lower_bound(number_by_input.begin(), number_by_input.end(),
+                            std::make_pair(input, std::size_t(0)))->second;
+  };
+  auto triple = [](const Mesh& mesh, const Working_mesh<GeomTraits>& m, Face f) {
+    std::array<std::size_t, 3> t;
+    std::size_t i = 0;
+    for(auto v : vertices_around_face(mesh.halfedge(f), mesh))
+      t[i++] = get(m.input, v);
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+
   for(;;) {
     w = before;
     Feature_graph<Mesh> g = features;
     g.mesh = &w.mesh;
     Partition_contraction<Mesh> contraction(w.mesh, g, anchors, w.input);
     stats.contraction = contraction.run();
-    const std::vector<std::size_t> collapsed_into = contraction.collapsed_into();
-    // vertices of the result, by their number in `before` (no garbage there)
-    {
-      std::vector<std::pair<std::size_t, std::size_t>> by_input;
+    const std::vector<std::size_t>& collapsed_into = contraction.collapsed_into();
+
+    std::vector<std::pair<Face, Face>> pairs;
+    if(stats.contraction.collapses > 0)
+      CGAL::Polygon_mesh_processing::self_intersections(w.mesh, std::back_inserter(pairs));
+    if(pairs.empty())
+      break;
+
+    if(number_by_input.empty()) {
       for(auto v : vertices(before.mesh))
-        by_input.emplace_back(get(before.input, v), v.idx());
-      std::sort(by_input.begin(), by_input.end());
-      auto number_of = [&](std::size_t input) {
-        return std::lower_bound(by_input.begin(), by_input.end(), std::make_pair(input, std::size_t(0)))->second;
-      };
-      std::vector<std::pair<Face, Face>> pairs;
-      if(stats.contraction.collapses > 0)
-        CGAL::Polygon_mesh_processing::self_intersections(w.mesh, std::back_inserter(pairs));
-      if(pairs.empty()) {
-        stats.seconds_triangulation = timer.time();
-        break;
-      }
-      // Two faces that are both faces of this iteration's input intersected
-      // already there: nothing to repair. Otherwise keep every vertex of the
-      // cells of the corners of the intersecting faces.
-      auto triple = [](const Mesh& mesh, const typename Working_mesh<GeomTraits>::Mesh::template
-                         Property_map<typename Mesh::Vertex_index, std::size_t>& input, Face f) {
-        std::array<std::size_t, 3> t;
-        std::size_t i = 0;
-        for(auto v : vertices_around_face(mesh.halfedge(f), mesh))
-          t[i++] = get(input, v);
-        std::sort(t.begin(), t.end());
-        return t;
-      };
-      if(input_faces.empty())
-        for(Face f : faces(before.mesh))
-          input_faces.insert(triple(before.mesh, before.input, f));
-      std::vector<char> corner(anchors.size(), 0);
-      for(const auto& fp : pairs) {
-        if(input_faces.count(triple(w.mesh, w.input, fp.first)) && input_faces.count(triple(w.mesh, w.input, fp.second)))
-          continue;
-        for(Face f : {fp.first, fp.second})
-          for(auto v : vertices_around_face(w.mesh.halfedge(f), w.mesh))
-            corner[number_of(get(w.input, v))] = 1;
-      }
-      std::size_t added = 0;
-      for(std::size_t v = 0; v < anchors.size(); ++v) {
-        std::size_t r = v;
-        while(collapsed_into[r] != npos)
-          r = collapsed_into[r];
-        if(corner[r] && !anchors[v]) {
-          anchors[v] = 1;
-          ++added;
-        }
-      }
-      ++stats.repair_rounds;
-      if(added == 0) {
-        stats.seconds_triangulation = timer.time();
-        break;
+        number_by_input.emplace_back(get(before.input, v), v.idx());
+      std::sort(number_by_input.begin(), number_by_input.end());
+      for(Face f : faces(before.mesh))
+        input_faces.insert(triple(before.mesh, before, f));
+    }
+    // Two faces that are both faces of this iteration's input intersected
+    // already there: nothing to repair. Otherwise keep every vertex of the
+    // cells of the corners of the intersecting faces.
+    std::vector<char> corner(anchors.size(), 0);
+    for(const auto& fp : pairs) {
+      if(input_faces.count(triple(w.mesh, w, fp.first)) && input_faces.count(triple(w.mesh, w, fp.second)))
+        continue;
+      for(Face f : {fp.first, fp.second})
+        for(auto v : vertices_around_face(w.mesh.halfedge(f), w.mesh))
+          corner[number_of(get(w.input, v))] = 1;
+    }
+    std::size_t added = 0;
+    for(std::size_t v = 0; v < anchors.size(); ++v) {
+      std::size_t r = v;
+      while(collapsed_into[r] != npos)
+        r = collapsed_into[r];
+      if(corner[r] && !anchors[v]) {
+        anchors[v] = 1;
+        ++added;
       }
     }
+    ++stats.repair_rounds;
+    if(added == 0)
+      break;
   }
+  stats.seconds_triangulation = timer.time();
   w.mesh.collect_garbage();
   return stats;
 }
