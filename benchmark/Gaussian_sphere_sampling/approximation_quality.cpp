@@ -1,22 +1,40 @@
-// Approximation quality of approximate_triangle_mesh() against CGAL's own
-// Variational Shape Approximation (VSA) and CGAL's edge-collapse
-// simplification (Garland-Heckbert and Lindstrom-Turk policies), each given the
-// same number of vertices: symmetric Hausdorff distance and mean distance
-// between input and output, in percent of the input's bounding-box diagonal.
-// The goal is, at our vertex count, a lower Hausdorff distance than VSA's on
-// every mesh; the edge collapses are measured beside it. The program also
-// sets our vertex counts beside those of the paper's Figure 8.
+// The measuring instrument of the benchmark report (run by
+// benchmark/run_benchmarks.py, which writes benchmark/RESULTS.md): our
+// approximation and its peers on one input mesh, measured the same way.
 //
-// VSA's output size is driven by its number of proxies, not by a vertex count:
-// the proxy count is searched until VSA's anchors are within 3% of our vertex
-// count (or the closest count after --vsa-tries tries). The edge collapses stop
-// exactly at our vertex count, unless they run out of collapsible edges first.
+// Peers, each driven to our vertex count at a level: CGAL's Variational Shape
+// Approximation (VSA; its proxy count searched until its anchors are within 3%
+// of our vertex count, or the closest count after --vsa-tries runs), CGAL's
+// edge collapse with the Garland-Heckbert and the Lindstrom-Turk policies,
+// meshoptimizer's meshopt_simplify() (its target index count searched until
+// within 1%) and OpenMesh's decimater with ModQuadric.
 //
-// Usage: approximation_quality [--meshes a,b,c] [--quick] [--vsa-tries N]
-//                              [--output FILE.md] [--csv FILE.csv]
-// (--quick: fandisk and triceratops only)
+// Measures: vertices, faces, the algorithm's wall-clock seconds apart from I/O
+// and conversions, the symmetric Hausdorff distance and the mean distance (in
+// percent of the input's bounding-box diagonal), and the normal deviation: for
+// each input face, the angle between its normal and that of the output face
+// nearest to its centroid, the face that replaces it; the largest and the
+// area-weighted mean over the input. For ours also the iterations and the
+// seconds per stage.
+//
+// Usage:
+//   approximation_quality measure --input MESH --csv FILE [--name NAME]
+//       [--levels 1,2,3,4]       levels of ours, each with every peer
+//       [--ours-levels 0,5,6]    further levels of ours alone (the paper's Figure 9)
+//       [--deviations 10,20]     ours by max_normal_deviation, in degrees
+//       [--iteration-series 2,3] ours capped at 1, 2, 3, ... iterations (Figure 10)
+//       [--methods vsa,gh,lt,meshopt,openmesh] [--vsa-tries N] [--outputs DIR]
+//   approximation_quality run METHOD --input MESH --output MESH
+//       [--level L] [--target VERTICES] [--parameter P]
+//     One method on one mesh in a process of its own, for the whole-process
+//     time and peak memory: reads, runs, writes, then prints one line of
+//     key=value (P: VSA's proxy count, meshoptimizer's target index count).
+//   approximation_quality subdivide --input MESH --steps S --output MESH
+//     Loop subdivision (CGAL's Subdivision_method_3), for the large inputs.
+// Exit codes: 0 done, 1 usage, 2 unreadable input, 3 unwritable output.
 
 #include "benchmark_machine.h"
+#include "meshopt_peer.h"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -30,47 +48,47 @@
 #include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_approximation/approximate_triangle_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_plane_policies.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_cost.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_placement.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/subdivision_method_3.h>
 #include <CGAL/tags.h>
-
-// CGAL's Garland-Heckbert policies include <Eigen/Dense>: without Eigen 3 on
-// the include path (the CMake target does not link CGAL::Eigen3_support), the
-// program is built without them and their columns stay empty.
-#if defined(__has_include)
-#  if __has_include(<Eigen/Dense>)
-#    define GSS_HAS_GARLAND_HECKBERT 1
-#    include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_plane_policies.h>
-#  endif
-#endif
-#ifndef GSS_HAS_GARLAND_HECKBERT
-#  define GSS_HAS_GARLAND_HECKBERT 0
-#endif
 
 // After the mesh headers: internal/Mesh_arrays.h calls CGAL::faces() and
 // CGAL::edges() qualified, which finds only the overloads declared before it.
 #include <CGAL/Gaussian_sphere_sampling.h>
 
+// OpenMesh's properties append default-constructed, hence uninitialized,
+// vectors, of which GCC warns.
+#if defined(__GNUC__) && !defined(__clang__)
+#  pragma GCC diagnostic push
+#  pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+#if defined(__GNUC__) && !defined(__clang__)
+#  pragma GCC diagnostic pop
+#endif
+
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <iterator>
-#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace GSS = CGAL::Gaussian_sphere_sampling;
@@ -79,29 +97,34 @@ namespace VSA = CGAL::Surface_mesh_approximation;
 namespace SMS = CGAL::Surface_mesh_simplification;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point_3;
+typedef K::Vector_3 Vector_3;
 typedef CGAL::Surface_mesh<Point_3> Mesh;
 typedef std::array<std::size_t, 3> Triangle;
 typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
 typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
 
-// All approximations are timed sequentially, as VSA and the edge collapse have
-// no parallel version.
+// OpenMesh in double precision, as the other methods.
+struct Double_traits : public OpenMesh::DefaultTraits
+{
+  typedef OpenMesh::Vec3d Point;
+  typedef OpenMesh::Vec3d Normal;
+};
+typedef OpenMesh::TriMesh_ArrayKernelT<Double_traits> Open_mesh;
+
 // The Hausdorff distance takes Parallel_tag only where CGAL allows it: CGAL 5.5
-// refuses Parallel_tag at compile time without both TBB and METIS.
+// refuses Parallel_tag at compile time without both TBB and METIS. All
+// approximations are timed sequentially, as the peers have no parallel version.
 #if defined(CGAL_LINKED_WITH_TBB) && defined(CGAL_METIS_ENABLED)
 typedef CGAL::Parallel_tag Distance_concurrency_tag;
-const char* const distance_concurrency = "Parallel_tag";
 #else
 typedef CGAL::Sequential_tag Distance_concurrency_tag;
-const char* const distance_concurrency = "Sequential_tag (CGAL's Parallel_tag needs TBB and METIS)";
 #endif
 
 namespace {
 
-const std::vector<std::string> all_meshes = {"fandisk", "triceratops", "bunny00", "armadillo",
-                                             "elephant", "knot1", "mech-holes-shark", "elephant-with-holes"};
-const std::vector<std::string> quick_meshes = {"fandisk", "triceratops"};
-const std::size_t first_level = 1, last_level = 4;
+using gss_benchmark::Stopwatch;
+
+enum Exit_code { EXIT_DONE = 0, EXIT_USAGE = 1, EXIT_INPUT = 2, EXIT_OUTPUT = 3 };
 
 // VSA's anchors within this fraction of our vertex count count as the same size.
 const double vertex_count_tolerance = 0.03;
@@ -111,10 +134,9 @@ const double vertex_count_tolerance = 0.03;
 // and the same count on every mesh so that the means compare.
 const std::size_t sample_size = 100000;
 
-double seconds_since(const std::chrono::steady_clock::time_point& start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+// The iteration caps of the paper's Figure 10; a series stops at the first
+// cap at which the run converged.
+const std::size_t iteration_caps[] = {1, 2, 3, 4, 5, 6, 8, 10, 12, 15, 20, 25, 30, 40, 50, 70, 100};
 
 std::vector<Point_3> sample(const Mesh& m)
 {
@@ -139,6 +161,16 @@ double mean_distance(const std::vector<Point_3>& points, const Tree& tree)
   return points.empty() ? 0 : sum / double(points.size());
 }
 
+// The unit normal of a face, or the null vector for a degenerate one.
+Vector_3 unit_normal(const Mesh& m, Mesh::Face_index f)
+{
+  const Mesh::Halfedge_index h = m.halfedge(f);
+  const Vector_3 n = CGAL::cross_product(m.point(m.target(h)) - m.point(m.source(h)),
+                                         m.point(m.target(m.next(h))) - m.point(m.source(h)));
+  const double length = std::sqrt(n.squared_length());
+  return length > 0 ? n / length : Vector_3(0, 0, 0);
+}
+
 // What is measured once per input mesh and reused for every output.
 struct Input
 {
@@ -151,11 +183,52 @@ struct Input
 
 struct Errors
 {
-  double hausdorff = -1;     // percent of the diagonal; -1: not measured
-  double mean_in_out = -1;   // input samples to the output
-  double mean_out_in = -1;   // output samples to the input
-  double mean() const { return 0.5 * (mean_in_out + mean_out_in); }
+  double hausdorff = -1;      // percent of the diagonal; -1: not measured
+  double mean_in_out = -1;    // input samples to the output
+  double mean_out_in = -1;    // output samples to the input
+  double max_angle = -1;      // normal deviation, degrees: the largest,
+  double p95_angle = -1;      // the one that 95 % of the input's area does not exceed,
+  double mean_angle = -1;     // and the area-weighted mean
+  double mean() const { return mean_in_out < 0 ? -1 : 0.5 * (mean_in_out + mean_out_in); }
 };
+
+// The normal deviation: each input face against the output face nearest to
+// its centroid. Degenerate faces, which have no normal, are left out.
+void measure_normal_deviation(const Input& in, const Mesh& out, const Tree& out_tree, Errors& e)
+{
+  std::vector<Vector_3> out_normals(out.num_faces());
+  for(Mesh::Face_index f : faces(out))
+    out_normals[f.idx()] = unit_normal(out, f);
+  double largest = 0, weighted = 0, area = 0;
+  std::vector<std::pair<double, double>> angle_area;
+  for(Mesh::Face_index f : faces(in.mesh)) {
+    const Vector_3 n = unit_normal(in.mesh, f);
+    if(n == CGAL::NULL_VECTOR)
+      continue;
+    const Mesh::Halfedge_index h = in.mesh.halfedge(f);
+    const Point_3 c = CGAL::centroid(in.mesh.point(in.mesh.source(h)), in.mesh.point(in.mesh.target(h)),
+                                     in.mesh.point(in.mesh.target(in.mesh.next(h))));
+    const Vector_3& m = out_normals[out_tree.closest_point_and_primitive(c).second.idx()];
+    if(m == CGAL::NULL_VECTOR)
+      continue;
+    const double angle = std::acos((std::max)(-1.0, (std::min)(1.0, n * m))) * 180.0 / CGAL_PI;
+    const double a = CGAL::to_double(PMP::face_area(f, in.mesh));
+    largest = (std::max)(largest, angle);
+    weighted += a * angle;
+    area += a;
+    angle_area.emplace_back(angle, a);
+  }
+  std::sort(angle_area.begin(), angle_area.end());
+  double covered = 0;
+  e.p95_angle = largest;
+  for(const auto& x : angle_area)
+    if((covered += x.second) >= 0.95 * area) {
+      e.p95_angle = x.first;
+      break;
+    }
+  e.max_angle = largest;
+  e.mean_angle = area > 0 ? weighted / area : 0;
+}
 
 Errors measure(const Input& in, const Mesh& out)
 {
@@ -169,6 +242,7 @@ Errors measure(const Input& in, const Mesh& out)
   out_tree.accelerate_distance_queries();
   e.mean_in_out = to_percent * mean_distance(in.samples, out_tree);
   e.mean_out_in = to_percent * mean_distance(sample(out), in.tree);
+  measure_normal_deviation(in, out, out_tree, e);
   return e;
 }
 
@@ -201,59 +275,71 @@ Mesh to_mesh(std::vector<Point_3> points, std::vector<Triangle> triangles, Soup_
   return m;
 }
 
-// One edge-collapse simplification of the input.
-struct Simplification
+
+// One run of one method on the input.
+struct Result
 {
-  std::size_t vertices = 0, faces = 0;
-  double seconds = 0;
-  int collapsed = 0;  // edges, as returned by edge_collapse()
-  bool run = false;
-  Errors errors;
-
-  bool measured() const { return errors.hausdorff >= 0; }
-};
-
-struct Row
-{
-  std::string mesh;
-  std::size_t input_vertices = 0, input_faces = 0;
-  double diagonal = 0;
-  std::size_t level = 0;
-  std::string error;  // what went wrong, if anything; the rest is then unset
-
-  // ours
+  std::string method;     // ours, vsa, gh, lt, meshopt, openmesh
+  std::string study;      // levels, deviation, iterations
+  std::string setting;    // the level, the deviation or the iteration cap
+  std::size_t level = 0;  // of ours, which the peer is driven to
+  std::size_t target = 0; // the vertex count a peer is driven to
   std::size_t vertices = 0, faces = 0, iterations = 0;
-  double seconds = 0;
-  bool valid = false;
+  bool converged = false;
+  bool valid = true;      // for ours and VSA: what the function returned
   Soup_status status = AS_IS;
+  double seconds = 0;
+  double seconds_classification = 0, seconds_cleanup = 0, seconds_triangulation = 0;
+  std::string parameter;  // VSA's proxies, meshoptimizer's target index count
+  std::string note;
   Errors errors;
-
-  // VSA
-  std::size_t vsa_proxies = 0, vsa_max_proxies = 0, vsa_vertices = 0, vsa_faces = 0, vsa_tries = 0;
-  double vsa_seconds = 0, vsa_search_seconds = 0;
-  bool vsa_manifold = false;
-  Soup_status vsa_status = AS_IS;
-  Errors vsa_errors;
-
-  // Edge collapse: Garland-Heckbert (plane quadrics) and Lindstrom-Turk
-  Simplification gh, lt;
-
-  bool vsa_measured() const { return vsa_errors.hausdorff >= 0; }
-  bool beats(const Simplification& s) const
-  {
-    return s.measured() && errors.hausdorff >= 0 && errors.hausdorff < s.errors.hausdorff;
-  }
-  double ratio(const Simplification& s) const
-  {
-    return s.errors.hausdorff > 0 ? errors.hausdorff / s.errors.hausdorff : 0;
-  }
-  bool same_size() const
-  {
-    return std::abs(double(vsa_vertices) - double(vertices)) <= vertex_count_tolerance * double(vertices);
-  }
-  double ratio() const { return vsa_errors.hausdorff > 0 ? errors.hausdorff / vsa_errors.hausdorff : 0; }
-  bool goal_met() const { return vsa_measured() && errors.hausdorff >= 0 && errors.hausdorff < vsa_errors.hausdorff; }
+  Mesh output;
 };
+
+void set_output(Result& r, Mesh m)
+{
+  r.output = std::move(m);
+  r.vertices = num_vertices(r.output);
+  r.faces = num_faces(r.output);
+}
+
+// Ours at a level, or by max_normal_deviation when degrees > 0.
+Result run_ours(const Mesh& mesh, std::size_t level, double degrees, std::size_t max_iterations)
+{
+  Result r;
+  r.method = "ours";
+  r.level = level;
+  std::vector<Point_3> anchors;
+  std::vector<Triangle> triangles;
+  std::vector<GSS::Approximation_iteration> iterations;
+  auto visitor = [&](const GSS::Approximation_iteration& it) { iterations.push_back(it); };
+  const Stopwatch stopwatch;
+  try {
+    if(degrees > 0)
+      r.valid = GSS::approximate_triangle_mesh(
+        mesh, CGAL::parameters::max_normal_deviation(degrees).random_seed(0).number_of_iterations(max_iterations)
+                .anchors(std::back_inserter(anchors)).triangles(std::back_inserter(triangles)).visitor(visitor));
+    else
+      r.valid = GSS::approximate_triangle_mesh(
+        mesh, CGAL::parameters::gauss_sphere_level(level).random_seed(0).number_of_iterations(max_iterations)
+                .anchors(std::back_inserter(anchors)).triangles(std::back_inserter(triangles)).visitor(visitor));
+  } catch(const std::exception& e) {
+    r.note = std::string("failed: ") + e.what();
+    r.valid = false;
+    return r;
+  }
+  r.seconds = stopwatch.elapsed().wall;
+  r.iterations = iterations.size();
+  r.converged = r.iterations < max_iterations ||
+                (r.iterations >= 2 && iterations[r.iterations - 1].vertices == iterations[r.iterations - 2].vertices);
+  for(const auto& it : iterations) {
+    r.seconds_classification += it.seconds_classification;
+    r.seconds_cleanup += it.seconds_cleanup;
+    r.seconds_triangulation += it.seconds_triangulation;
+  }
+  set_output(r, to_mesh(std::move(anchors), std::move(triangles), r.status));
+  return r;
+}
 
 struct Vsa_run
 {
@@ -268,12 +354,12 @@ Vsa_run run_vsa(const Mesh& m, std::size_t proxies)
 {
   Vsa_run r;
   r.proxies = proxies;
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   r.manifold = VSA::approximate_triangle_mesh(
     m, CGAL::parameters::seeding_method(VSA::HIERARCHICAL).max_number_of_proxies(proxies)
          .number_of_iterations(30)
          .anchors(std::back_inserter(r.anchors)).triangles(std::back_inserter(r.triangles)));
-  r.seconds = seconds_since(start);
+  r.seconds = stopwatch.elapsed().wall;
   return r;
 }
 
@@ -353,158 +439,165 @@ private:
   std::size_t m_target;
 };
 
+Result vsa_result(Vsa_run vsa, std::size_t target, std::size_t max_proxies)
+{
+  Result r;
+  r.method = "vsa";
+  r.target = target;
+  r.seconds = vsa.seconds;
+  r.valid = vsa.manifold;
+  r.parameter = std::to_string(vsa.proxies);
+  if(vsa.proxies == max_proxies)
+    r.note = "at VSA's most proxies (faces / 3)";
+  set_output(r, to_mesh(std::move(vsa.anchors), std::move(vsa.triangles), r.status));
+  return r;
+}
+
 enum Collapse_policy { GARLAND_HECKBERT, LINDSTROM_TURK };
 
-// Simplifies a copy of the input down to target vertices, then measures it.
+// CGAL's edge collapse on a copy of the input down to target vertices.
 // GCC warns, wrongly, that the default Eigen matrix with which the GH policies
 // add their quadric property map may be used uninitialized.
-#if GSS_HAS_GARLAND_HECKBERT && defined(__GNUC__) && !defined(__clang__)
+#if defined(__GNUC__) && !defined(__clang__)
 #  pragma GCC diagnostic push
 #  pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
-Simplification run_edge_collapse(const Input& in, std::size_t target, Collapse_policy policy)
+Result run_edge_collapse(const Mesh& input, std::size_t target, Collapse_policy policy)
 {
-  Simplification s;
-#if !GSS_HAS_GARLAND_HECKBERT
-  if(policy == GARLAND_HECKBERT)
-    return s;  // not built: s.run stays false
-#endif
-  Mesh m = in.mesh;
+  Result r;
+  r.method = policy == GARLAND_HECKBERT ? "gh" : "lt";
+  r.target = target;
+  Mesh m = input;
   const Vertex_count_stop_predicate stop(m, target);
+  const Stopwatch stopwatch;
+  int collapsed = 0;
   if(policy == GARLAND_HECKBERT) {
-#if GSS_HAS_GARLAND_HECKBERT
     // GarlandHeckbert_policies is, in CGAL 5.5, a deprecated alias of this class.
-    typedef SMS::GarlandHeckbert_plane_policies<Mesh, K> GH_policies;
-    const auto start = std::chrono::steady_clock::now();
-    GH_policies policies(m);  // constructed inside the timing
-    s.collapsed = SMS::edge_collapse(m, stop, CGAL::parameters::get_cost(policies.get_cost())
-                                                .get_placement(policies.get_placement()));
-    s.seconds = seconds_since(start);
-#endif
+    SMS::GarlandHeckbert_plane_policies<Mesh, K> policies(m);  // constructed inside the timing
+    collapsed = SMS::edge_collapse(m, stop, CGAL::parameters::get_cost(policies.get_cost())
+                                              .get_placement(policies.get_placement()));
   } else {
-    const auto start = std::chrono::steady_clock::now();
-    s.collapsed = SMS::edge_collapse(m, stop, CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>())
-                                                .get_placement(SMS::LindstromTurk_placement<Mesh>()));
-    s.seconds = seconds_since(start);
+    collapsed = SMS::edge_collapse(m, stop, CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>())
+                                              .get_placement(SMS::LindstromTurk_placement<Mesh>()));
   }
-  s.run = true;
+  r.seconds = stopwatch.elapsed().wall;
+  r.parameter = std::to_string(collapsed) + " collapses";
   m.collect_garbage();
-  s.vertices = num_vertices(m);
-  s.faces = num_faces(m);
-  s.errors = measure(in, m);
-  return s;
+  set_output(r, std::move(m));
+  if(r.vertices != target)
+    r.note = "stopped at " + std::to_string(r.vertices) + " vertices";
+  return r;
 }
-#if GSS_HAS_GARLAND_HECKBERT && defined(__GNUC__) && !defined(__clang__)
+#if defined(__GNUC__) && !defined(__clang__)
 #  pragma GCC diagnostic pop
 #endif
 
-void run_level(const Input& in, std::size_t level, std::size_t vsa_tries, Row& row)
+// meshopt_simplify() at a target index count (0: searched for the target
+// vertex count, the search apart from the timing).
+Result run_meshopt(const Mesh& input, std::size_t target, std::size_t target_index_count)
 {
-  std::vector<Point_3> anchors;
+  Result r;
+  r.method = "meshopt";
+  r.target = target;
+  const gss_benchmark::Soup soup = gss_benchmark::to_soup(input);
+  gss_benchmark::Meshopt_run run;
+  if(target_index_count == 0) {
+    gss_benchmark::Meshopt_series series = gss_benchmark::simplify_to(soup, target, true);
+    run = std::move(series.runs[series.best]);
+  } else {
+    run = gss_benchmark::simplify(soup, target_index_count, true);
+  }
+  r.seconds = run.seconds.wall;
+  r.parameter = std::to_string(run.target_index_count);
+  std::vector<Point_3> points;
+  std::vector<std::size_t> index(soup.vertex_count(), std::size_t(-1));
   std::vector<Triangle> triangles;
-  std::size_t iterations = 0;
-  try {
-    const auto start = std::chrono::steady_clock::now();
-    row.valid = GSS::approximate_triangle_mesh(
-      in.mesh, CGAL::parameters::gauss_sphere_level(level).random_seed(0)
-                 .anchors(std::back_inserter(anchors)).triangles(std::back_inserter(triangles))
-                 .visitor([&](const GSS::Approximation_iteration&) { ++iterations; }));
-    row.seconds = seconds_since(start);
-  } catch(const std::exception& e) {
-    row.error = e.what();
-    std::cerr << "  level " << level << ": " << row.error << "\n";
-    return;
+  for(std::size_t i = 0; i + 2 < run.indices.size(); i += 3) {
+    Triangle t;
+    for(int k = 0; k < 3; ++k) {
+      const unsigned int v = run.indices[i + std::size_t(k)];
+      if(index[v] == std::size_t(-1)) {
+        index[v] = points.size();
+        points.emplace_back(soup.positions[3 * v], soup.positions[3 * v + 1], soup.positions[3 * v + 2]);
+      }
+      t[std::size_t(k)] = index[v];
+    }
+    triangles.push_back(t);
   }
-  row.vertices = anchors.size();
-  row.faces = triangles.size();
-  row.iterations = iterations;
-  row.errors = measure(in, to_mesh(anchors, triangles, row.status));
-  std::cerr << "  level " << level << ": " << row.vertices << " vertices, " << row.seconds << " s, Hausdorff "
-            << row.errors.hausdorff << " %\n";
-  if(row.vertices == 0)
-    return;
-
-  std::size_t tries = 0;
-  const auto search_start = std::chrono::steady_clock::now();
-  Vsa_run vsa = search_vsa(in.mesh, row.vertices, vsa_tries, tries);
-  row.vsa_search_seconds = seconds_since(search_start);
-  row.vsa_tries = tries;
-  row.vsa_proxies = vsa.proxies;
-  row.vsa_max_proxies = vsa_max_proxies(in.mesh);
-  row.vsa_vertices = vsa.anchors.size();
-  row.vsa_faces = vsa.triangles.size();
-  row.vsa_seconds = vsa.seconds;
-  row.vsa_manifold = vsa.manifold;
-  row.vsa_errors = measure(in, to_mesh(std::move(vsa.anchors), std::move(vsa.triangles), row.vsa_status));
-  std::cerr << "  VSA: " << row.vsa_vertices << " vertices, " << row.vsa_seconds << " s, Hausdorff "
-            << row.vsa_errors.hausdorff << " %\n";
-
-  row.gh = run_edge_collapse(in, row.vertices, GARLAND_HECKBERT);
-  std::cerr << "  GH: " << row.gh.vertices << " vertices, " << row.gh.seconds << " s, Hausdorff "
-            << row.gh.errors.hausdorff << " %\n";
-  row.lt = run_edge_collapse(in, row.vertices, LINDSTROM_TURK);
-  std::cerr << "  LT: " << row.lt.vertices << " vertices, " << row.lt.seconds << " s, Hausdorff "
-            << row.lt.errors.hausdorff << " %\n";
+  set_output(r, to_mesh(std::move(points), std::move(triangles), r.status));
+  return r;
 }
 
-std::string fixed(double x, int digits)
+// OpenMesh's decimater with ModQuadric (no error bound) down to target
+// vertices; the copy into OpenMesh's mesh is not timed.
+Result run_openmesh(const Mesh& input, std::size_t target)
 {
-  if(x < 0)
-    return "-";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << x;
-  return s.str();
-}
-
-std::string notes(const Row& r)
-{
-  std::vector<std::string> n;
-  if(!r.error.empty())
-    return "ours failed: " + r.error;
-  if(!r.valid)
-    n.push_back("ours: not a valid 2-manifold");
-  if(r.status != AS_IS)
-    n.push_back(std::string("ours: ") + to_string(r.status));
-  if(r.vertices > 0 && !r.same_size())
-    n.push_back("VSA off by " + fixed(100 * std::abs(double(r.vsa_vertices) - double(r.vertices)) / double(r.vertices), 1) +
-                " % after " + std::to_string(r.vsa_tries) + " tries" +
-                (r.vsa_proxies == r.vsa_max_proxies ? ", at VSA's most proxies (faces / 3)" : ""));
-  if(r.vertices > 0 && !r.vsa_manifold)
-    n.push_back("VSA: not 2-manifold");
-  if(r.vertices > 0 && r.vsa_status != AS_IS)
-    n.push_back(std::string("VSA: ") + to_string(r.vsa_status));
-  for(const auto& peer : {std::make_pair("GH", &r.gh), std::make_pair("LT", &r.lt)}) {
-    const Simplification& s = *peer.second;
-    if(s.run && s.vertices != r.vertices)
-      n.push_back(std::string(peer.first) + " stopped at " + std::to_string(s.vertices) + " vertices");
-    if(s.run && !s.measured())
-      n.push_back(std::string(peer.first) + ": not measured (empty or not a triangle mesh)");
+  Result r;
+  r.method = "openmesh";
+  r.target = target;
+  Open_mesh om;
+  std::vector<Open_mesh::VertexHandle> handle(input.num_vertices());
+  for(Mesh::Vertex_index v : vertices(input)) {
+    const Point_3& p = input.point(v);
+    handle[v.idx()] = om.add_vertex(Open_mesh::Point(p.x(), p.y(), p.z()));
   }
-  if(r.vertices > 0 && !GSS_HAS_GARLAND_HECKBERT)
-    n.push_back("GH: not built (no Eigen 3)");
-  std::string s;
-  for(const std::string& x : n)
-    s += (s.empty() ? "" : "; ") + x;
-  return s;
+  for(Mesh::Face_index f : faces(input)) {
+    std::vector<Open_mesh::VertexHandle> corners;
+    for(Mesh::Vertex_index v : vertices_around_face(input.halfedge(f), input))
+      corners.push_back(handle[v.idx()]);
+    om.add_face(corners);
+  }
+  // Requested here too, so that the deletion marks outlive the decimater,
+  // which releases its own requests, until the garbage collection.
+  om.request_vertex_status();
+  om.request_edge_status();
+  om.request_face_status();
+  const Stopwatch stopwatch;
+  {
+    OpenMesh::Decimater::DecimaterT<Open_mesh> decimater(om);
+    OpenMesh::Decimater::ModQuadricT<Open_mesh>::Handle quadric;
+    decimater.add(quadric);
+    decimater.module(quadric).unset_max_err();
+    decimater.initialize();
+    decimater.decimate_to(target);
+  }
+  om.garbage_collection();
+  r.seconds = stopwatch.elapsed().wall;
+  std::vector<Point_3> points;
+  for(Open_mesh::VertexHandle v : om.vertices()) {
+    const Open_mesh::Point& p = om.point(v);
+    points.emplace_back(p[0], p[1], p[2]);
+  }
+  std::vector<Triangle> triangles;
+  for(Open_mesh::FaceHandle f : om.faces()) {
+    Triangle t;
+    std::size_t k = 0;
+    for(Open_mesh::VertexHandle v : om.fv_range(f))
+      t[k++] = std::size_t(v.idx());
+    triangles.push_back(t);
+  }
+  set_output(r, to_mesh(std::move(points), std::move(triangles), r.status));
+  if(r.vertices != target)
+    r.note = "stopped at " + std::to_string(r.vertices) + " vertices";
+  return r;
 }
 
-std::string csv_line(const Row& r)
+bool read_mesh(const std::string& path, Mesh& mesh)
 {
-  std::ostringstream s;
-  s << std::setprecision(6) << r.mesh << ',' << r.input_vertices << ',' << r.input_faces << ',' << r.diagonal << ','
-    << r.level << ',' << r.vertices << ',' << r.faces << ',' << r.iterations << ',' << r.seconds << ','
-    << (r.valid ? 1 : 0) << ',' << to_string(r.status) << ',' << r.errors.hausdorff << ',' << r.errors.mean() << ','
-    << r.errors.mean_in_out << ',' << r.errors.mean_out_in << ',' << r.vsa_proxies << ',' << r.vsa_vertices << ','
-    << r.vsa_faces << ',' << r.vsa_tries << ',' << r.vsa_seconds << ',' << r.vsa_search_seconds << ','
-    << (r.vsa_manifold ? 1 : 0) << ',' << to_string(r.vsa_status) << ',' << r.vsa_errors.hausdorff << ','
-    << r.vsa_errors.mean() << ',' << r.vsa_errors.mean_in_out << ',' << r.vsa_errors.mean_out_in << ','
-    << r.ratio() << ',' << (r.goal_met() ? 1 : 0);
-  for(const Simplification* p : {&r.gh, &r.lt})
-    s << ',' << p->vertices << ',' << p->faces << ',' << p->collapsed << ',' << p->seconds << ','
-      << p->errors.hausdorff << ',' << p->errors.mean() << ',' << p->errors.mean_in_out << ','
-      << p->errors.mean_out_in << ',' << r.ratio(*p) << ',' << (r.beats(*p) ? 1 : 0);
-  s << ",\"" << r.error << "\"\n";
-  return s.str();
+  if(!CGAL::IO::read_polygon_mesh(path, mesh) || is_empty(mesh) || !CGAL::is_triangle_mesh(mesh)) {
+    std::cerr << "error: " << path << " is not a readable, non-empty triangle mesh\n";
+    return false;
+  }
+  return true;
+}
+
+bool write_mesh(const std::string& path, const Mesh& mesh)
+{
+  if(!CGAL::IO::write_polygon_mesh(path, mesh, CGAL::parameters::stream_precision(17))) {
+    std::cerr << "error: cannot write " << path << "\n";
+    return false;
+  }
+  return true;
 }
 
 std::vector<std::string> split(const std::string& list)
@@ -517,209 +610,237 @@ std::vector<std::string> split(const std::string& list)
   return out;
 }
 
+std::vector<std::size_t> split_numbers(const std::string& list)
+{
+  std::vector<std::size_t> out;
+  for(const std::string& s : split(list))
+    out.push_back(std::size_t(std::stoul(s)));
+  return out;
+}
+
+// The options of a command: --key value pairs after its positional arguments.
+class Options
+{
+public:
+  Options(int argc, char** argv, int first, const std::set<std::string>& keys)
+  {
+    for(int i = first; i < argc; ++i) {
+      const std::string key = argv[i];
+      if(!keys.count(key) || i + 1 >= argc)
+        throw std::invalid_argument(key);
+      m_values[key] = argv[++i];
+    }
+  }
+  bool has(const std::string& key) const { return m_values.count(key) > 0; }
+  std::string get(const std::string& key, const std::string& fallback = "") const
+  {
+    const auto it = m_values.find(key);
+    return it == m_values.end() ? fallback : it->second;
+  }
+
+private:
+  std::map<std::string, std::string> m_values;
+};
+
+const char* const csv_header =
+  "mesh,input_vertices,input_faces,bbox_diagonal,study,setting,method,level,target_vertices,vertices,faces,"
+  "iterations,converged,valid,output,seconds,seconds_classification,seconds_cleanup,seconds_triangulation,"
+  "hausdorff_pct,mean_pct,mean_input_to_output_pct,mean_output_to_input_pct,max_normal_angle_deg,"
+  "p95_normal_angle_deg,mean_normal_angle_deg,parameter,note\n";
+
+std::string csv_line(const Input& in, const Result& r)
+{
+  std::ostringstream s;
+  s << std::setprecision(6) << in.name << ',' << num_vertices(in.mesh) << ',' << num_faces(in.mesh) << ','
+    << in.diagonal << ',' << r.study << ',' << r.setting << ',' << r.method << ',' << r.level << ',' << r.target
+    << ',' << r.vertices << ',' << r.faces << ',' << r.iterations << ',' << (r.converged ? 1 : 0) << ','
+    << (r.valid ? 1 : 0) << ',' << to_string(r.status) << ',' << r.seconds << ',' << r.seconds_classification
+    << ',' << r.seconds_cleanup << ',' << r.seconds_triangulation << ',' << r.errors.hausdorff << ','
+    << r.errors.mean() << ',' << r.errors.mean_in_out << ',' << r.errors.mean_out_in << ','
+    << r.errors.max_angle << ',' << r.errors.p95_angle << ',' << r.errors.mean_angle << ",\"" << r.parameter << "\",\"" << r.note << "\"\n";
+  return s.str();
+}
+
+double bbox_diagonal(const Mesh& m)
+{
+  const CGAL::Bbox_3 box = PMP::bbox(m);
+  return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                   CGAL::square(box.zmax() - box.zmin()));
+}
+
+std::string file_stem(const std::string& path)
+{
+  const std::size_t slash = path.find_last_of('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  return name.substr(0, name.find_last_of('.'));
+}
+
+// Measures every study on one input and writes the rows as they come, so that
+// an interrupted run keeps what it measured.
+int measure_command(const Options& o)
+{
+  Input in;
+  if(!read_mesh(o.get("--input"), in.mesh))
+    return EXIT_INPUT;
+  in.name = o.get("--name", file_stem(o.get("--input")));
+  in.diagonal = bbox_diagonal(in.mesh);
+  in.samples = sample(in.mesh);
+  in.tree.insert(faces(in.mesh).first, faces(in.mesh).second, in.mesh);
+  in.tree.accelerate_distance_queries();
+  const std::vector<std::size_t> levels = split_numbers(o.get("--levels", "1,2,3,4"));
+  const std::vector<std::size_t> ours_levels = split_numbers(o.get("--ours-levels"));
+  const std::vector<std::size_t> series = split_numbers(o.get("--iteration-series"));
+  const std::vector<std::string> deviations = split(o.get("--deviations"));
+  const std::vector<std::string> methods_list = split(o.get("--methods", "vsa,gh,lt,meshopt,openmesh"));
+  const std::set<std::string> methods(methods_list.begin(), methods_list.end());
+  for(const std::string& m : methods)
+    if(m != "vsa" && m != "gh" && m != "lt" && m != "meshopt" && m != "openmesh")
+      throw std::invalid_argument("--methods " + m);
+  const std::size_t vsa_tries = (std::max)(std::size_t(1), std::size_t(std::stoul(o.get("--vsa-tries", "10"))));
+  const std::string outputs = o.get("--outputs");
+
+  std::ofstream csv(o.get("--csv"));
+  if(!(csv << csv_header)) {
+    std::cerr << "error: cannot write " << o.get("--csv") << "\n";
+    return EXIT_OUTPUT;
+  }
+  std::cerr << in.name << ": " << num_vertices(in.mesh) << " vertices, " << num_faces(in.mesh) << " faces\n";
+  auto record = [&](Result& r, const std::string& study, const std::string& setting) {
+    r.study = study;
+    r.setting = setting;
+    if(r.vertices > 0)
+      r.errors = measure(in, r.output);
+    std::cerr << "  " << study << " " << setting << " " << r.method << ": " << r.vertices << " vertices, "
+              << r.seconds << " s, Hausdorff " << r.errors.hausdorff << " %, normals " << r.errors.max_angle
+              << " deg" << (r.note.empty() ? "" : " (" + r.note + ")") << "\n";
+    csv << csv_line(in, r) << std::flush;
+    if(!outputs.empty() && r.vertices > 0 && study == "levels")
+      write_mesh(outputs + "/" + in.name + "_" + r.method + "_L" + setting + ".off", r.output);
+    r.output.clear();
+  };
+  const std::size_t default_cap = 100;
+  for(std::size_t level : levels) {
+    Result ours = run_ours(in.mesh, level, 0, default_cap);
+    const std::size_t target = ours.vertices;
+    record(ours, "levels", std::to_string(level));
+    if(target == 0)
+      continue;
+    std::vector<Result> peers;
+    if(methods.count("vsa")) {
+      std::size_t tries = 0;
+      const std::size_t max_proxies = vsa_max_proxies(in.mesh);
+      peers.push_back(vsa_result(search_vsa(in.mesh, target, vsa_tries, tries), target, max_proxies));
+      if(std::abs(double(peers.back().vertices) - double(target)) > vertex_count_tolerance * double(target))
+        peers.back().note += std::string(peers.back().note.empty() ? "" : "; ") + "off by more than 3 % after " +
+                             std::to_string(tries) + " runs";
+    }
+    if(methods.count("gh"))
+      peers.push_back(run_edge_collapse(in.mesh, target, GARLAND_HECKBERT));
+    if(methods.count("lt"))
+      peers.push_back(run_edge_collapse(in.mesh, target, LINDSTROM_TURK));
+    if(methods.count("meshopt"))
+      peers.push_back(run_meshopt(in.mesh, target, 0));
+    if(methods.count("openmesh"))
+      peers.push_back(run_openmesh(in.mesh, target));
+    for(Result& r : peers) {
+      r.level = level;
+      record(r, "levels", std::to_string(level));
+    }
+  }
+  for(std::size_t level : ours_levels) {
+    Result ours = run_ours(in.mesh, level, 0, default_cap);
+    record(ours, "levels", std::to_string(level));
+  }
+  for(const std::string& degrees : deviations) {
+    Result ours = run_ours(in.mesh, 0, std::stod(degrees), default_cap);
+    record(ours, "deviation", degrees);
+  }
+  for(std::size_t level : series)
+    for(std::size_t cap : iteration_caps) {
+      Result ours = run_ours(in.mesh, level, 0, cap);
+      const bool converged = ours.converged;
+      ours.note = "level " + std::to_string(level);
+      record(ours, "iterations", std::to_string(cap));
+      if(converged)
+        break;  // the later caps give the same mesh
+    }
+  return csv ? EXIT_DONE : EXIT_OUTPUT;
+}
+
+// One method in a process of its own: the whole-process time (measured by
+// the caller) and the peak memory of this process (VmHWM) include the reading
+// and the writing of the meshes.
+int run_command(const std::string& method, const Options& o)
+{
+  Mesh mesh;
+  if(!read_mesh(o.get("--input"), mesh))
+    return EXIT_INPUT;
+  const std::size_t target = std::size_t(std::stoul(o.get("--target", "0")));
+  const std::size_t parameter = std::size_t(std::stoul(o.get("--parameter", "0")));
+  Result r;
+  if(method == "ours")
+    r = run_ours(mesh, std::size_t(std::stoul(o.get("--level", "2"))), 0, 100);
+  else if(method == "vsa")
+    r = vsa_result(run_vsa(mesh, parameter), target, vsa_max_proxies(mesh));
+  else if(method == "gh" || method == "lt")
+    r = run_edge_collapse(mesh, target, method == "gh" ? GARLAND_HECKBERT : LINDSTROM_TURK);
+  else if(method == "meshopt")
+    r = run_meshopt(mesh, target, parameter);
+  else if(method == "openmesh")
+    r = run_openmesh(mesh, target);
+  else
+    throw std::invalid_argument(method);
+  if(r.vertices == 0) {
+    std::cerr << "error: " << method << " gave no output" << (r.note.empty() ? "" : ": " + r.note) << "\n";
+    return EXIT_OUTPUT;
+  }
+  if(!write_mesh(o.get("--output"), r.output))
+    return EXIT_OUTPUT;
+  std::cout << "method=" << method << " vertices=" << r.vertices << " faces=" << r.faces
+            << " seconds=" << r.seconds << " peak_mib=" << gss_benchmark::peak_resident_mib() << "\n";
+  return EXIT_DONE;
+}
+
+int subdivide_command(const Options& o)
+{
+  Mesh mesh;
+  if(!read_mesh(o.get("--input"), mesh))
+    return EXIT_INPUT;
+  const unsigned int steps = unsigned(std::stoul(o.get("--steps", "1")));
+  CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(steps));
+  return write_mesh(o.get("--output"), mesh) ? EXIT_DONE : EXIT_OUTPUT;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
-  std::vector<std::string> mesh_names = all_meshes;
-  std::string output, csv;
-  std::size_t vsa_tries = 10;
+  const std::string command = argc > 1 ? argv[1] : "";
   try {
-    for(int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      if(arg == "--quick") {
-        mesh_names = quick_meshes;
-      } else if((arg == "--meshes" || arg == "--output" || arg == "--csv" || arg == "--vsa-tries") && i + 1 < argc) {
-        const std::string value = argv[++i];
-        if(arg == "--meshes") mesh_names = split(value);
-        else if(arg == "--output") output = value;
-        else if(arg == "--csv") csv = value;
-        else vsa_tries = (std::max)(std::size_t(1), std::size_t(std::stoul(value)));
-      } else {
-        throw std::invalid_argument(arg);
-      }
+    if(command == "measure") {
+      const Options o(argc, argv, 2, {"--input", "--csv", "--name", "--levels", "--ours-levels", "--deviations",
+                                      "--iteration-series", "--methods", "--vsa-tries", "--outputs"});
+      if(!o.has("--input") || !o.has("--csv"))
+        throw std::invalid_argument("--input and --csv are needed");
+      return measure_command(o);
     }
-  } catch(const std::exception&) {
-    std::cerr << "usage: " << argv[0]
-              << " [--meshes a,b,c] [--quick] [--vsa-tries N] [--output FILE.md] [--csv FILE.csv]\n";
-    return EXIT_FAILURE;
+    if(command == "run" && argc > 2) {
+      const Options o(argc, argv, 3, {"--input", "--output", "--level", "--target", "--parameter"});
+      if(!o.has("--input") || !o.has("--output"))
+        throw std::invalid_argument("--input and --output are needed");
+      return run_command(argv[2], o);
+    }
+    if(command == "subdivide") {
+      const Options o(argc, argv, 2, {"--input", "--steps", "--output"});
+      if(!o.has("--input") || !o.has("--output"))
+        throw std::invalid_argument("--input and --output are needed");
+      return subdivide_command(o);
+    }
+    throw std::invalid_argument(command);
+  } catch(const std::logic_error& e) {  // invalid_argument, and out_of_range from std::stoul
+    std::cerr << "error: bad argument " << e.what() << "\nusage: " << argv[0]
+              << " measure --input MESH --csv FILE [options] | run METHOD --input MESH --output MESH [options]"
+                 " | subdivide --input MESH --steps S --output MESH\n(see the comment at the top of the source)\n";
+    return EXIT_USAGE;
   }
-  // On a shared machine the load tells how far the times can be trusted.
-  std::string load_1, load_5, load_15;
-  std::ifstream("/proc/loadavg") >> load_1 >> load_5 >> load_15;
-  const std::string load_average = load_1 + " / " + load_5 + " / " + load_15 + " (1 / 5 / 15 min)";
-  const auto run_start = std::chrono::steady_clock::now();
-
-  std::vector<Row> rows;
-  for(const std::string& name : mesh_names) {
-    const std::string path = std::string(GSS_DATA_DIR) + "/" + name + ".off";
-    Input in;
-    in.name = name;
-    if(!CGAL::IO::read_polygon_mesh(path, in.mesh) || is_empty(in.mesh) || !CGAL::is_triangle_mesh(in.mesh)) {
-      std::cerr << "error: " << path << " is not a readable, non-empty triangle mesh\n";
-      return EXIT_FAILURE;
-    }
-    const CGAL::Bbox_3 box = PMP::bbox(in.mesh);
-    in.diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                            CGAL::square(box.zmax() - box.zmin()));
-    in.samples = sample(in.mesh);
-    in.tree.insert(faces(in.mesh).first, faces(in.mesh).second, in.mesh);
-    in.tree.accelerate_distance_queries();
-    std::cerr << name << ": " << num_vertices(in.mesh) << " vertices, " << num_faces(in.mesh) << " faces\n";
-    for(std::size_t level = first_level; level <= last_level; ++level) {
-      Row row;
-      row.mesh = name;
-      row.input_vertices = num_vertices(in.mesh);
-      row.input_faces = num_faces(in.mesh);
-      row.diagonal = in.diagonal;
-      row.level = level;
-      run_level(in, level, vsa_tries, row);
-      rows.push_back(row);
-    }
-  }
-  const double total_seconds = seconds_since(run_start);
-
-  // The report, in Markdown.
-  std::ostringstream md;
-  md << "# Approximation quality against VSA and edge collapse\n\n"
-     << "Produced by `benchmark/Gaussian_sphere_sampling/approximation_quality.cpp`.\n\n"
-     << gss_benchmark::machine_lines()
-     << "- Load average before the run: " << load_average << "; whole run " << fixed(total_seconds / 60, 1)
-     << " min\n"
-     << "- Ours: `CGAL::Gaussian_sphere_sampling::approximate_triangle_mesh`, `Sequential_tag`, "
-        "`random_seed(0)`, levels " << first_level << " to " << last_level << "; iterations: calls of the visitor\n"
-     << "- VSA: `CGAL::Surface_mesh_approximation::approximate_triangle_mesh`, `HIERARCHICAL` seeding, "
-        "`number_of_iterations(30)`, other parameters by default; `max_number_of_proxies` searched (at most "
-     << vsa_tries << " runs) until VSA's anchors are within " << fixed(100 * vertex_count_tolerance, 0)
-     << " % of our vertex count, else the closest count\n"
-     << "- GH and LT: `CGAL::Surface_mesh_simplification::edge_collapse` on a copy of the input `Surface_mesh`, "
-        "with the cost and placement of `GarlandHeckbert_plane_policies<Mesh, K>` (what CGAL 5.5's deprecated "
-        "`GarlandHeckbert_policies` names; default parameters) and of `LindstromTurk_cost` / "
-        "`LindstromTurk_placement` (the defaults); stopped once `number_of_vertices()` is our vertex count, "
-        "then `collect_garbage()`"
-     << (GSS_HAS_GARLAND_HECKBERT ? "" : "; **GH not built**: CGAL's Garland-Heckbert policies need Eigen 3, "
-                                         "which was not on the include path")
-     << "\n"
-     << "- Times: wall clock of one call of each function (for VSA: the run kept by the search; for GH: with the "
-        "construction of the policies object)\n"
-     << "- Hausdorff: `PMP::bounded_error_symmetric_Hausdorff_distance<" << distance_concurrency
-     << ">`, error bound 1e-4 of the input's bounding-box diagonal. Mean: " << sample_size << " points sampled uniformly at random on each of the two "
-        "meshes, distance to the other mesh by an AABB tree, mean of the two directions. "
-        "Both in percent of the input's bounding-box diagonal.\n"
-     << "- Output meshes: built by `PMP::polygon_soup_to_polygon_mesh`; a soup that is no polygon mesh is "
-        "first oriented by `PMP::orient_polygon_soup`, and if that is not enough repaired by "
-        "`PMP::repair_polygon_soup` (the notes say so)\n\n";
-
-  md << "| mesh | level | ours: vertices | faces | iterations | Hausdorff % | mean % | s "
-        "| VSA: vertices | proxies | Hausdorff % | mean % | s | ratio ours / VSA "
-        "| GH: vertices | Hausdorff % | mean % | s | LT: vertices | Hausdorff % | mean % | s "
-        "| ratio ours / GH | ratio ours / LT | notes |\n"
-     << "|:-----|------:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:"
-        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|:-----|\n";
-  for(const Row& r : rows) {
-    md << "| " << r.mesh << " (" << r.input_vertices << " v) | " << r.level << " | ";
-    if(!r.error.empty()) {
-      md << "- | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | - | "
-         << notes(r) << " |\n";
-      continue;
-    }
-    md << r.vertices << " | " << r.faces << " | " << r.iterations << " | " << fixed(r.errors.hausdorff, 3) << " | "
-       << fixed(r.errors.mean(), 4) << " | " << fixed(r.seconds, 3) << " | " << r.vsa_vertices << " | "
-       << r.vsa_proxies << " | " << fixed(r.vsa_errors.hausdorff, 3) << " | " << fixed(r.vsa_errors.mean(), 4)
-       << " | " << fixed(r.vsa_seconds, 3) << " | " << (r.vsa_measured() ? fixed(r.ratio(), 2) : "-") << " | ";
-    for(const Simplification* p : {&r.gh, &r.lt}) {
-      if(p->run)
-        md << p->vertices << " | " << fixed(p->errors.hausdorff, 3) << " | " << fixed(p->errors.mean(), 4) << " | "
-           << fixed(p->seconds, 3) << " | ";
-      else
-        md << "- | - | - | - | ";
-    }
-    md << (r.gh.measured() ? fixed(r.ratio(r.gh), 2) : "-") << " | "
-       << (r.lt.measured() ? fixed(r.ratio(r.lt), 2) : "-") << " | " << notes(r) << " |\n";
-  }
-
-  // The goal, per pair and per mesh.
-  std::size_t pairs = 0, met = 0, same_size_pairs = 0, same_size_met = 0;
-  std::size_t gh_pairs = 0, gh_beaten = 0, lt_pairs = 0, lt_beaten = 0;
-  std::map<std::string, std::pair<std::size_t, std::size_t>> per_mesh;  // met, pairs
-  std::vector<std::string> order;
-  for(const Row& r : rows) {
-    if(!per_mesh.count(r.mesh))
-      order.push_back(r.mesh);
-    auto& m = per_mesh[r.mesh];
-    ++pairs;
-    ++m.second;
-    if(r.goal_met()) {
-      ++met;
-      ++m.first;
-    }
-    gh_pairs += r.gh.measured() ? 1 : 0;
-    gh_beaten += r.beats(r.gh) ? 1 : 0;
-    lt_pairs += r.lt.measured() ? 1 : 0;
-    lt_beaten += r.beats(r.lt) ? 1 : 0;
-    if(r.error.empty() && r.same_size()) {
-      ++same_size_pairs;
-      same_size_met += r.goal_met() ? 1 : 0;
-    }
-  }
-  std::size_t meshes_met = 0;
-  for(const auto& m : per_mesh)
-    meshes_met += m.second.first == m.second.second ? 1 : 0;
-  md << "\nGoal: **at our vertex count, a lower Hausdorff distance than CGAL's VSA given the same vertex count, "
-        "on every mesh**. It holds for **" << met << " of " << pairs << "** mesh/level pairs, and at every level on "
-     << meshes_met << " of " << per_mesh.size() << " meshes (";
-  for(std::size_t i = 0; i < order.size(); ++i)
-    md << (i ? ", " : "") << order[i] << " " << per_mesh[order[i]].first << "/" << per_mesh[order[i]].second;
-  md << "): goal " << (met == pairs && pairs > 0 ? "met" : "not met") << ". Of the " << same_size_pairs
-     << " pairs where VSA's vertex count is within " << fixed(100 * vertex_count_tolerance, 0)
-     << " % of ours, it holds for " << same_size_met
-     << "; in the others VSA has fewer vertices than ours, which favours ours. "
-     << "Against the edge collapses at our vertex count, ours has the lower Hausdorff distance in **" << gh_beaten
-     << " of " << gh_pairs << "** pairs against Garland-Heckbert and **" << lt_beaten << " of " << lt_pairs
-     << "** against Lindstrom-Turk (out of " << pairs << " mesh/level pairs).\n";
-
-  // The paper's Figure 8: vertex counts at levels 3, 2 and 1.
-  const std::map<std::string, std::array<std::size_t, 3>> paper = {{"triceratops", {1650, 820, 202}},
-                                                                   {"fandisk", {146, 69, 42}}};
-  md << "\n## The paper's Figure 8\n\n"
-     << "Vertex counts of the paper beside ours (levels 3, 2, 1), with the Hausdorff distance of ours.\n\n"
-     << "| mesh | level | paper: vertices | ours: vertices | ours / paper | ours: Hausdorff % |\n"
-     << "|:-----|------:|---:|---:|---:|---:|\n";
-  for(const std::string name : {"triceratops", "fandisk"})
-    for(std::size_t i = 0; i < 3; ++i) {
-      const std::size_t level = 3 - i;
-      const auto r = std::find_if(rows.begin(), rows.end(),
-                                  [&](const Row& x) { return x.mesh == name && x.level == level; });
-      md << "| " << name << " | " << level << " | " << paper.at(name)[i] << " | ";
-      if(r == rows.end() || !r->error.empty())
-        md << "- | - | - |\n";
-      else
-        md << r->vertices << " | " << fixed(double(r->vertices) / double(paper.at(name)[i]), 2) << " | "
-           << fixed(r->errors.hausdorff, 3) << " |\n";
-    }
-
-  if(!gss_benchmark::publish_report(md.str(), output))
-    return EXIT_FAILURE;
-  if(!csv.empty()) {
-    std::ofstream out(csv);
-    out << "mesh,input_vertices,input_faces,bbox_diagonal,level,ours_vertices,ours_faces,ours_iterations,"
-           "ours_seconds,ours_valid,ours_output,ours_hausdorff_pct,ours_mean_pct,ours_mean_input_to_output_pct,"
-           "ours_mean_output_to_input_pct,vsa_proxies,vsa_vertices,vsa_faces,vsa_tries,vsa_seconds,"
-           "vsa_search_seconds,vsa_manifold,vsa_output,vsa_hausdorff_pct,vsa_mean_pct,"
-           "vsa_mean_input_to_output_pct,vsa_mean_output_to_input_pct,hausdorff_ratio_ours_vsa,goal_met";
-    for(const std::string p : {"gh", "lt"}) {
-      for(const char* c : {"vertices", "faces", "collapsed_edges", "seconds", "hausdorff_pct", "mean_pct",
-                           "mean_input_to_output_pct", "mean_output_to_input_pct"})
-        out << ',' << p << '_' << c;
-      out << ",hausdorff_ratio_ours_" << p << ",ours_beats_" << p;
-    }
-    out << ",error\n";
-    for(const Row& r : rows)
-      out << csv_line(r);
-    if(!out) {
-      std::cerr << "error: cannot write " << csv << "\n";
-      return EXIT_FAILURE;
-    }
-  }
-  return EXIT_SUCCESS;
 }

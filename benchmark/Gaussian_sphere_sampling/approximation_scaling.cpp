@@ -13,6 +13,7 @@
 //   --quick  only the bunny subdivided 1 and 2 times
 
 #include "benchmark_machine.h"
+#include "meshopt_peer.h"
 
 #include <CGAL/Gaussian_sphere_sampling.h>
 
@@ -22,8 +23,6 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/subdivision_method_3.h>
 #include <CGAL/tags.h>
-
-#include <meshoptimizer.h>
 
 #include <sys/resource.h>
 #ifdef __GLIBC__
@@ -54,37 +53,9 @@ typedef CGAL::Surface_mesh<Point_3> Mesh;
 
 namespace {
 
+using namespace gss_benchmark;
+
 const std::size_t levels[] = {3, 2};
-
-// Wall-clock and processor seconds. On a shared machine the processor time of
-// a sequential call is less disturbed by the other processes than its wall
-// clock: it does not count the time the call waits for a core.
-struct Times
-{
-  double wall = 0, cpu = 0;
-};
-
-double cpu_seconds()
-{
-  rusage usage;
-  getrusage(RUSAGE_SELF, &usage);
-  return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-         1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
-
-class Stopwatch
-{
-public:
-  Stopwatch() : wall_(std::chrono::steady_clock::now()), cpu_(cpu_seconds()) {}
-  Times elapsed() const
-  {
-    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_).count(), cpu_seconds() - cpu_};
-  }
-
-private:
-  std::chrono::steady_clock::time_point wall_;
-  double cpu_;
-};
 
 // The value of the first "key: value" line of a /proc file starting with key.
 double resident_memory_mib()
@@ -153,87 +124,6 @@ Run approximate(const Mesh& mesh, std::size_t input, std::size_t level)
   std::cerr << "  ours, level " << level << (run.parallel ? ", Parallel_tag" : "") << ": " << run.vertices
             << " vertices, " << run.iterations.size() << " iterations, " << run.seconds.wall << " s\n";
   return run;
-}
-
-// The input of meshopt_simplify(): float positions and 32-bit indices.
-struct Soup
-{
-  std::vector<float> positions;
-  std::vector<unsigned int> indices;
-  std::size_t vertex_count() const { return positions.size() / 3; }
-};
-
-Soup to_soup(const Mesh& mesh)
-{
-  Soup soup;
-  std::vector<unsigned int> index(mesh.num_vertices());  // by Vertex_index, removed ones included
-  unsigned int n = 0;
-  for(Mesh::Vertex_index v : vertices(mesh)) {
-    index[v.idx()] = n++;
-    const Point_3& p = mesh.point(v);
-    soup.positions.insert(soup.positions.end(), {float(p.x()), float(p.y()), float(p.z())});
-  }
-  for(Mesh::Face_index f : faces(mesh))
-    for(Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(f), mesh))
-      soup.indices.push_back(index[v.idx()]);
-  return soup;
-}
-
-struct Meshopt_run
-{
-  std::size_t target_index_count = 0;
-  std::size_t triangles = 0, vertices = 0;
-  float error = 0;
-  Times seconds;
-};
-
-Meshopt_run simplify(const Soup& soup, std::size_t target_index_count)
-{
-  Meshopt_run run;
-  run.target_index_count = target_index_count;
-  std::vector<unsigned int> destination(soup.indices.size());
-  const Stopwatch stopwatch;
-  const std::size_t count =
-    meshopt_simplify(destination.data(), soup.indices.data(), soup.indices.size(), soup.positions.data(),
-                     soup.vertex_count(), 3 * sizeof(float), target_index_count, 1.0f, 0, &run.error);
-  run.seconds = stopwatch.elapsed();
-  // The vertices that meshopt_optimizeVertexFetch() would keep: the indexed ones.
-  std::vector<char> used(soup.vertex_count(), 0);
-  for(std::size_t i = 0; i < count; ++i)
-    used[destination[i]] = 1;
-  run.triangles = count / 3;
-  run.vertices = std::size_t(std::count(used.begin(), used.end(), 1));
-  std::cerr << "  meshopt_simplify, target " << target_index_count << " indices: " << run.vertices
-            << " vertices, " << run.seconds.wall << " s\n";
-  return run;
-}
-
-double relative_difference(std::size_t a, std::size_t goal) { return (double(a) - double(goal)) / double(goal); }
-
-// meshopt_simplify() driven to `goal` vertices: the target index count is
-// rescaled by the ratio of the vertex counts until the result is within 1%.
-struct Meshopt_series
-{
-  std::vector<Meshopt_run> runs;  // in the order they were made
-  std::size_t best = 0;           // the closest to the goal
-  const Meshopt_run& closest() const { return runs[best]; }
-};
-
-Meshopt_series simplify_to(const Soup& soup, std::size_t goal)
-{
-  Meshopt_series series;
-  auto distance = [&](const Meshopt_run& r) { return std::abs(relative_difference(r.vertices, goal)); };
-  std::size_t target = 6 * goal;  // a closed triangle mesh has about twice as many faces as vertices
-  for(int attempt = 0; attempt < 6; ++attempt) {
-    series.runs.push_back(simplify(soup, target));
-    const Meshopt_run& r = series.runs.back();
-    if(distance(r) < distance(series.closest()))
-      series.best = series.runs.size() - 1;
-    if(distance(r) <= 0.01 || r.vertices == 0)
-      break;
-    target = 3 * std::size_t(std::llround(double(target) * double(goal) / double(r.vertices) / 3));
-  }
-  return series;
 }
 
 // meshopt_simplify() to the vertex count of `ours`, then `repeats` more runs
@@ -405,7 +295,7 @@ int main(int argc, char** argv)
      << "- `approximate_triangle_mesh()` with `CGAL::Sequential_tag` unless noted, `random_seed(0)`, default "
         "`number_of_iterations`; one call per row. Memory: glibc's default regime unless noted, where each call "
         "maps its large arrays afresh and pays the page faults of their first touch, expensive in a virtual "
-        "machine (see `RESULTS_classification.md`)\n\n";
+        "machine (see the classification throughput report)\n\n";
 
   md << "## Inputs\n\n"
      << "Peak memory: `getrusage` `ru_maxrss` after the runs on the input"

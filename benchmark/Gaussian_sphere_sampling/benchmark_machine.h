@@ -5,6 +5,7 @@
 
 #include <sys/resource.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
@@ -26,6 +27,45 @@ inline std::string first_value(const char* file, const std::string& key)
       return start == std::string::npos ? "" : line.substr(start);
     }
   return "unknown";
+}
+
+// Wall-clock and processor seconds. On a shared machine the processor time of
+// a sequential call is less disturbed by the other processes than its wall
+// clock: it does not count the time the call waits for a core.
+struct Times
+{
+  double wall = 0, cpu = 0;
+};
+
+inline double cpu_seconds()
+{
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+class Stopwatch
+{
+public:
+  Stopwatch() : wall_(std::chrono::steady_clock::now()), cpu_(cpu_seconds()) {}
+  Times elapsed() const
+  {
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_).count(), cpu_seconds() - cpu_};
+  }
+
+private:
+  std::chrono::steady_clock::time_point wall_;
+  double cpu_;
+};
+
+// The peak resident memory of this process since it started, or since the
+// last reset_peak_memory(): VmHWM of /proc/self/status. Unlike getrusage's
+// ru_maxrss, it starts afresh in a program started by exec(), whatever the
+// memory of the process that started it.
+inline double peak_resident_mib()
+{
+  return std::atof(first_value("/proc/self/status", "VmHWM").c_str()) / 1024.0;
 }
 
 inline double peak_memory_mib()

@@ -1,0 +1,637 @@
+#!/usr/bin/env python3
+"""Regenerates the benchmark report of the Gaussian sphere sampling approximation.
+
+    python3 benchmark/run_benchmarks.py --mode quick   # under 5 minutes on 2 cores
+    python3 benchmark/run_benchmarks.py --mode full    # everything, into benchmark/
+    python3 benchmark/run_benchmarks.py --mode smoke   # the harness on one small mesh (ctest)
+
+It builds nothing: run scripts/setup.sh (or cmake --build build) first. It runs
+the programs of benchmark/Gaussian_sphere_sampling/ and writes, into the
+output folder (benchmark/ in full mode, build/benchmark_<mode>/ otherwise):
+
+    RESULTS.md        the tables, the machine, the date and the commit
+    results/*.csv     the raw figures, one row per measured run
+    plots/*.png       error against vertex count, time against input size,
+                      the paper's Figures 8, 9 and 10 (gnuplot)
+    pictures/*.png    a few approximations beside their input (f3d, full mode)
+
+Exit codes: 0 done, 1 usage or a failed check of the harness, 2 a program or
+an input is missing. Benchmarks are not tests: nothing here judges a time.
+"""
+
+import argparse
+import csv
+import datetime
+import math
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+METHODS = ["ours", "vsa", "gh", "lt", "meshopt", "openmesh"]
+PEERS = METHODS[1:]
+METHOD_NAMES = {
+    "ours": "ours (Gaussian sphere sampling)",
+    "vsa": "CGAL VSA",
+    "gh": "CGAL edge collapse, Garland-Heckbert",
+    "lt": "CGAL edge collapse, Lindstrom-Turk",
+    "meshopt": "meshoptimizer meshopt_simplify",
+    "openmesh": "OpenMesh decimater, ModQuadric",
+}
+# gnuplot colours, one per method, the same in every plot.
+COLOURS = {"ours": "#d62728", "vsa": "#1f77b4", "gh": "#2ca02c", "lt": "#9467bd",
+           "meshopt": "#ff7f0e", "openmesh": "#8c564b"}
+
+# The paper's Figure 8: vertex counts at levels 3, 2 and 1.
+PAPER_FIGURE_8 = {"triceratops": {3: 1650, 2: 820, 1: 202}, "fandisk": {3: 146, 2: 69, 1: 42}}
+
+ALL_MESHES = ["fandisk", "triceratops", "bunny00", "armadillo", "lion", "elephant", "camel",
+              "ChineseDragon-10kv", "knot1", "mech-holes-shark", "elephant-with-holes"]
+
+
+class Mode:
+    def __init__(self, meshes, levels, paper_meshes, deviations, vsa_tries, scaled, process_meshes,
+                 programs, pictures):
+        self.meshes = meshes                  # CGAL's meshes, every method at every level
+        self.levels = levels
+        self.paper_meshes = paper_meshes      # Figures 9 and 10 on these
+        self.deviations = deviations          # ours by max_normal_deviation
+        self.vsa_tries = vsa_tries
+        self.scaled = scaled                  # (mesh, Loop steps, methods, levels)
+        self.process_meshes = process_meshes  # whole-process runs at level 2
+        self.programs = programs              # the classification and scaling programs too
+        self.pictures = pictures
+
+
+MODES = {
+    "smoke": Mode(["fandisk"], [2], [], [], 3, [], ["fandisk"], False, False),
+    "quick": Mode(["fandisk", "triceratops"], [1, 2, 3, 4], ["fandisk", "triceratops"], [10],
+                  4, [("bunny00", 1, "gh,lt,meshopt,openmesh", "2")], ["fandisk", "triceratops"], False, False),
+    "full": Mode(ALL_MESHES, [1, 2, 3, 4], ["fandisk", "triceratops"], [5, 10, 20, 30], 10,
+                 [("bunny00", 1, "vsa,gh,lt,meshopt,openmesh", "2,3"), ("bunny00", 2, "gh,lt,meshopt,openmesh", "2,3"),
+                  ("bunny00", 3, "gh,lt,meshopt,openmesh", "2")],
+                 ALL_MESHES + ["bunny00_x1", "bunny00_x2", "bunny00_x3"], True, True),
+}
+
+
+def fail(message, code=1):
+    print("error: " + message, file=sys.stderr)
+    sys.exit(code)
+
+
+def run(command, **kwargs):
+    print("+ " + " ".join(command), file=sys.stderr, flush=True)
+    return subprocess.run(command, check=True, **kwargs)
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def number(row, key):
+    try:
+        return float(row[key])
+    except (KeyError, ValueError):
+        return -1.0
+
+
+def fixed(x, digits):
+    return "-" if x is None or x < 0 else f"{x:.{digits}f}"
+
+
+def gauss_triangles(level):
+    return 8 * 4 ** level
+
+
+# --------------------------------------------------------------------- runs
+
+def measure_meshes(args, mode, out, work):
+    """approximation_quality measure on every mesh; the rows of all of them."""
+    quality = os.path.join(args.bin, "approximation_quality")
+    inputs = []  # (name, path, extra options)
+    for name in mode.meshes:
+        extra = []
+        if name in mode.paper_meshes:
+            extra += ["--ours-levels", "0,5,6", "--iteration-series", "2,3"]
+        if mode.deviations:
+            extra += ["--deviations", ",".join(str(d) for d in mode.deviations)]
+        inputs.append((name, os.path.join(args.data, name + ".off"), extra))
+    for name, steps, methods, levels in mode.scaled:
+        path = os.path.join(work, f"{name}_x{steps}.off")
+        run([quality, "subdivide", "--input", os.path.join(args.data, name + ".off"), "--steps", str(steps),
+             "--output", path])
+        inputs.append((f"{name}_x{steps}", path, ["--methods", methods, "--levels", levels]))
+    for name, path, _ in inputs:
+        if not os.path.isfile(path):
+            fail(f"missing input mesh {path}", 2)
+
+    rows = []
+    os.makedirs(os.path.join(work, "outputs"), exist_ok=True)
+    for name, path, extra in inputs:
+        csv_path = os.path.join(out, "results", f"quality_{name}.csv")
+        command = [quality, "measure", "--input", path, "--name", name, "--csv", csv_path,
+                   "--vsa-tries", str(mode.vsa_tries), "--outputs", os.path.join(work, "outputs")]
+        if "--levels" not in extra:
+            command += ["--levels", ",".join(str(l) for l in mode.levels)]
+        run(command + extra)
+        rows += read_csv(csv_path)
+    return rows, {name: path for name, path, _ in inputs}
+
+
+def process_runs(args, mode, rows, paths, work):
+    """Each method at level 2 in a process of its own: whole-process seconds and peak memory."""
+    quality = os.path.join(args.bin, "approximation_quality")
+    result = []
+    for name in mode.process_meshes:
+        at_level = [r for r in rows if r["mesh"] == name and r["study"] == "levels" and r["setting"] == "2"]
+        for r in at_level:
+            method = r["method"]
+            command = [quality, "run", method, "--input", paths[name],
+                       "--output", os.path.join(work, f"process_{name}_{method}.off")]
+            if method == "ours":
+                command += ["--level", "2"]
+            else:
+                command += ["--target", r["target_vertices"]]
+            if method in ("vsa", "meshopt"):
+                command += ["--parameter", r["parameter"]]
+            print("+ " + " ".join(command), file=sys.stderr, flush=True)
+            start = time.perf_counter()
+            done = subprocess.run(command, stdout=subprocess.PIPE, text=True)
+            seconds = time.perf_counter() - start
+            fields = dict(item.split("=", 1) for item in done.stdout.split() if "=" in item)
+            result.append({"mesh": name, "input_faces": r["input_faces"], "method": method,
+                           "exit_code": done.returncode, "vertices": fields.get("vertices", ""),
+                           "algorithm_seconds": fields.get("seconds", ""),
+                           "process_seconds": f"{seconds:.4f}", "peak_mib": fields.get("peak_mib", "")})
+    return result
+
+
+def write_csv(path, rows):
+    if not rows:
+        return
+    with open(path, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+def other_programs(args, out):
+    """The classification throughput and scaling programs, each with its own report."""
+    reports = []
+    # The scaling program's 4.8 million face bunny is left out (--quick): the
+    # measures above have it already.
+    for program, options in (("classification_throughput", []), ("approximation_scaling", ["--quick"])):
+        path = os.path.join(out, "results", program + ".md")
+        run([os.path.join(args.bin, program), "--output", path] + options, stdout=subprocess.DEVNULL)
+        reports.append((program, path))
+    return reports
+
+
+# -------------------------------------------------------------------- plots
+
+def gnuplot(script, work):
+    path = os.path.join(work, "plot.gp")
+    with open(path, "w") as f:
+        f.write(script)
+    run(["gnuplot", path])
+
+
+def data_file(work, name, points):
+    path = os.path.join(work, name + ".dat")
+    with open(path, "w") as f:
+        for p in points:
+            f.write(" ".join(str(x) for x in p) + "\n")
+    return path
+
+
+def plot_header(png, width, height):
+    return (f"set terminal pngcairo size {width},{height} font 'sans,10'\nset output '{png}'\n"
+            "set termoption noenhanced\nset grid\nset key top right font 'sans,8'\n")
+
+
+def level_rows(rows):
+    return [r for r in rows if r["study"] == "levels" and number(r, "hausdorff_pct") >= 0]
+
+
+def plot_error_against_vertices(rows, key, label, png, work):
+    meshes = list(dict.fromkeys(r["mesh"] for r in level_rows(rows)))
+    columns = min(4, len(meshes))
+    lines = (len(meshes) + columns - 1) // columns
+    script = plot_header(png, 420 * columns, 320 * lines)
+    script += f"set multiplot layout {lines},{columns}\nset logscale xy\nset key bottom left\n"
+    script += f"set xlabel 'output vertices'\nset ylabel '{label}'\n"
+    for mesh in meshes:
+        plots = []
+        for method in METHODS:
+            points = sorted((number(r, "vertices"), number(r, key)) for r in level_rows(rows)
+                            if r["mesh"] == mesh and r["method"] == method and number(r, key) > 0)
+            if points:
+                path = data_file(work, f"ev_{key}_{mesh}_{method}", points)
+                plots.append(f"'{path}' with linespoints lc rgb '{COLOURS[method]}' pt 7 ps 0.6 title '{method}'")
+        script += f"set title '{mesh}'\nplot " + ", ".join(plots) + "\n"
+    script += "unset multiplot\n"
+    gnuplot(script, work)
+
+
+def plot_time_against_size(rows, processes, png, work):
+    script = plot_header(png, 1260, 420)
+    script += "set multiplot layout 1,3\nset logscale xy\nset xlabel 'input faces'\nset key top left font 'sans,8'\n"
+    panels = [("algorithm seconds (level 2 vertex count)", [(number(r, "input_faces"), number(r, "seconds"), r["method"])
+                                                            for r in level_rows(rows) if r["setting"] == "2"]),
+              ("whole-process seconds", [(float(p["input_faces"]), float(p["process_seconds"]), p["method"])
+                                         for p in processes if p["exit_code"] == 0]),
+              ("peak resident MiB", [(float(p["input_faces"]), float(p["peak_mib"]), p["method"])
+                                     for p in processes if p["exit_code"] == 0 and p["peak_mib"]])]
+    for title, points in panels:
+        plots = []
+        for method in METHODS:
+            mine = sorted((x, y) for x, y, m in points if m == method and y > 0)
+            if mine:
+                path = data_file(work, f"ts_{len(plots)}_{title[:4]}_{method}", mine)
+                plots.append(f"'{path}' with linespoints lc rgb '{COLOURS[method]}' pt 7 ps 0.6 title '{method}'")
+        if plots:
+            script += f"set title '{title}'\nset ylabel '{title}'\nplot " + ", ".join(plots) + "\n"
+    script += "unset multiplot\n"
+    gnuplot(script, work)
+
+
+def ours(rows, mesh, study):
+    return [r for r in rows if r["mesh"] == mesh and r["method"] == "ours" and r["study"] == study
+            and number(r, "hausdorff_pct") >= 0]
+
+
+def plot_paper_figures(rows, mode, plots, work):
+    """Figures 8, 9 and 10 of the paper, from our runs of ours."""
+    made = []
+    meshes = [m for m in ("triceratops", "fandisk") if m in mode.paper_meshes]
+    if not meshes:
+        return made
+    # Figure 8: vertex count and error against the level, beside the paper's counts.
+    png = os.path.join(plots, "figure8_level.png")
+    script = plot_header(png, 900, 400) + "set multiplot layout 1,2\nset xlabel 'level'\nset xtics 1\nset key top left\n"
+    for mesh in meshes:
+        mine = sorted((int(r["setting"]), number(r, "vertices"), number(r, "hausdorff_pct"))
+                      for r in ours(rows, mesh, "levels") if 1 <= int(r["setting"]) <= 3)
+        paper = sorted(PAPER_FIGURE_8[mesh].items())
+        a = data_file(work, f"f8_{mesh}", mine)
+        b = data_file(work, f"f8p_{mesh}", paper)
+        script += (f"set title '{mesh}'\nset ylabel 'output vertices'\nset y2label 'Hausdorff, % of diagonal'\n"
+                   "set ytics nomirror\nset y2tics\n"
+                   f"plot '{a}' using 1:2 with linespoints pt 7 lc rgb '#d62728' title 'ours: vertices', "
+                   f"'{b}' using 1:2 with linespoints pt 5 lc rgb '#555555' title 'paper: vertices', "
+                   f"'{a}' using 1:3 axes x1y2 with linespoints pt 9 dt 2 lc rgb '#1f77b4' title 'ours: Hausdorff'\n")
+    gnuplot(script + "unset multiplot\n", work)
+    made.append(png)
+    # Figure 9: error against the number of Gauss sphere samples (triangles).
+    png = os.path.join(plots, "figure9_samples.png")
+    script = plot_header(png, 640, 420) + ("set logscale xy\nset xlabel 'Gauss sphere triangles (8 x 4^level)'\n"
+                                           "set ylabel 'Hausdorff, % of diagonal'\n")
+    curves = []
+    for mesh, colour in zip(meshes, ("#d62728", "#1f77b4")):
+        points = sorted((gauss_triangles(int(r["setting"])), number(r, "hausdorff_pct"), number(r, "mean_pct"))
+                        for r in ours(rows, mesh, "levels"))
+        path = data_file(work, f"f9_{mesh}", points)
+        curves += [f"'{path}' using 1:2 with linespoints pt 7 lc rgb '{colour}' title '{mesh}: Hausdorff'",
+                   f"'{path}' using 1:3 with linespoints pt 6 dt 2 lc rgb '{colour}' title '{mesh}: mean'"]
+    gnuplot(script + "plot " + ", ".join(curves) + "\n", work)
+    made.append(png)
+    # Figure 10: error and vertex count against the iteration.
+    png = os.path.join(plots, "figure10_iterations.png")
+    script = plot_header(png, 900, 440) + "set multiplot layout 1,2\nset xlabel 'iterations'\nset key below\n"
+    for mesh in meshes:
+        curves = []
+        for level, colour in (("2", "#d62728"), ("3", "#1f77b4")):
+            points = sorted((int(r["setting"]), number(r, "vertices"), number(r, "hausdorff_pct"))
+                            for r in ours(rows, mesh, "iterations") if r["note"] == f"level {level}")
+            if points:
+                path = data_file(work, f"f10_{mesh}_{level}", points)
+                curves += [f"'{path}' using 1:2 with linespoints pt 7 lc rgb '{colour}' title 'L{level}: vertices'",
+                           f"'{path}' using 1:3 axes x1y2 with linespoints pt 6 dt 2 lc rgb '{colour}' "
+                           f"title 'L{level}: Hausdorff'"]
+        script += (f"set title '{mesh}'\nset logscale x\nset logscale y\nset ylabel 'output vertices'\n"
+                   "set y2label 'Hausdorff, % of diagonal'\nset ytics nomirror\nset y2tics\nplot "
+                   + ", ".join(curves) + "\n")
+    gnuplot(script + "unset multiplot\n", work)
+    made.append(png)
+    return made
+
+
+def render_pictures(rows, paths, out, work):
+    """The input beside ours, GH and VSA at level 2 (f3d under xvfb), when f3d is there."""
+    made = []
+    if not (shutil.which("f3d") and shutil.which("xvfb-run") and shutil.which("convert")):
+        return made
+    os.makedirs(os.path.join(out, "pictures"), exist_ok=True)
+    for mesh in ("fandisk", "triceratops", "bunny00"):
+        if mesh not in paths:
+            continue
+        files = [paths[mesh]] + [os.path.join(work, "outputs", f"{mesh}_{m}_L2.off") for m in ("ours", "gh", "vsa")]
+        tiles = []
+        for i, f in enumerate(files):
+            if not os.path.isfile(f):
+                break
+            tile = os.path.join(work, f"tile_{mesh}_{i}.png")
+            subprocess.run(["xvfb-run", "-a", "f3d", "--output=" + tile, "--resolution=400,320",
+                            "--camera-azimuth-angle=30", "--camera-elevation-angle=20", "--edges", "-y", f],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            tiles.append(tile)
+        if len(tiles) == len(files) and all(os.path.isfile(t) for t in tiles):
+            png = os.path.join(out, "pictures", f"{mesh}_level2.png")
+            run(["convert"] + tiles + ["+append", png])
+            made.append(png)
+    return made
+
+
+# ------------------------------------------------------------------- report
+
+def machine_lines(mode_name, started, minutes, load_before):
+    def first(path, key):
+        try:
+            with open(path) as f:
+                for line in f:
+                    if line.startswith(key):
+                        return line.split(":", 1)[1].strip()
+        except OSError:
+            pass
+        return "unknown"
+
+    def version(package):
+        done = subprocess.run(["dpkg-query", "-W", "-f=${Version}", package], stdout=subprocess.PIPE,
+                              stderr=subprocess.DEVNULL, text=True)
+        return done.stdout or "unknown"
+
+    def git(*a):
+        done = subprocess.run(["git", "-C", ROOT] + list(a), stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                              text=True)
+        return done.stdout.strip()
+
+    commit = git("rev-parse", "--short", "HEAD") or "unknown"
+    if git("status", "--porcelain", "--untracked-files=no"):
+        commit += " (with uncommitted changes)"
+    memory = float(first("/proc/meminfo", "MemTotal").split()[0]) / 1024 / 1024
+    with open("/proc/loadavg") as f:
+        load_after = " / ".join(f.read().split()[:3])
+    return [f"- Mode: `{mode_name}`; date: {started:%Y-%m-%d %H:%M} UTC; whole run {minutes:.1f} min",
+            f"- Commit: {commit}",
+            f"- Machine: {first('/proc/cpuinfo', 'model name')}, {os.cpu_count()} hardware threads, "
+            f"{memory:.1f} GiB; {platform.system()} {platform.release()}",
+            f"- Load average (1 / 5 / 15 min): {load_before} before, {load_after} after; the machine is shared, "
+            "so times are compared as ratios measured in the same run",
+            f"- Packages: CGAL {version('libcgal-dev')}, meshoptimizer {version('libmeshoptimizer-dev')}, "
+            f"OpenMesh {version('libopenmesh-dev')}, Eigen {version('libeigen3-dev')}, g++ {version('g++')}"]
+
+
+def table(header, alignments, body):
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join(alignments) + "|"]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in body]
+    return "\n".join(lines)
+
+
+def summary_table(rows):
+    """Per peer, over the mesh/level pairs both measured: ours' Hausdorff and time as ratios."""
+    body = []
+    by_pair = {}
+    for r in level_rows(rows):
+        by_pair.setdefault((r["mesh"], r["setting"]), {})[r["method"]] = r
+    for peer in PEERS:
+        error_ratios, mean_ratios, time_ratios, wins = [], [], [], 0
+        for pair in by_pair.values():
+            if "ours" in pair and peer in pair:
+                a, b = pair["ours"], pair[peer]
+                if number(b, "hausdorff_pct") > 0:
+                    error_ratios.append(number(a, "hausdorff_pct") / number(b, "hausdorff_pct"))
+                    wins += number(a, "hausdorff_pct") < number(b, "hausdorff_pct")
+                if number(b, "mean_pct") > 0:
+                    mean_ratios.append(number(a, "mean_pct") / number(b, "mean_pct"))
+                if number(b, "seconds") > 0:
+                    time_ratios.append(number(a, "seconds") / number(b, "seconds"))
+        if error_ratios:
+            body.append([METHOD_NAMES[peer], len(error_ratios), f"{wins} of {len(error_ratios)}",
+                         fixed(statistics.median(error_ratios), 2),
+                         f"{min(error_ratios):.2f} to {max(error_ratios):.2f}",
+                         fixed(statistics.median(mean_ratios), 2) if mean_ratios else "-",
+                         fixed(statistics.median(time_ratios), 2) if time_ratios else "-"])
+    return table(["peer", "pairs", "ours has the lower Hausdorff", "Hausdorff ours / peer: median", "range",
+                  "mean distance ours / peer: median", "seconds ours / peer: median"],
+                 [":---", "---:", "---:", "---:", "---:", "---:", "---:"], body)
+
+
+def quality_tables(rows):
+    out = []
+    for mesh in dict.fromkeys(r["mesh"] for r in rows):
+        mine = [r for r in rows if r["mesh"] == mesh and r["study"] == "levels"]
+        if not mine:
+            continue
+        first = mine[0]
+        out.append(f"### {mesh} ({first['input_vertices']} vertices, {first['input_faces']} faces)\n")
+        body = []
+        for r in sorted(mine, key=lambda r: (int(r["setting"]), METHODS.index(r["method"]))):
+            note = r["note"]
+            if r["output"] != "mesh":
+                note = (note + "; " if note else "") + r["output"]
+            if r["method"] in ("ours", "vsa") and r["valid"] == "0":
+                note = (note + "; " if note else "") + "not a valid 2-manifold"
+            body.append([r["setting"], r["method"], r["vertices"], fixed(number(r, "hausdorff_pct"), 3),
+                         fixed(number(r, "mean_pct"), 4), fixed(number(r, "max_normal_angle_deg"), 1),
+                         fixed(number(r, "p95_normal_angle_deg"), 1), fixed(number(r, "mean_normal_angle_deg"), 2),
+                         fixed(number(r, "seconds"), 3), note])
+        out.append(table(["level", "method", "vertices", "Hausdorff %", "mean %", "normals: max deg", "p95 deg",
+                          "mean deg", "seconds", "notes"],
+                         ["---:", ":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", ":---"], body) + "\n")
+    return "\n".join(out)
+
+
+def stage_table(rows):
+    body = []
+    for r in rows:
+        if r["method"] == "ours" and r["study"] in ("levels", "deviation"):
+            setting = ("L" if r["study"] == "levels" else "deviation ") + r["setting"]
+            body.append([r["mesh"], setting, r["vertices"], r["iterations"], "yes" if r["converged"] == "1" else "no",
+                         fixed(number(r, "seconds_classification"), 3), fixed(number(r, "seconds_cleanup"), 3),
+                         fixed(number(r, "seconds_triangulation"), 3), fixed(number(r, "seconds"), 3),
+                         fixed(number(r, "hausdorff_pct"), 3)])
+    return table(["mesh", "setting", "vertices", "iterations", "converged", "classification s", "cleanup s",
+                  "wiring and triangulation s", "whole call s", "Hausdorff %"],
+                 [":---", ":---", "---:", "---:", ":---", "---:", "---:", "---:", "---:", "---:"], body)
+
+
+def paper_tables(rows, mode):
+    out = []
+    meshes = [m for m in ("triceratops", "fandisk") if m in mode.paper_meshes]
+    if not meshes:
+        return "Not run in this mode."
+    body = []
+    for mesh in meshes:
+        for level in (3, 2, 1):
+            r = [x for x in ours(rows, mesh, "levels") if x["setting"] == str(level)]
+            if r:
+                body.append([mesh, level, PAPER_FIGURE_8[mesh][level], r[0]["vertices"],
+                             fixed(number(r[0], "vertices") / PAPER_FIGURE_8[mesh][level], 2),
+                             fixed(number(r[0], "hausdorff_pct"), 3)])
+    out.append("**Figure 8** (vertex count against level):\n\n" + table(
+        ["mesh", "level", "paper: vertices", "ours: vertices", "ours / paper", "ours: Hausdorff %"],
+        [":---", "---:", "---:", "---:", "---:", "---:"], body))
+    body = []
+    for mesh in meshes:
+        for r in sorted(ours(rows, mesh, "levels"), key=lambda r: int(r["setting"])):
+            body.append([mesh, r["setting"], gauss_triangles(int(r["setting"])), r["vertices"],
+                         fixed(number(r, "hausdorff_pct"), 3), fixed(number(r, "mean_pct"), 4)])
+    out.append("**Figure 9** (error against Gauss sphere samples):\n\n" + table(
+        ["mesh", "level", "Gauss triangles", "vertices", "Hausdorff %", "mean %"],
+        [":---", "---:", "---:", "---:", "---:", "---:"], body))
+    body = []
+    for mesh in meshes:
+        for r in sorted(ours(rows, mesh, "iterations"), key=lambda r: (r["note"], int(r["setting"]))):
+            body.append([mesh, r["note"].replace("level ", ""), r["setting"], r["iterations"], r["vertices"],
+                         fixed(number(r, "hausdorff_pct"), 3), fixed(number(r, "mean_pct"), 4)])
+    out.append("**Figure 10** (error and vertex count against iteration; a series stops once an iteration "
+               "removes no vertex):\n\n" + table(
+                   ["mesh", "level", "iteration cap", "iterations run", "vertices", "Hausdorff %", "mean %"],
+                   [":---", "---:", "---:", "---:", "---:", "---:", "---:"], body))
+    return "\n\n".join(out)
+
+
+def process_table(processes):
+    body = []
+    for p in processes:
+        overhead = "-"
+        if p["exit_code"] == 0 and p["algorithm_seconds"]:
+            overhead = fixed(float(p["process_seconds"]) - float(p["algorithm_seconds"]), 3)
+        body.append([p["mesh"], p["input_faces"], p["method"], p["exit_code"], p["vertices"] or "-",
+                     fixed(float(p["algorithm_seconds"] or -1), 3), fixed(float(p["process_seconds"]), 3), overhead,
+                     fixed(float(p["peak_mib"] or -1), 0)])
+    return table(["mesh", "input faces", "method", "exit", "vertices", "algorithm s", "whole process s",
+                  "reading, conversions, writing s", "peak MiB"],
+                 [":---", "---:", ":---", "---:", "---:", "---:", "---:", "---:", "---:"], body)
+
+
+def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports, header):
+    rel = lambda p: os.path.relpath(p, out)
+    md = ["# Benchmark report: Gaussian sphere sampling surface approximation", "",
+          f"Produced by `python3 benchmark/run_benchmarks.py --mode {mode_name}`; raw figures in `results/`.", ""]
+    md += header + [""]
+    md += ["## How it is measured", "",
+           "- **Inputs**: CGAL's data meshes (`data/meshes` of Debian's `libcgal-demo`); `bunny00_xS` is "
+           "`bunny00.off` Loop-subdivided S times by CGAL's `Subdivision_method_3`.",
+           "- **Ours**: `approximate_triangle_mesh()` with `Sequential_tag`, `random_seed(0)`, at levels "
+           f"{', '.join(str(l) for l in mode.levels)} (more levels and `max_normal_deviation` below), "
+           "at most 100 iterations, stopping at the first that removes no vertex.",
+           "- **Peers, driven to our vertex count at each level**: CGAL VSA (`HIERARCHICAL` seeding, 30 "
+           f"iterations; `max_number_of_proxies` searched, at most {mode.vsa_tries} runs, until its anchors are "
+           "within 3 % of our count); CGAL `edge_collapse` with `GarlandHeckbert_plane_policies` and with the "
+           "Lindstrom-Turk cost and placement, stopped at our count; `meshopt_simplify` (`target_error` 1, no "
+           "option; target index count searched until within 1 %); OpenMesh's `DecimaterT` with `ModQuadricT` "
+           "(no error bound) `decimate_to` our count. All in double precision except meshoptimizer (float).",
+           "- **Errors**: symmetric Hausdorff distance by `PMP::bounded_error_symmetric_Hausdorff_distance` "
+           "(error bound 1e-4 of the diagonal); mean distance over 100000 points sampled uniformly on each mesh, "
+           "both directions averaged; both in percent of the input's bounding-box diagonal. Normal deviation: "
+           "for each input face, the angle between its normal and that of the output face nearest to its "
+           "centroid (the face that replaces it), the largest, the 95th percentile and the mean by area.",
+           "- **Times**: algorithm seconds are the wall clock of the call alone (no I/O, no conversion into the "
+           "peer's data structure; for VSA the run kept by the search; for meshoptimizer the run kept). "
+           "Whole-process runs start one program per method that reads the OFF file, runs, writes the output "
+           "OFF file and reports its peak resident memory (`VmHWM`).",
+           ""]
+    md += ["## Summary", "", summary_table(rows), "",
+           "Ratios below 1 favour ours. A peer that could not reach our vertex count says so in the notes.", ""]
+    if plots:
+        md += ["## Plots", ""] + [f"![{os.path.basename(p)}]({rel(p)})" for p in plots] + [""]
+    md += ["## Error, normal deviation and time at equal vertex count", "", quality_tables(rows), ""]
+    md += ["## Ours: iterations and stages", "", stage_table(rows), ""]
+    md += ["## The paper's figures reproduced", "", paper_tables(rows, mode), ""]
+    md += ["## Whole-process runs at level 2", "", process_table(processes), ""]
+    if pictures:
+        md += ["## Pictures", "", "Left to right: the input, ours, Garland-Heckbert and VSA at our level 2 "
+               "vertex count.", ""] + [f"![{os.path.basename(p)}]({rel(p)})" for p in pictures] + [""]
+    for program, path in reports:
+        with open(path) as f:
+            body = f.read().splitlines()
+        md += [f"## {program}", "", f"Its own report, `results/{os.path.basename(path)}`, follows.", ""]
+        md += ["#" + line if line.startswith("#") else line for line in body[1:]] + [""]
+    path = os.path.join(out, "RESULTS.md")
+    with open(path + ".tmp", "w") as f:
+        f.write("\n".join(md))
+    os.replace(path + ".tmp", path)
+    return path
+
+
+# -------------------------------------------------------------------- check
+
+def check(rows, processes, plots, report, mode):
+    """What the harness promises, whatever the timings: a failed check is an error of the harness."""
+    problems = []
+    for mesh in mode.meshes:
+        for level in mode.levels:
+            for method in METHODS:
+                r = [x for x in rows if x["mesh"] == mesh and x["study"] == "levels" and x["setting"] == str(level)
+                     and x["method"] == method]
+                if not r or number(r[0], "vertices") <= 0 or number(r[0], "hausdorff_pct") < 0 \
+                        or number(r[0], "max_normal_angle_deg") < 0:
+                    problems.append(f"{mesh} level {level} {method}: no measured output")
+    for mesh in mode.process_meshes:
+        for method in METHODS:
+            p = [x for x in processes if x["mesh"] == mesh and x["method"] == method]
+            if mesh in mode.meshes and (not p or p[0]["exit_code"] != 0 or not p[0]["peak_mib"]):
+                problems.append(f"{mesh} {method}: whole-process run failed")
+    for p in plots + [report]:
+        if not os.path.isfile(p) or os.path.getsize(p) == 0:
+            problems.append(f"{p} was not written")
+    return problems
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--mode", choices=sorted(MODES), default="quick")
+    parser.add_argument("--bin", default=os.path.join(ROOT, "build", "bin"), help="folder of the built programs")
+    parser.add_argument("--data", default=os.path.join(ROOT, "data", "meshes"), help="CGAL's data/meshes folder")
+    parser.add_argument("--out", help="output folder (default: benchmark/ in full mode, else build/benchmark_MODE)")
+    args = parser.parse_args()
+    mode = MODES[args.mode]
+    out = args.out or (HERE if args.mode == "full" else os.path.join(ROOT, "build", "benchmark_" + args.mode))
+    for program in ("approximation_quality", "classification_throughput", "approximation_scaling"):
+        if not os.access(os.path.join(args.bin, program), os.X_OK):
+            fail(f"{program} not found in {args.bin}: build the project first (scripts/setup.sh)", 2)
+    if not shutil.which("gnuplot"):
+        fail("gnuplot not found (Debian package gnuplot-nox)", 2)
+    os.makedirs(os.path.join(out, "results"), exist_ok=True)
+    plots_dir = os.path.join(out, "plots")
+    os.makedirs(plots_dir, exist_ok=True)
+
+    started = datetime.datetime.utcnow()
+    with open("/proc/loadavg") as f:
+        load_before = " / ".join(f.read().split()[:3])
+    clock = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="gss_benchmark_") as work:
+        rows, paths = measure_meshes(args, mode, out, work)
+        write_csv(os.path.join(out, "results", "quality.csv"), rows)
+        processes = process_runs(args, mode, rows, paths, work)
+        write_csv(os.path.join(out, "results", "processes.csv"), processes)
+        reports = other_programs(args, out) if mode.programs else []
+        plots = [os.path.join(plots_dir, "error_against_vertices.png"),
+                 os.path.join(plots_dir, "mean_error_against_vertices.png"),
+                 os.path.join(plots_dir, "time_against_size.png")]
+        plot_error_against_vertices(rows, "hausdorff_pct", "Hausdorff, % of diagonal", plots[0], work)
+        plot_error_against_vertices(rows, "mean_pct", "mean distance, % of diagonal", plots[1], work)
+        plot_time_against_size(rows, processes, plots[2], work)
+        plots += plot_paper_figures(rows, mode, plots_dir, work)
+        pictures = render_pictures(rows, paths, out, work) if mode.pictures else []
+        minutes = (time.perf_counter() - clock) / 60
+        report = write_report(out, args.mode, mode, rows, processes, plots, pictures, reports,
+                              machine_lines(args.mode, started, minutes, load_before))
+    problems = check(rows, processes, plots, report, mode)
+    for p in problems:
+        print("check failed: " + p, file=sys.stderr)
+    print(f"wrote {report}", file=sys.stderr)
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
