@@ -5,7 +5,9 @@
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_H
 
 /// \file Gaussian_sphere_sampling.h
-/// Includes the whole public interface of the package.
+/// \brief Includes the whole public interface of the package: the named
+/// parameters, `Gauss_sphere`, `detect_feature_edges()`,
+/// `compute_feature_persistence()` and `approximate_triangle_mesh()`.
 
 #include <CGAL/Gaussian_sphere_sampling/named_parameters.h>
 #include <CGAL/Gaussian_sphere_sampling/Gauss_sphere.h>

@@ -74,8 +74,12 @@ class Gauss_sphere
 public:
   /// \name Types
   /// @{
+
+  /// The geometric traits class, the template parameter `GeomTraits`.
   typedef GeomTraits Geom_traits;
+  /// The number type of the kernel.
   typedef typename GeomTraits::FT FT;
+  /// A direction: only the direction of a vector matters to the queries, not its length.
   typedef typename GeomTraits::Vector_3 Vector_3;
   /// A rotation about the origin.
   typedef typename GeomTraits::Aff_transformation_3 Aff_transformation_3;
@@ -95,7 +99,13 @@ public:
 
   /// builds the sphere of level `level` in its canonical orientation, the
   /// octahedron's vertices on the coordinate axes.
+  /// \param level the subdivision level
   /// \pre `level <= max_level`
+  /// \throws std::invalid_argument if `level > max_level` (in every build, not only in debug)
+  ///
+  /// The triangulation of each level is built once per program, on first use,
+  /// and shared by all spheres of that level (under a lock, so that spheres
+  /// can be built from several threads).
   explicit Gauss_sphere(std::size_t level = 2)
     : hierarchy_(shared_hierarchy(level))
   {
@@ -103,7 +113,11 @@ public:
   }
 
   /// builds the sphere of level `level` rotated by `rotation`.
-  /// \pre `level <= max_level`, `rotation` is a rotation about the origin.
+  /// \param level the subdivision level
+  /// \param rotation the orientation, applied to the canonical one
+  /// \pre `level <= max_level`, and `rotation` is a rotation about the origin
+  /// (see `set_rotation()`).
+  /// \throws std::invalid_argument if `level > max_level`
   Gauss_sphere(std::size_t level, const Aff_transformation_3& rotation)
     : hierarchy_(shared_hierarchy(level))
   {
@@ -112,7 +126,10 @@ public:
 
   /// builds the sphere of level `level` in an orientation drawn uniformly from
   /// all rotations with `rng`.
+  /// \param level the subdivision level
+  /// \param rng the random generator; three numbers are drawn from it
   /// \pre `level <= max_level`
+  /// \throws std::invalid_argument if `level > max_level`
   Gauss_sphere(std::size_t level, CGAL::Random& rng)
     : hierarchy_(shared_hierarchy(level))
   {
@@ -124,8 +141,15 @@ public:
   /// @{
 
   /// orients the sphere by `rotation`, applied to the canonical orientation.
-  /// \pre `rotation` is a rotation about the origin (orthonormal linear part
-  /// with determinant 1 within 1e-9, no translation).
+  /// \param rotation the new orientation
+  /// \pre `rotation` is a rotation about the origin: no translation, a linear
+  /// part whose columns are orthonormal within 1e-9, and a positive determinant.
+  /// Checked by `CGAL_precondition` in debug builds only.
+  ///
+  /// \cgalHeading{Complexity}
+  /// Linear in `number_of_triangles()`: the rotated Gauss vertices and the
+  /// planes of all Gauss edges are recomputed for this sphere (copies made
+  /// before keep their orientation).
   void set_rotation(const Aff_transformation_3& rotation)
   {
     Matrix m;
@@ -139,6 +163,10 @@ public:
 
   /// orients the sphere by a rotation drawn uniformly from all rotations with
   /// `rng`, whatever its current orientation.
+  /// \param rng the random generator; three numbers are drawn from it
+  ///
+  /// \cgalHeading{Complexity}
+  /// Linear in `number_of_triangles()`, as `set_rotation()`.
   void set_random_rotation(CGAL::Random& rng)
   {
     // Uniform unit quaternion (Shoemake, Graphics Gems III): three uniform
@@ -158,50 +186,60 @@ public:
     rotate(m);
   }
 
-  /// the rotation from the canonical orientation to the current one.
+  /// \returns the rotation from the canonical orientation to the current one.
   const Aff_transformation_3& rotation() const { return rotation_; }
   /// @}
 
   /// \name Access
   /// @{
 
-  /// the subdivision level.
+  /// \returns the subdivision level.
   std::size_t level() const { return hierarchy_->level; }
 
-  /// `8 * 4^level()`.
+  /// \returns the number of Gauss triangles, `8 * 4^level()`.
   std::size_t number_of_triangles() const { return hierarchy_->number_of_leaves(); }
 
-  /// `4^(level()+1) + 2`.
+  /// \returns the number of Gauss vertices, `4^(level()+1) + 2`.
   std::size_t number_of_vertices() const { return hierarchy_->vertices.size(); }
 
-  /// the `i`-th Gauss vertex, a unit vector in the current orientation.
+  /// \param i a Gauss vertex index
+  /// \returns the `i`-th Gauss vertex, a unit vector (up to rounding) in the current orientation.
+  /// \pre `i < number_of_vertices()`
   Vector_3 vertex(std::size_t i) const
   {
     const auto& v = data_->vertices[i];
     return Vector_3(v[0], v[1], v[2]);
   }
 
-  /// the indices of the three Gauss vertices of Gauss triangle `t`,
+  /// \param t a Gauss triangle
+  /// \returns the indices of the three Gauss vertices of Gauss triangle `t`,
   /// counterclockwise seen from outside the sphere.
+  /// \pre `t < number_of_triangles()`
   std::array<std::size_t, 3> triangle(Triangle_id t) const
   {
     const auto& tr = hierarchy_->leaf(t);
     return {{tr[0], tr[1], tr[2]}};
   }
 
-  /// the Gauss triangles across the edges `(v0,v1)`, `(v1,v2)` and `(v2,v0)` of `t`.
+  /// \param t a Gauss triangle
+  /// \returns the Gauss triangles across the edges `(v0,v1)`, `(v1,v2)` and
+  /// `(v2,v0)` of `t`, where `(v0,v1,v2)` is `triangle(t)`.
+  /// \pre `t < number_of_triangles()`
   std::array<Triangle_id, 3> neighbors(Triangle_id t) const
   {
     const auto& n = hierarchy_->leaf_neighbors[t];
     return {{n[0], n[1], n[2]}};
   }
 
-  /// the paper's \f$ \epsilon \f$ for this level, in degrees: the largest angle
+  /// \returns the paper's \f$ \epsilon \f$ for this level, in degrees: the largest angle
   /// between two directions inside one Gauss triangle (see the table above).
   double epsilon() const { return hierarchy_->epsilon_degrees; }
 
-  /// the \f$ \epsilon \f$ of level `level`, in degrees, without building a sphere
-  /// the caller keeps. \pre `level <= max_level`
+  /// \param level a subdivision level
+  /// \returns the \f$ \epsilon \f$ of level `level`, in degrees, without building a sphere
+  /// the caller keeps (the level's triangulation is built and cached if it was not yet).
+  /// \pre `level <= max_level`
+  /// \throws std::invalid_argument if `level > max_level`
   static double epsilon(std::size_t level) { return shared_hierarchy(level)->epsilon_degrees; }
   /// @}
 
@@ -211,6 +249,9 @@ public:
   /*!
   returns the Gauss triangle that the direction `d` pierces, or `null_triangle`
   when `d` is the zero vector or has a non-finite coordinate.
+
+  \param d a direction; its length does not matter
+  \returns a Gauss triangle in `[0, number_of_triangles())`, or `null_triangle`
 
   The result is exact with respect to the stored triangulation: the returned
   spherical triangle contains `d` (`contains(pierced_triangle(d), d)` is true);
@@ -268,8 +309,12 @@ public:
     return t;
   }
 
-  /// returns whether the closed spherical triangle `t` contains the direction
-  /// `d`, exactly with respect to the stored triangulation.
+  /// \param t a Gauss triangle
+  /// \param d a direction; its length does not matter
+  /// \returns whether the closed spherical triangle `t` contains the direction
+  /// `d`, exactly with respect to the stored triangulation; `false` for the
+  /// zero vector and for a vector with a non-finite coordinate.
+  /// \pre `t < number_of_triangles()`
   bool contains(Triangle_id t, const Vector_3& d) const
   {
     Query q;

@@ -26,7 +26,10 @@ namespace Gaussian_sphere_sampling {
 
 /*!
 \ingroup PkgGaussianSphereSamplingRef
-What a visitor of `approximate_triangle_mesh()` is told after each iteration.
+\brief What a visitor of `approximate_triangle_mesh()` is told after each iteration.
+
+The counts are those of the iteration that just ended; the times are
+wall-clock seconds measured with `CGAL::Real_timer`.
 */
 struct Approximation_iteration
 {
@@ -46,11 +49,15 @@ struct Approximation_iteration
 
 /*!
 \ingroup PkgGaussianSphereSamplingRef
-The default visitor of `approximate_triangle_mesh()`: does nothing. A visitor is
-any class with `void operator()(const Approximation_iteration&)`.
+\brief The default visitor of `approximate_triangle_mesh()`: does nothing.
+
+A visitor is any copyable class, or lambda, with
+`void operator()(const Approximation_iteration&)`; it is copied into the
+function and called once after each iteration, the last one included.
 */
 struct Null_approximation_visitor
 {
+  /// does nothing.
   void operator()(const Approximation_iteration&) const {}
 };
 
@@ -162,92 +169,126 @@ Each iteration maps the faces to a randomly rotated Gauss sphere, partitions
 the mesh along the feature edges, removes the noise configurations of the
 paper's Figure 7, takes the feature vertices as the vertices of the output,
 wires them around each partition and triangulates each partition. The next
-iteration starts from the output, until an iteration removes no vertex.
+iteration starts from the output, until an iteration removes no vertex or
+`number_of_iterations` iterations are done.
 
 Unlike the paper, no hole is ever filled, and the output keeps the topology of
 the input: each connected component keeps its Euler characteristic and its
 boundary cycles. Every output vertex is an input vertex, with the same
-coordinates.
+coordinates. A boundary cycle with fewer than three feature vertices gets
+vertices promoted until it has three, and the stretches of the mesh boundary
+between two output vertices are subdivided where they deviate from their chord
+by more than the sagitta of an arc turning by \f$ \epsilon \f$. A vertex whose
+removal would break the link condition, or reverse or flatten a face, is kept;
+where the output of an iteration intersects itself, the vertices around the
+intersecting faces are kept and the iteration's triangulation is redone.
+
+The results are given through the output iterators of the named parameters
+`anchors`, `triangles` and `anchor_vertices`; `approximate_triangle_mesh_into()`
+writes them into a mesh instead.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (the
-classification runs in parallel with TBB)
+classification runs in parallel with TBB; the result is the same)
 \tparam TriangleMesh a model of `FaceListGraph`
-\tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+\tparam NamedParameters a sequence of <a href="https://doc.cgal.org/latest/BGL/group__bgl__namedparameters.html">Named Parameters</a>
 
-\param tm the input triangle mesh, 2-manifold and oriented
-\param np an optional sequence of \ref bgl_namedparameters "Named Parameters"
+\param tm the input triangle mesh: a valid polygon mesh, triangulated, with no
+non-manifold vertex; it is not modified (the iterations work on a copy)
+\param np an optional sequence of <a href="https://doc.cgal.org/latest/BGL/group__bgl__namedparameters.html">Named Parameters</a>
 among the ones listed below
 
 \cgalNamedParamsBegin
   \cgalParamNBegin{gauss_sphere_level}
-    \cgalParamDescription{the subdivision level of the Gauss sphere}
-    \cgalParamType{`std::size_t`, at most 8}
-    \cgalParamDefault{2}
+    \cgalParamDescription{the subdivision level of the Gauss sphere: its
+                          \f$ \epsilon \f$ bounds the normal deviation within one
+                          output polygon, and a finer level keeps more vertices}
+    \cgalParamType{`std::size_t`, from 0 to `Gauss_sphere::max_level` (8)}
+    \cgalParamDefault{2 (128 Gauss triangles, \f$ \epsilon \f$ = 33.557 degrees)}
+    \cgalParamExtra{ignored when `max_normal_deviation` is given}
   \cgalParamNEnd
   \cgalParamNBegin{max_normal_deviation}
     \cgalParamDescription{instead of the level, the largest angle in degrees
                           between two normals of one Gauss triangle: the
-                          coarsest level whose \f$ \epsilon \f$ meets it is used
-                          (level 8 when none does)}
+                          coarsest level whose \f$ \epsilon \f$ is at most this
+                          angle is used (level 8 when none is)}
     \cgalParamType{`double`, positive}
-    \cgalParamDefault{unused}
+    \cgalParamDefault{unused: the level is `gauss_sphere_level`}
   \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
-    \cgalParamDescription{the most iterations}
+    \cgalParamDescription{the largest number of iterations, each with a new
+                          random orientation of the Gauss sphere}
     \cgalParamType{`std::size_t`}
-    \cgalParamDefault{100; iterations stop earlier when one removes no vertex}
+    \cgalParamDefault{100}
+    \cgalParamExtra{the iterations stop earlier, at the first one that removes
+                    no vertex; with 0 the output is the input}
   \cgalParamNEnd
   \cgalParamNBegin{random_seed}
-    \cgalParamDescription{the seed of the orientations of the Gauss sphere}
+    \cgalParamDescription{the seed of the sequence of orientations of the Gauss
+                          sphere (the first one is the orientation that
+                          `detect_feature_edges()` uses with the same seed)}
     \cgalParamType{`unsigned int`}
     \cgalParamDefault{0; the same seed gives the same output}
   \cgalParamNEnd
   \cgalParamNBegin{anchors}
     \cgalParamDescription{receives the points of the output vertices}
-    \cgalParamType{an output iterator with `Point_3` as value type}
+    \cgalParamType{an output iterator with `Point_3` of the geometric traits as value type}
     \cgalParamDefault{unused}
   \cgalParamNEnd
   \cgalParamNBegin{triangles}
-    \cgalParamDescription{receives the output triangles, as indices into the anchors}
+    \cgalParamDescription{receives the output triangles, as indices into the
+                          sequence of anchors, oriented as the input}
     \cgalParamType{an output iterator with `std::array<std::size_t, 3>` as value type}
     \cgalParamDefault{unused}
   \cgalParamNEnd
   \cgalParamNBegin{anchor_vertices}
-    \cgalParamDescription{receives, for each anchor in the same order, the input vertex it is}
-    \cgalParamType{an output iterator with `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as value type}
+    \cgalParamDescription{receives, for each anchor in the same order, the input
+                          vertex that it is}
+    \cgalParamType{an output iterator with
+                   `boost::graph_traits<TriangleMesh>::vertex_descriptor` as value type}
     \cgalParamDefault{unused}
   \cgalParamNEnd
   \cgalParamNBegin{visitor}
-    \cgalParamDescription{called with an `Approximation_iteration` after each iteration}
+    \cgalParamDescription{called with an `Approximation_iteration` after each
+                          iteration}
     \cgalParamType{a class with `void operator()(const Approximation_iteration&)`}
     \cgalParamDefault{`Null_approximation_visitor`}
   \cgalParamNEnd
   \cgalParamNBegin{verbose_level}
-    \cgalParamDescription{1 prints one line per iteration on `std::cerr`}
+    \cgalParamDescription{from 1 on, one line per iteration on `std::cerr`:
+                          vertices, faces and seconds}
     \cgalParamType{`int`}
-    \cgalParamDefault{0}
+    \cgalParamDefault{0: nothing is printed}
   \cgalParamNEnd
   \cgalParamNBegin{vertex_point_map}
     \cgalParamDescription{a property map associating points to the vertices of `tm`}
-    \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and `%Point_3` as value type}
+    \cgalParamType{a model of `ReadablePropertyMap` with
+                   `boost::graph_traits<TriangleMesh>::vertex_descriptor` as key and
+                   `Point_3` as value type}
     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
   \cgalParamNEnd
   \cgalParamNBegin{geom_traits}
-    \cgalParamDescription{an instance of a geometric traits class}
+    \cgalParamDescription{the geometric traits class; only its type is used}
     \cgalParamType{a class model of `Kernel`}
     \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
   \cgalParamNEnd
 \cgalNamedParamsEnd
 
-\returns `true` if the output is a 2-manifold, oriented triangle mesh.
+\returns `true` if the output is a valid, 2-manifold, oriented triangle mesh
+with no non-manifold vertex; `false` otherwise (the outputs are written all the
+same).
 
-\throws std::invalid_argument if `tm` has no face, is not a valid triangle
-mesh, has a non-manifold vertex, or for a non-positive `max_normal_deviation`.
+\throws std::invalid_argument if `tm` has no face, is not a triangle mesh, is
+not a valid polygon mesh or has a non-manifold vertex, if `gauss_sphere_level`
+exceeds 8, or if `max_normal_deviation` is not positive.
 
 \cgalHeading{Complexity}
-Each iteration is `O(n log n)` in the number `n` of vertices of its input (the
-flooding is a Dijkstra search); iterations after the first work on the
-output of the previous one.
+Each iteration is `O(n log n)` in the number `n` of vertices of its input for
+the flooding (a Dijkstra search), plus a test of its output for
+self-intersections, repeated for each repair round; iterations after the first
+work on the output of the previous one, so their cost falls with the number of
+vertices.
+
+\sa `detect_feature_edges()`, `approximate_triangle_mesh_into()`
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag,
           typename TriangleMesh,
@@ -283,10 +324,29 @@ bool approximate_triangle_mesh(const TriangleMesh& tm, const CGAL_NP_CLASS& np =
 \brief approximates `tm` as `approximate_triangle_mesh(tm, np)` does and writes
 the result into `output`, which is cleared first.
 
-\tparam OutputMesh a model of `MutableFaceGraph`; its vertex point map takes
-the input's points.
+\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam OutputMesh a model of `MutableFaceGraph` with an internal vertex point
+property map, which receives the points of the output vertices (converted to
+its point type by `CGAL::copy_face_graph()`)
+\tparam NamedParameters a sequence of <a href="https://doc.cgal.org/latest/BGL/group__bgl__namedparameters.html">Named Parameters</a>
 
-\returns `true` if the output is a 2-manifold, oriented triangle mesh.
+\param tm the input triangle mesh, as for `approximate_triangle_mesh()`
+\param output the mesh that receives the approximation; it may not be `tm`
+\param np an optional sequence of the named parameters of
+`approximate_triangle_mesh()`: `gauss_sphere_level`, `max_normal_deviation`,
+`number_of_iterations`, `random_seed`, `visitor`, `verbose_level`,
+`vertex_point_map` and `geom_traits`, with the same meanings and defaults
+(`anchors`, `triangles` and `anchor_vertices` are ignored)
+
+\returns `true` if `output` is a valid, 2-manifold, oriented triangle mesh with
+no non-manifold vertex.
+
+\throws std::invalid_argument as `approximate_triangle_mesh()`; `output` is then
+left unchanged.
+
+\cgalHeading{Complexity}
+That of `approximate_triangle_mesh()`, plus a copy of the output.
 */
 template <typename ConcurrencyTag = CGAL::Sequential_tag,
           typename TriangleMesh,

@@ -28,42 +28,45 @@ The Gauss sphere is put in `number_of_iterations` orientations drawn uniformly
 at random; in each, the feature edges and feature vertices are detected as by
 `detect_feature_edges()`. The *persistence* of an edge or a vertex is the
 fraction of these orientations in which it is a feature. For the same
-`random_seed` the result is the same.
+`random_seed` the result is the same; the first orientation is the one
+`detect_feature_edges()` uses with the same seed and level. A boundary edge is a
+feature edge in every orientation: its persistence is 1.
 
 The mesh is read once: face normals and adjacency are gathered before the first
 orientation, and each orientation costs one point location per face and one
 comparison per edge.
 
-\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (needs TBB)
+\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (needs
+TBB): the point location of each orientation runs in parallel; the result is the same
 \tparam TriangleMesh a model of `FaceListGraph` and `EdgeListGraph`
 \tparam EdgePersistenceMap a model of `WritablePropertyMap` with
 `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key and `double` as value
 \tparam VertexPersistenceMap a model of `WritablePropertyMap` with
 `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and `double` as value
-\tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+\tparam NamedParameters a sequence of <a href="https://doc.cgal.org/latest/BGL/group__bgl__namedparameters.html">Named Parameters</a>
 
 \param tm the input triangle mesh
 \param edge_persistence_map receives, for each edge, its persistence in `[0,1]`
 \param vertex_persistence_map receives, for each vertex, its persistence in `[0,1]`
-\param np an optional sequence of \ref bgl_namedparameters "Named Parameters"
+\param np an optional sequence of <a href="https://doc.cgal.org/latest/BGL/group__bgl__namedparameters.html">Named Parameters</a>
 among the ones listed below
 
 \cgalNamedParamsBegin
   \cgalParamNBegin{number_of_iterations}
     \cgalParamDescription{the number of random orientations of the Gauss sphere}
-    \cgalParamType{`std::size_t`}
+    \cgalParamType{`std::size_t`, positive}
     \cgalParamDefault{100: persistence is then known to within 0.05 (one
                       standard deviation of a frequency over 100 draws is at most 0.05)}
   \cgalParamNEnd
   \cgalParamNBegin{gauss_sphere_level}
     \cgalParamDescription{the subdivision level of the Gauss sphere}
-    \cgalParamType{`std::size_t`, at most `Gauss_sphere::max_level` (8)}
-    \cgalParamDefault{2}
+    \cgalParamType{`std::size_t`, from 0 to `Gauss_sphere::max_level` (8)}
+    \cgalParamDefault{2 (128 Gauss triangles, \f$ \epsilon \f$ = 33.557 degrees)}
   \cgalParamNEnd
   \cgalParamNBegin{random_seed}
     \cgalParamDescription{the seed of the sequence of random orientations}
     \cgalParamType{`unsigned int`}
-    \cgalParamDefault{0}
+    \cgalParamDefault{0; the same seed gives the same result}
   \cgalParamNEnd
   \cgalParamNBegin{vertex_point_map}
     \cgalParamDescription{a property map associating points to the vertices of `tm`}
@@ -73,7 +76,7 @@ among the ones listed below
     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
   \cgalParamNEnd
   \cgalParamNBegin{geom_traits}
-    \cgalParamDescription{an instance of a geometric traits class}
+    \cgalParamDescription{an instance of a geometric traits class, which computes the face normals}
     \cgalParamType{a class model of `Kernel`}
     \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
   \cgalParamNEnd
@@ -89,7 +92,9 @@ among the ones listed below
   \cgalParamNEnd
 \cgalNamedParamsEnd
 
-\pre `CGAL::is_triangle_mesh(tm)` and `number_of_iterations > 0`
+\pre `CGAL::is_triangle_mesh(tm)` and `number_of_iterations > 0` (checked in debug builds)
+
+\throws std::invalid_argument if `gauss_sphere_level` exceeds 8
 
 \cgalHeading{Complexity}
 `O(number_of_iterations * (level * #faces + #edges))`, plus `O(#faces)` once.

@@ -23,15 +23,22 @@ namespace Gaussian_sphere_sampling {
 \brief detects the feature edges of a triangle mesh against one orientation of
 the Gauss sphere (paper, Section 4).
 
-Each face is mapped to the Gauss triangle that its normal pierces. An edge is a
-*feature edge* when its two faces pierce different Gauss triangles, and every
+Each face is mapped to the Gauss triangle that its normal pierces. An edge is
+a *feature edge* when its two faces pierce different Gauss triangles, and every
 edge on the mesh boundary is a feature edge. A vertex with more than two incident
 feature edges is a *feature vertex*.
 
 A degenerate face (zero area, or so thin that the sine of its angle at its first
-vertex is below 1e-10) has no reliable normal: it takes the Gauss triangle of its
-neighbour across its longest edge, so that it never creates a feature edge of
-its own.
+vertex is below 1e-10) has no reliable normal: it takes the Gauss triangle of a
+neighbour, the one across its longest edge that has a Gauss triangle, so that it
+never creates a feature edge of its own. The faces of a connected component
+made of degenerate faces only get `Gauss_sphere::null_triangle` and make no
+feature edge among themselves.
+
+The Gauss sphere is the one given by `gauss_sphere`, or one of level
+`gauss_sphere_level` in the random orientation drawn from `random_seed`: the
+orientation of the first iteration of `approximate_triangle_mesh()` and the first
+orientation of `compute_feature_persistence()` with the same seed and level.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (needs
 TBB): the face normals and the point location run in parallel; the result is the
@@ -39,19 +46,19 @@ same.
 \tparam TriangleMesh a model of `FaceListGraph` and `EdgeListGraph`
 \tparam EdgeIsFeatureMap a model of `WritablePropertyMap` with
 `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key and `bool` as value
-\tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+\tparam NamedParameters a sequence of <a href="https://doc.cgal.org/latest/BGL/group__bgl__namedparameters.html">Named Parameters</a>
 
 \param tm the input triangle mesh
 \param edge_is_feature_map receives `true` for every feature edge and `false`
 for every other edge
-\param np an optional sequence of \ref bgl_namedparameters "Named Parameters"
+\param np an optional sequence of <a href="https://doc.cgal.org/latest/BGL/group__bgl__namedparameters.html">Named Parameters</a>
 among the ones listed below
 
 \cgalNamedParamsBegin
   \cgalParamNBegin{gauss_sphere_level}
     \cgalParamDescription{the subdivision level of the Gauss sphere}
-    \cgalParamType{`std::size_t`, at most `Gauss_sphere::max_level` (8)}
-    \cgalParamDefault{2 (128 Gauss triangles, \f$ \epsilon \f$ = 33.6 degrees)}
+    \cgalParamType{`std::size_t`, from 0 to `Gauss_sphere::max_level` (8)}
+    \cgalParamDefault{2 (128 Gauss triangles, \f$ \epsilon \f$ = 33.557 degrees)}
     \cgalParamExtra{ignored when `gauss_sphere` is given}
   \cgalParamNEnd
   \cgalParamNBegin{random_seed}
@@ -61,14 +68,16 @@ among the ones listed below
     \cgalParamExtra{ignored when `gauss_sphere` is given}
   \cgalParamNEnd
   \cgalParamNBegin{gauss_sphere}
-    \cgalParamDescription{an already oriented sphere to classify against}
-    \cgalParamType{`Gauss_sphere<GeomTraits>`}
+    \cgalParamDescription{an already oriented sphere to classify against, for
+                          instance to classify several meshes against one orientation}
+    \cgalParamType{`Gauss_sphere<GT>`, where `GT` is the type of the geometric traits below}
     \cgalParamDefault{`Gauss_sphere<GeomTraits>(level, rng)` with `level` from
                       `gauss_sphere_level` and `rng` seeded by `random_seed`}
   \cgalParamNEnd
   \cgalParamNBegin{face_gauss_triangle_map}
     \cgalParamDescription{receives, for each face, the Gauss triangle its normal
-                          pierces (or inherits, for a degenerate face)}
+                          pierces (or inherits, for a degenerate face), an index
+                          into the sphere's triangles or `Gauss_sphere::null_triangle`}
     \cgalParamType{a model of `WritablePropertyMap` with
                    `boost::graph_traits<TriangleMesh>::%face_descriptor` as key and
                    `std::size_t` as value}
@@ -77,6 +86,9 @@ among the ones listed below
   \cgalParamNBegin{vertex_feature_degree_map}
     \cgalParamDescription{receives, for each vertex, its number of incident
                           feature edges; feature vertices have more than two}
+    \cgalParamExtra{a named parameter of CGAL's own (see
+                    `CGAL::Polygon_mesh_processing::detect_sharp_edges()`), with the
+                    same meaning}
     \cgalParamType{a model of `WritablePropertyMap` with
                    `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and
                    `std::size_t` as value}
@@ -90,7 +102,7 @@ among the ones listed below
     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
   \cgalParamNEnd
   \cgalParamNBegin{geom_traits}
-    \cgalParamDescription{an instance of a geometric traits class}
+    \cgalParamDescription{an instance of a geometric traits class, which computes the face normals}
     \cgalParamType{a class model of `Kernel`}
     \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
   \cgalParamNEnd
@@ -108,10 +120,13 @@ among the ones listed below
 
 \returns the number of feature edges
 
-\pre `CGAL::is_triangle_mesh(tm)`
+\pre `CGAL::is_triangle_mesh(tm)` (checked in debug builds)
+
+\throws std::invalid_argument if `gauss_sphere_level` exceeds 8
 
 \cgalHeading{Complexity}
-Linear in the size of the mesh: `O(level)` per face, `O(1)` per edge.
+Linear in the size of the mesh: `O(level)` per face, `O(1)` per edge, plus
+the building of the sphere's triangulation the first time a level is used.
 
 \sa `compute_feature_persistence()`
 */
