@@ -133,7 +133,7 @@ def measure_meshes(args, mode, out, work):
         if not os.path.isfile(path):
             fail(f"missing input mesh {path}", 2)
 
-    rows = []
+    rows, failures = [], []
     os.makedirs(os.path.join(work, "outputs"), exist_ok=True)
     for name, path, extra in inputs:
         csv_path = os.path.join(out, "results", f"quality_{name}.csv")
@@ -141,23 +141,33 @@ def measure_meshes(args, mode, out, work):
                    "--vsa-tries", str(mode.vsa_tries), "--outputs", os.path.join(work, "outputs")]
         if "--levels" not in extra:
             command += ["--levels", ",".join(str(l) for l in mode.levels)]
-        run(command + extra)
-        rows += read_csv(csv_path)
-    return rows, {name: path for name, path, _ in inputs}
+        try:
+            run(command + extra)
+        except subprocess.CalledProcessError as e:
+            # The rows written before the failure are kept; the others are missing, and said so.
+            failures.append(f"{name}: `approximation_quality measure` ended with {describe_exit(e.returncode)}")
+        if os.path.isfile(csv_path):
+            rows += read_csv(csv_path)
+    return rows, {name: path for name, path, _ in inputs}, failures
+
+
+def describe_exit(code):
+    return f"signal {-code}" if code < 0 else f"exit code {code}"
 
 
 def process_runs(args, mode, rows, paths, work):
-    """Each method at level 2 in a process of its own: whole-process seconds and peak memory."""
+    """In a process of its own, each: ours at every level, the peers at level 2. Whole-process seconds, peak memory."""
     quality = os.path.join(args.bin, "approximation_quality")
     result = []
     for name in mode.process_meshes:
-        at_level = [r for r in rows if r["mesh"] == name and r["study"] == "levels" and r["setting"] == "2"]
-        for r in at_level:
+        chosen = [r for r in rows if r["mesh"] == name and r["study"] == "levels" and number(r, "vertices") > 0
+                  and (r["setting"] == "2" or (r["method"] == "ours" and int(r["setting"]) in mode.levels))]
+        for r in chosen:
             method = r["method"]
             command = [quality, "run", method, "--input", paths[name],
                        "--output", os.path.join(work, f"process_{name}_{method}.off")]
             if method == "ours":
-                command += ["--level", "2"]
+                command += ["--level", r["setting"]]
             else:
                 command += ["--target", r["target_vertices"]]
             if method in ("vsa", "meshopt"):
@@ -167,9 +177,10 @@ def process_runs(args, mode, rows, paths, work):
             done = subprocess.run(command, stdout=subprocess.PIPE, text=True)
             seconds = time.perf_counter() - start
             fields = dict(item.split("=", 1) for item in done.stdout.split() if "=" in item)
-            result.append({"mesh": name, "input_faces": r["input_faces"], "method": method,
+            result.append({"mesh": name, "input_faces": r["input_faces"], "method": method, "level": r["setting"],
                            "exit_code": done.returncode, "vertices": fields.get("vertices", ""),
                            "algorithm_seconds": fields.get("seconds", ""),
+                           "algorithm_cpu_seconds": fields.get("cpu_seconds", ""),
                            "process_seconds": f"{seconds:.4f}", "peak_mib": fields.get("peak_mib", "")})
     return result
 
@@ -183,15 +194,18 @@ def write_csv(path, rows):
         writer.writerows(rows)
 
 
-def other_programs(args, out):
+def other_programs(args, out, failures):
     """The classification throughput and scaling programs, each with its own report."""
     reports = []
     # The scaling program's 4.8 million face bunny is left out (--quick): the
     # measures above have it already.
     for program, options in (("classification_throughput", []), ("approximation_scaling", ["--quick"])):
         path = os.path.join(out, "results", program + ".md")
-        run([os.path.join(args.bin, program), "--output", path] + options, stdout=subprocess.DEVNULL)
-        reports.append((program, path))
+        try:
+            run([os.path.join(args.bin, program), "--output", path] + options, stdout=subprocess.DEVNULL)
+            reports.append((program, path))
+        except subprocess.CalledProcessError as e:
+            failures.append(f"`{program}` ended with {describe_exit(e.returncode)}")
     return reports
 
 
@@ -244,12 +258,13 @@ def plot_error_against_vertices(rows, key, label, png, work):
 def plot_time_against_size(rows, processes, png, work):
     script = plot_header(png, 1260, 420)
     script += "set multiplot layout 1,3\nset logscale xy\nset xlabel 'input faces'\nset key top left font 'sans,8'\n"
+    level_2 = [p for p in processes if p["level"] == "2"]
     panels = [("algorithm seconds (level 2 vertex count)", [(number(r, "input_faces"), number(r, "seconds"), r["method"])
                                                             for r in level_rows(rows) if r["setting"] == "2"]),
               ("whole-process seconds", [(float(p["input_faces"]), float(p["process_seconds"]), p["method"])
-                                         for p in processes if p["exit_code"] == 0]),
+                                         for p in level_2 if p["exit_code"] == 0]),
               ("peak resident MiB", [(float(p["input_faces"]), float(p["peak_mib"]), p["method"])
-                                     for p in processes if p["exit_code"] == 0 and p["peak_mib"]])]
+                                     for p in level_2 if p["exit_code"] == 0 and p["peak_mib"]])]
     for title, points in panels:
         plots = []
         for method in METHODS:
@@ -293,7 +308,7 @@ def plot_paper_figures(rows, mode, plots, work):
     # Figure 9: error against the number of Gauss sphere samples (triangles).
     png = os.path.join(plots, "figure9_samples.png")
     script = plot_header(png, 640, 420) + ("set logscale xy\nset xlabel 'Gauss sphere triangles (8 x 4^level)'\n"
-                                           "set ylabel 'Hausdorff, % of diagonal'\n")
+                                           "set ylabel 'distance to the input, % of diagonal'\n")
     curves = []
     for mesh, colour in zip(meshes, ("#d62728", "#1f77b4")):
         points = sorted((gauss_triangles(int(r["setting"])), number(r, "hausdorff_pct"), number(r, "mean_pct"))
@@ -309,7 +324,7 @@ def plot_paper_figures(rows, mode, plots, work):
     for mesh in meshes:
         curves = []
         for level, colour in (("2", "#d62728"), ("3", "#1f77b4")):
-            points = sorted((int(r["setting"]), number(r, "vertices"), number(r, "hausdorff_pct"))
+            points = sorted((int(r["iterations"]), number(r, "vertices"), number(r, "hausdorff_pct"))
                             for r in ours(rows, mesh, "iterations") if r["note"] == f"level {level}")
             if points:
                 path = data_file(work, f"f10_{mesh}_{level}", points)
@@ -352,7 +367,22 @@ def render_pictures(rows, paths, out, work):
 
 # ------------------------------------------------------------------- report
 
-def machine_lines(mode_name, started, minutes, load_before):
+def git(*arguments):
+    done = subprocess.run(["git", "-C", ROOT] + list(arguments), stdout=subprocess.PIPE,
+                          stderr=subprocess.DEVNULL, text=True)
+    return done.stdout.strip()
+
+
+def measured_commit():
+    """The commit measured, and whether the measured code (library, benchmark) differs from it."""
+    commit = git("rev-parse", "--short", "HEAD") or "unknown"
+    if git("status", "--porcelain", "--untracked-files=no", "--", "include", "benchmark/Gaussian_sphere_sampling",
+           "benchmark/run_benchmarks.py"):
+        commit += " (with uncommitted changes to the measured code)"
+    return commit
+
+
+def machine_lines(mode_name, started, minutes, load_before, commit):
     def first(path, key):
         try:
             with open(path) as f:
@@ -368,14 +398,6 @@ def machine_lines(mode_name, started, minutes, load_before):
                               stderr=subprocess.DEVNULL, text=True)
         return done.stdout or "unknown"
 
-    def git(*a):
-        done = subprocess.run(["git", "-C", ROOT] + list(a), stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                              text=True)
-        return done.stdout.strip()
-
-    commit = git("rev-parse", "--short", "HEAD") or "unknown"
-    if git("status", "--porcelain", "--untracked-files=no"):
-        commit += " (with uncommitted changes)"
     memory = float(first("/proc/meminfo", "MemTotal").split()[0]) / 1024 / 1024
     with open("/proc/loadavg") as f:
         load_after = " / ".join(f.read().split()[:3])
@@ -395,33 +417,55 @@ def table(header, alignments, body):
     return "\n".join(lines)
 
 
+# The Hausdorff distances are computed to 1e-4 of the diagonal: closer than
+# this, two results are a tie.
+HAUSDORFF_ACCURACY_PCT = 0.01
+
+
+def comparable(ours_row, peer_row):
+    """Whether a peer's output is compared with ours: measured, and within 3 % of our vertex count."""
+    a, b = number(ours_row, "vertices"), number(peer_row, "vertices")
+    return number(peer_row, "hausdorff_pct") > 0 and a > 0 and abs(b - a) <= 0.03 * a
+
+
 def summary_table(rows):
-    """Per peer, over the mesh/level pairs both measured: ours' Hausdorff and time as ratios."""
+    """Per peer, over the mesh/level pairs where both are measured at the same size: ratios of ours to the peer."""
     body = []
     by_pair = {}
     for r in level_rows(rows):
         by_pair.setdefault((r["mesh"], r["setting"]), {})[r["method"]] = r
     for peer in PEERS:
-        error_ratios, mean_ratios, time_ratios, wins = [], [], [], 0
+        error_ratios, mean_ratios, time_ratios, cpu_ratios = [], [], [], []
+        wins = ties = left_out = 0
         for pair in by_pair.values():
-            if "ours" in pair and peer in pair:
-                a, b = pair["ours"], pair[peer]
-                if number(b, "hausdorff_pct") > 0:
-                    error_ratios.append(number(a, "hausdorff_pct") / number(b, "hausdorff_pct"))
-                    wins += number(a, "hausdorff_pct") < number(b, "hausdorff_pct")
-                if number(b, "mean_pct") > 0:
-                    mean_ratios.append(number(a, "mean_pct") / number(b, "mean_pct"))
-                if number(b, "seconds") > 0:
-                    time_ratios.append(number(a, "seconds") / number(b, "seconds"))
+            if "ours" not in pair or peer not in pair:
+                continue
+            a, b = pair["ours"], pair[peer]
+            if not comparable(a, b):
+                left_out += 1
+                continue
+            ha, hb = number(a, "hausdorff_pct"), number(b, "hausdorff_pct")
+            error_ratios.append(ha / hb)
+            if abs(ha - hb) <= HAUSDORFF_ACCURACY_PCT:
+                ties += 1
+            elif ha < hb:
+                wins += 1
+            if number(b, "mean_pct") > 0:
+                mean_ratios.append(number(a, "mean_pct") / number(b, "mean_pct"))
+            if number(b, "seconds") > 0:
+                time_ratios.append(number(a, "seconds") / number(b, "seconds"))
+            if number(b, "cpu_seconds") > 0:
+                cpu_ratios.append(number(a, "cpu_seconds") / number(b, "cpu_seconds"))
+        median = lambda x: fixed(statistics.median(x), 2) if x else "-"
         if error_ratios:
-            body.append([METHOD_NAMES[peer], len(error_ratios), f"{wins} of {len(error_ratios)}",
-                         fixed(statistics.median(error_ratios), 2),
-                         f"{min(error_ratios):.2f} to {max(error_ratios):.2f}",
-                         fixed(statistics.median(mean_ratios), 2) if mean_ratios else "-",
-                         fixed(statistics.median(time_ratios), 2) if time_ratios else "-"])
-    return table(["peer", "pairs", "ours has the lower Hausdorff", "Hausdorff ours / peer: median", "range",
-                  "mean distance ours / peer: median", "seconds ours / peer: median"],
-                 [":---", "---:", "---:", "---:", "---:", "---:", "---:"], body)
+            body.append([METHOD_NAMES[peer], len(error_ratios), left_out, wins, ties,
+                         len(error_ratios) - wins - ties, median(error_ratios),
+                         f"{min(error_ratios):.2f} to {max(error_ratios):.2f}", median(mean_ratios),
+                         median(time_ratios), median(cpu_ratios)])
+    return table(["peer", "pairs compared", "left out", "ours lower", "tie", "peer lower",
+                  "Hausdorff ours / peer: median", "range", "mean distance ours / peer: median",
+                  "seconds ours / peer: median", "CPU seconds: median"],
+                 [":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:"], body)
 
 
 def quality_tables(rows):
@@ -442,10 +486,11 @@ def quality_tables(rows):
             body.append([r["setting"], r["method"], r["vertices"], fixed(number(r, "hausdorff_pct"), 3),
                          fixed(number(r, "mean_pct"), 4), fixed(number(r, "max_normal_angle_deg"), 1),
                          fixed(number(r, "p95_normal_angle_deg"), 1), fixed(number(r, "mean_normal_angle_deg"), 2),
-                         fixed(number(r, "seconds"), 3), note])
+                         fixed(number(r, "seconds"), 3), fixed(number(r, "cpu_seconds"), 3), note])
         out.append(table(["level", "method", "vertices", "Hausdorff %", "mean %", "normals: max deg", "p95 deg",
-                          "mean deg", "seconds", "notes"],
-                         ["---:", ":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", ":---"], body) + "\n")
+                          "mean deg", "seconds", "CPU s", "notes"],
+                         ["---:", ":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", ":---"],
+                         body) + "\n")
     return "\n".join(out)
 
 
@@ -461,6 +506,26 @@ def stage_table(rows):
     return table(["mesh", "setting", "vertices", "iterations", "converged", "classification s", "cleanup s",
                   "wiring and triangulation s", "whole call s", "Hausdorff %"],
                  [":---", ":---", "---:", "---:", ":---", "---:", "---:", "---:", "---:", "---:"], body)
+
+
+EPSILON = [90.0, 60.0, 33.557, 17.341, 8.746, 4.383, 2.192, 1.096, 0.548]  # degrees, by level
+
+
+def deviation_table(rows):
+    body = []
+    for r in rows:
+        if r["method"] == "ours" and r["study"] == "deviation":
+            degrees = float(r["setting"])
+            level = next((l for l, e in enumerate(EPSILON) if e <= degrees), len(EPSILON) - 1)
+            body.append([r["mesh"], r["setting"], level, r["vertices"], fixed(number(r, "hausdorff_pct"), 3),
+                         fixed(number(r, "mean_pct"), 4), fixed(number(r, "max_normal_angle_deg"), 1),
+                         fixed(number(r, "p95_normal_angle_deg"), 1), fixed(number(r, "mean_normal_angle_deg"), 2),
+                         fixed(number(r, "seconds"), 3)])
+    if not body:
+        return "Not run in this mode."
+    return table(["mesh", "max_normal_deviation deg", "level it chooses", "vertices", "Hausdorff %", "mean %",
+                  "normals: max deg", "p95 deg", "mean deg", "seconds"],
+                 [":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:"], body)
 
 
 def paper_tables(rows, mode):
@@ -502,52 +567,66 @@ def paper_tables(rows, mode):
 def process_table(processes):
     body = []
     for p in processes:
-        overhead = "-"
-        if p["exit_code"] == 0 and p["algorithm_seconds"]:
-            overhead = fixed(float(p["process_seconds"]) - float(p["algorithm_seconds"]), 3)
-        body.append([p["mesh"], p["input_faces"], p["method"], p["exit_code"], p["vertices"] or "-",
-                     fixed(float(p["algorithm_seconds"] or -1), 3), fixed(float(p["process_seconds"]), 3), overhead,
-                     fixed(float(p["peak_mib"] or -1), 0)])
-    return table(["mesh", "input faces", "method", "exit", "vertices", "algorithm s", "whole process s",
-                  "reading, conversions, writing s", "peak MiB"],
-                 [":---", "---:", ":---", "---:", "---:", "---:", "---:", "---:", "---:"], body)
+        ok = p["exit_code"] == 0 and p["algorithm_seconds"]
+        overhead = fixed(float(p["process_seconds"]) - float(p["algorithm_seconds"]), 3) if ok else "-"
+        body.append([p["mesh"], p["input_faces"], p["method"], p["level"], p["exit_code"], p["vertices"] or "-",
+                     fixed(float(p["algorithm_seconds"] or -1), 3), fixed(float(p["algorithm_cpu_seconds"] or -1), 3),
+                     fixed(float(p["process_seconds"]), 3), overhead, fixed(float(p["peak_mib"] or -1), 0)])
+    return table(["mesh", "input faces", "method", "level", "exit", "vertices", "algorithm s", "algorithm CPU s",
+                  "whole process s", "reading, conversions, writing s", "peak MiB"],
+                 [":---", "---:", ":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:"], body)
 
 
-def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports, header):
+def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports, header, problems):
     rel = lambda p: os.path.relpath(p, out)
     md = ["# Benchmark report: Gaussian sphere sampling surface approximation", "",
           f"Produced by `python3 benchmark/run_benchmarks.py --mode {mode_name}`; raw figures in `results/`.", ""]
     md += header + [""]
+    if problems:
+        md += ["**This run is incomplete**; what is missing:", ""] + [f"- {p}" for p in problems] + [""]
     md += ["## How it is measured", "",
            "- **Inputs**: CGAL's data meshes (`data/meshes` of Debian's `libcgal-demo`); `bunny00_xS` is "
            "`bunny00.off` Loop-subdivided S times by CGAL's `Subdivision_method_3`.",
            "- **Ours**: `approximate_triangle_mesh()` with `Sequential_tag`, `random_seed(0)`, at levels "
            f"{', '.join(str(l) for l in mode.levels)} (more levels and `max_normal_deviation` below), "
-           "at most 100 iterations, stopping at the first that removes no vertex.",
+           "at most 100 iterations, stopping at the first that removes no vertex. Its time is that of the whole "
+           "call, which includes the copy of the input into its working mesh and the validity checks.",
            "- **Peers, driven to our vertex count at each level**: CGAL VSA (`HIERARCHICAL` seeding, 30 "
            f"iterations; `max_number_of_proxies` searched, at most {mode.vsa_tries} runs, until its anchors are "
            "within 3 % of our count); CGAL `edge_collapse` with `GarlandHeckbert_plane_policies` and with the "
            "Lindstrom-Turk cost and placement, stopped at our count; `meshopt_simplify` (`target_error` 1, no "
            "option; target index count searched until within 1 %); OpenMesh's `DecimaterT` with `ModQuadricT` "
-           "(no error bound) `decimate_to` our count. All in double precision except meshoptimizer (float).",
+           "(no error bound) and `ModNormalFlippingT` (its default, no normal turned by more than 90 degrees) "
+           "`decimate_to` our count. All in double precision except meshoptimizer (float).",
            "- **Errors**: symmetric Hausdorff distance by `PMP::bounded_error_symmetric_Hausdorff_distance` "
            "(error bound 1e-4 of the diagonal); mean distance over 100000 points sampled uniformly on each mesh, "
            "both directions averaged; both in percent of the input's bounding-box diagonal. Normal deviation: "
            "for each input face, the angle between its normal and that of the output face nearest to its "
-           "centroid (the face that replaces it), the largest, the 95th percentile and the mean by area.",
+           "centroid (the face that replaces it), the largest, the 95th percentile by area and the mean by area. "
+           "Near a sharp crease the nearest output face may lie across it, so the largest angle is often that "
+           "of the crease (90 degrees on fandisk) for every method; the percentile and the mean tell them apart. "
+           "An output that the harness had to reorient and that came out inside out is measured reversed "
+           "(noted).",
            "- **Times**: algorithm seconds are the wall clock of the call alone (no I/O, no conversion into the "
-           "peer's data structure; for VSA the run kept by the search; for meshoptimizer the run kept). "
+           "peer's data structure, no garbage collection; for VSA the run kept by the search; for meshoptimizer "
+           "the run kept), with its processor time beside it, less disturbed by the other processes. "
            "Whole-process runs start one program per method that reads the OFF file, runs, writes the output "
            "OFF file and reports its peak resident memory (`VmHWM`).",
            ""]
     md += ["## Summary", "", summary_table(rows), "",
-           "Ratios below 1 favour ours. A peer that could not reach our vertex count says so in the notes.", ""]
+           "Over the mesh/level pairs where the peer's output was measured and has our vertex count within 3 % "
+           "(the others are left out: VSA at its largest proxy count, an edge collapse that ran out of "
+           "collapsible edges; the notes of the tables below say which). Ratios below 1 favour ours; a tie is "
+           f"a Hausdorff difference within {HAUSDORFF_ACCURACY_PCT} % of the diagonal, the accuracy asked of "
+           "CGAL's bounded Hausdorff distance.", ""]
     if plots:
         md += ["## Plots", ""] + [f"![{os.path.basename(p)}]({rel(p)})" for p in plots] + [""]
     md += ["## Error, normal deviation and time at equal vertex count", "", quality_tables(rows), ""]
     md += ["## Ours: iterations and stages", "", stage_table(rows), ""]
+    md += ["## Ours by `max_normal_deviation`", "", deviation_table(rows), ""]
     md += ["## The paper's figures reproduced", "", paper_tables(rows, mode), ""]
-    md += ["## Whole-process runs at level 2", "", process_table(processes), ""]
+    md += ["## Whole-process runs", "", "Ours at every level, the peers at our level 2 vertex count.", "",
+           process_table(processes), ""]
     if pictures:
         md += ["## Pictures", "", "Left to right: the input, ours, Garland-Heckbert and VSA at our level 2 "
                "vertex count.", ""] + [f"![{os.path.basename(p)}]({rel(p)})" for p in pictures] + [""]
@@ -565,26 +644,95 @@ def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports
 
 # -------------------------------------------------------------------- check
 
-def check(rows, processes, plots, report, mode):
+def expected_runs(mode):
+    """(mesh, level, methods) that the mode measures."""
+    runs = [(mesh, level, METHODS) for mesh in mode.meshes for level in mode.levels]
+    for name, steps, methods, levels in mode.scaled:
+        runs += [(f"{name}_x{steps}", int(level), ["ours"] + methods.split(",")) for level in levels.split(",")]
+    return runs
+
+
+def check(rows, processes, plots, pictures, report, mode):
     """What the harness promises, whatever the timings: a failed check is an error of the harness."""
     problems = []
-    for mesh in mode.meshes:
-        for level in mode.levels:
-            for method in METHODS:
-                r = [x for x in rows if x["mesh"] == mesh and x["study"] == "levels" and x["setting"] == str(level)
-                     and x["method"] == method]
-                if not r or number(r[0], "vertices") <= 0 or number(r[0], "hausdorff_pct") < 0 \
-                        or number(r[0], "max_normal_angle_deg") < 0:
-                    problems.append(f"{mesh} level {level} {method}: no measured output")
+    for mesh, level, methods in expected_runs(mode):
+        for method in methods:
+            r = [x for x in rows if x["mesh"] == mesh and x["study"] == "levels" and x["setting"] == str(level)
+                 and x["method"] == method]
+            if not r or number(r[0], "vertices") <= 0 or number(r[0], "hausdorff_pct") < 0 \
+                    or number(r[0], "max_normal_angle_deg") < 0:
+                problems.append(f"{mesh} level {level} {method}: no measured output")
+    for mesh in mode.paper_meshes:
+        for level in range(0, 7):
+            if not [x for x in ours(rows, mesh, "levels") if x["setting"] == str(level)]:
+                problems.append(f"{mesh} level {level}: no row for Figure 9")
+        for level in ("2", "3"):
+            if not [x for x in ours(rows, mesh, "iterations") if x["note"] == f"level {level}"]:
+                problems.append(f"{mesh} level {level}: no row for Figure 10")
     for mesh in mode.process_meshes:
-        for method in METHODS:
-            p = [x for x in processes if x["mesh"] == mesh and x["method"] == method]
-            if mesh in mode.meshes and (not p or p[0]["exit_code"] != 0 or not p[0]["peak_mib"]):
-                problems.append(f"{mesh} {method}: whole-process run failed")
-    for p in plots + [report]:
+        runs = [x for x in processes if x["mesh"] == mesh]
+        if not runs:
+            problems.append(f"{mesh}: no whole-process run")
+        for p in runs:
+            if p["exit_code"] != 0 or not p["peak_mib"]:
+                problems.append(f"{mesh} {p['method']} level {p['level']}: whole-process run ended with "
+                                f"{describe_exit(p['exit_code'])}")
+    for p in plots + ([report] if report else []):
         if not os.path.isfile(p) or os.path.getsize(p) == 0:
-            problems.append(f"{p} was not written")
+            problems.append(f"{os.path.basename(p)} was not written")
+    if mode.pictures and not pictures:
+        problems.append("no pictures: they need f3d, xvfb-run and convert (Debian f3d xvfb xauth imagemagick)")
     return problems
+
+
+def report_only(out):
+    """The plots and the report again, from the raw figures and the header of an earlier run in out."""
+    results = os.path.join(out, "results")
+    try:
+        with open(os.path.join(out, "RESULTS.md")) as f:
+            header = [line.rstrip("\n") for line in f if line.startswith(("- Mode:", "- Commit:", "- Machine:",
+                                                                           "- Load average", "- Packages:"))][:5]
+        mode_name = header[0].split("`")[1]
+        mode = MODES[mode_name]
+    except (OSError, IndexError, KeyError):
+        fail(f"no report of an earlier run in {out} (its RESULTS.md gives the mode and the machine)", 2)
+    rows = []
+    for name in sorted(os.listdir(results)):
+        if name.startswith("quality_") and name.endswith(".csv"):
+            rows += read_csv(os.path.join(results, name))
+    processes = read_csv(os.path.join(results, "processes.csv")) \
+        if os.path.isfile(os.path.join(results, "processes.csv")) else []
+    for p in processes:
+        p["exit_code"] = int(p["exit_code"])
+    reports = [(program, os.path.join(results, program + ".md"))
+               for program in ("classification_throughput", "approximation_scaling")
+               if os.path.isfile(os.path.join(results, program + ".md"))]
+    pictures_dir = os.path.join(out, "pictures")
+    pictures = sorted(os.path.join(pictures_dir, p) for p in os.listdir(pictures_dir)) \
+        if os.path.isdir(pictures_dir) else []
+    with tempfile.TemporaryDirectory(prefix="gss_benchmark_") as work:
+        plots = make_plots(rows, processes, mode, os.path.join(out, "plots"), work)
+    report = os.path.join(out, "RESULTS.md")
+    problems = check(rows, processes, plots, pictures, None, mode)
+    write_report(out, mode_name, mode, rows, processes, plots, pictures, reports, header, problems)
+    return finish(report, problems)
+
+
+def finish(report, problems):
+    for p in problems:
+        print("check failed: " + p, file=sys.stderr)
+    print(f"wrote {report}", file=sys.stderr)
+    return 1 if problems else 0
+
+
+def make_plots(rows, processes, mode, plots_dir, work):
+    plots = [os.path.join(plots_dir, "error_against_vertices.png"),
+             os.path.join(plots_dir, "mean_error_against_vertices.png"),
+             os.path.join(plots_dir, "time_against_size.png")]
+    plot_error_against_vertices(rows, "hausdorff_pct", "Hausdorff, % of diagonal", plots[0], work)
+    plot_error_against_vertices(rows, "mean_pct", "mean distance, % of diagonal", plots[1], work)
+    plot_time_against_size(rows, processes, plots[2], work)
+    return plots + plot_paper_figures(rows, mode, plots_dir, work)
 
 
 def main():
@@ -593,44 +741,43 @@ def main():
     parser.add_argument("--bin", default=os.path.join(ROOT, "build", "bin"), help="folder of the built programs")
     parser.add_argument("--data", default=os.path.join(ROOT, "data", "meshes"), help="CGAL's data/meshes folder")
     parser.add_argument("--out", help="output folder (default: benchmark/ in full mode, else build/benchmark_MODE)")
+    parser.add_argument("--report-only", action="store_true",
+                        help="rebuild the plots and RESULTS.md from the CSV files of an earlier run in --out "
+                             "(its mode is read from its RESULTS.md)")
     args = parser.parse_args()
     mode = MODES[args.mode]
     out = args.out or (HERE if args.mode == "full" else os.path.join(ROOT, "build", "benchmark_" + args.mode))
+    if not shutil.which("gnuplot"):
+        fail("gnuplot not found (Debian package gnuplot-nox)", 2)
+    if args.report_only:
+        return report_only(out)
     for program in ("approximation_quality", "classification_throughput", "approximation_scaling"):
         if not os.access(os.path.join(args.bin, program), os.X_OK):
             fail(f"{program} not found in {args.bin}: build the project first (scripts/setup.sh)", 2)
-    if not shutil.which("gnuplot"):
-        fail("gnuplot not found (Debian package gnuplot-nox)", 2)
     os.makedirs(os.path.join(out, "results"), exist_ok=True)
     plots_dir = os.path.join(out, "plots")
     os.makedirs(plots_dir, exist_ok=True)
 
-    started = datetime.datetime.utcnow()
+    started = datetime.datetime.now(datetime.timezone.utc)
+    commit = measured_commit()
     with open("/proc/loadavg") as f:
         load_before = " / ".join(f.read().split()[:3])
     clock = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="gss_benchmark_") as work:
-        rows, paths = measure_meshes(args, mode, out, work)
+        rows, paths, failures = measure_meshes(args, mode, out, work)
         write_csv(os.path.join(out, "results", "quality.csv"), rows)
         processes = process_runs(args, mode, rows, paths, work)
         write_csv(os.path.join(out, "results", "processes.csv"), processes)
-        reports = other_programs(args, out) if mode.programs else []
-        plots = [os.path.join(plots_dir, "error_against_vertices.png"),
-                 os.path.join(plots_dir, "mean_error_against_vertices.png"),
-                 os.path.join(plots_dir, "time_against_size.png")]
-        plot_error_against_vertices(rows, "hausdorff_pct", "Hausdorff, % of diagonal", plots[0], work)
-        plot_error_against_vertices(rows, "mean_pct", "mean distance, % of diagonal", plots[1], work)
-        plot_time_against_size(rows, processes, plots[2], work)
-        plots += plot_paper_figures(rows, mode, plots_dir, work)
+        reports = other_programs(args, out, failures) if mode.programs else []
+        plots = make_plots(rows, processes, mode, plots_dir, work)
         pictures = render_pictures(rows, paths, out, work) if mode.pictures else []
         minutes = (time.perf_counter() - clock) / 60
-        report = write_report(out, args.mode, mode, rows, processes, plots, pictures, reports,
-                              machine_lines(args.mode, started, minutes, load_before))
-    problems = check(rows, processes, plots, report, mode)
-    for p in problems:
-        print("check failed: " + p, file=sys.stderr)
-    print(f"wrote {report}", file=sys.stderr)
-    return 1 if problems else 0
+        report = os.path.join(out, "RESULTS.md")
+        problems = failures + check(rows, processes, plots, pictures, None, mode)
+        write_report(out, args.mode, mode, rows, processes, plots, pictures, reports,
+                     machine_lines(args.mode, started, minutes, load_before, commit), problems)
+    # The report exists now: checked again, for its own presence.
+    return finish(report, failures + check(rows, processes, plots, pictures, report, mode))
 
 
 if __name__ == "__main__":

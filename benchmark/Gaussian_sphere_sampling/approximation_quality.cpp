@@ -31,7 +31,8 @@
 //     key=value (P: VSA's proxy count, meshoptimizer's target index count).
 //   approximation_quality subdivide --input MESH --steps S --output MESH
 //     Loop subdivision (CGAL's Subdivision_method_3), for the large inputs.
-// Exit codes: 0 done, 1 usage, 2 unreadable input, 3 unwritable output.
+// Exit codes: 0 done, 1 usage, 2 unreadable input, 3 unwritable output, 4 a
+// failure (an assertion) inside a method.
 
 #include "benchmark_machine.h"
 #include "meshopt_peer.h"
@@ -43,6 +44,7 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Random.h>
@@ -69,6 +71,7 @@
 #endif
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 #if defined(__GNUC__) && !defined(__clang__)
 #  pragma GCC diagnostic pop
@@ -124,7 +127,7 @@ namespace {
 
 using gss_benchmark::Stopwatch;
 
-enum Exit_code { EXIT_DONE = 0, EXIT_USAGE = 1, EXIT_INPUT = 2, EXIT_OUTPUT = 3 };
+enum Exit_code { EXIT_DONE = 0, EXIT_USAGE = 1, EXIT_INPUT = 2, EXIT_OUTPUT = 3, EXIT_ALGORITHM = 4 };
 
 // VSA's anchors within this fraction of our vertex count count as the same size.
 const double vertex_count_tolerance = 0.03;
@@ -247,11 +250,12 @@ Errors measure(const Input& in, const Mesh& out)
 }
 
 // How an output soup became the mesh that is measured.
-enum Soup_status { AS_IS, REORIENTED, REPAIRED };
+enum Soup_status { AS_IS, REORIENTED, REPAIRED, NOT_A_MESH };
 
 const char* to_string(Soup_status s)
 {
-  return s == AS_IS ? "mesh" : (s == REORIENTED ? "reoriented" : "repaired soup");
+  return s == AS_IS ? "mesh" : s == REORIENTED ? "reoriented" : s == REPAIRED ? "repaired soup"
+                                                                               : "no mesh even after repair";
 }
 
 // The polygon mesh of an output soup. A soup that is no polygon mesh as it
@@ -269,6 +273,10 @@ Mesh to_mesh(std::vector<Point_3> points, std::vector<Triangle> triangles, Soup_
       status = REPAIRED;
       PMP::repair_polygon_soup(points, triangles);
       PMP::orient_polygon_soup(points, triangles);
+      if(!PMP::is_polygon_soup_a_polygon_mesh(triangles)) {
+        status = NOT_A_MESH;
+        return m;  // empty: nothing is measured
+      }
     }
   }
   PMP::polygon_soup_to_polygon_mesh(points, triangles, m);
@@ -288,13 +296,22 @@ struct Result
   bool converged = false;
   bool valid = true;      // for ours and VSA: what the function returned
   Soup_status status = AS_IS;
-  double seconds = 0;
+  double seconds = 0;      // wall clock of the algorithm alone
+  double cpu_seconds = 0;  // its processor time, less disturbed by the other processes of a shared machine
   double seconds_classification = 0, seconds_cleanup = 0, seconds_triangulation = 0;
   std::string parameter;  // VSA's proxies, meshoptimizer's target index count
   std::string note;
   Errors errors;
   Mesh output;
+  bool output_written = true;
 };
+
+void set_times(Result& r, const Stopwatch& stopwatch)
+{
+  const gss_benchmark::Times t = stopwatch.elapsed();
+  r.seconds = t.wall;
+  r.cpu_seconds = t.cpu;
+}
 
 void set_output(Result& r, Mesh m)
 {
@@ -328,7 +345,7 @@ Result run_ours(const Mesh& mesh, std::size_t level, double degrees, std::size_t
     r.valid = false;
     return r;
   }
-  r.seconds = stopwatch.elapsed().wall;
+  set_times(r, stopwatch);
   r.iterations = iterations.size();
   r.converged = r.iterations < max_iterations ||
                 (r.iterations >= 2 && iterations[r.iterations - 1].vertices == iterations[r.iterations - 2].vertices);
@@ -347,7 +364,7 @@ struct Vsa_run
   std::vector<Point_3> anchors;
   std::vector<Triangle> triangles;
   bool manifold = false;
-  double seconds = 0;
+  gss_benchmark::Times seconds;
 };
 
 Vsa_run run_vsa(const Mesh& m, std::size_t proxies)
@@ -359,7 +376,7 @@ Vsa_run run_vsa(const Mesh& m, std::size_t proxies)
     m, CGAL::parameters::seeding_method(VSA::HIERARCHICAL).max_number_of_proxies(proxies)
          .number_of_iterations(30)
          .anchors(std::back_inserter(r.anchors)).triangles(std::back_inserter(r.triangles)));
-  r.seconds = stopwatch.elapsed().wall;
+  r.seconds = stopwatch.elapsed();
   return r;
 }
 
@@ -444,7 +461,8 @@ Result vsa_result(Vsa_run vsa, std::size_t target, std::size_t max_proxies)
   Result r;
   r.method = "vsa";
   r.target = target;
-  r.seconds = vsa.seconds;
+  r.seconds = vsa.seconds.wall;
+  r.cpu_seconds = vsa.seconds.cpu;
   r.valid = vsa.manifold;
   r.parameter = std::to_string(vsa.proxies);
   if(vsa.proxies == max_proxies)
@@ -480,7 +498,7 @@ Result run_edge_collapse(const Mesh& input, std::size_t target, Collapse_policy 
     collapsed = SMS::edge_collapse(m, stop, CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>())
                                               .get_placement(SMS::LindstromTurk_placement<Mesh>()));
   }
-  r.seconds = stopwatch.elapsed().wall;
+  set_times(r, stopwatch);
   r.parameter = std::to_string(collapsed) + " collapses";
   m.collect_garbage();
   set_output(r, std::move(m));
@@ -508,6 +526,9 @@ Result run_meshopt(const Mesh& input, std::size_t target, std::size_t target_ind
     run = gss_benchmark::simplify(soup, target_index_count, true);
   }
   r.seconds = run.seconds.wall;
+  r.cpu_seconds = run.seconds.cpu;
+  if(std::abs(double(run.vertices) - double(target)) > 0.01 * double(target))
+    r.note = "stopped at " + std::to_string(run.vertices) + " vertices";
   r.parameter = std::to_string(run.target_index_count);
   std::vector<Point_3> points;
   std::vector<std::size_t> index(soup.vertex_count(), std::size_t(-1));
@@ -529,7 +550,10 @@ Result run_meshopt(const Mesh& input, std::size_t target, std::size_t target_ind
 }
 
 // OpenMesh's decimater with ModQuadric (no error bound) down to target
-// vertices; the copy into OpenMesh's mesh is not timed.
+// vertices, with ModNormalFlipping (OpenMesh's default bound of 90 degrees)
+// so that, like CGAL's edge collapse and meshoptimizer, it does not fold faces
+// over; the copy into OpenMesh's mesh and the garbage collection (as CGAL's
+// collect_garbage()) are not timed.
 Result run_openmesh(const Mesh& input, std::size_t target)
 {
   Result r;
@@ -552,17 +576,21 @@ Result run_openmesh(const Mesh& input, std::size_t target)
   om.request_vertex_status();
   om.request_edge_status();
   om.request_face_status();
+  om.request_face_normals();  // ModNormalFlipping's, computed before the timing
+  om.update_face_normals();
   const Stopwatch stopwatch;
   {
     OpenMesh::Decimater::DecimaterT<Open_mesh> decimater(om);
     OpenMesh::Decimater::ModQuadricT<Open_mesh>::Handle quadric;
+    OpenMesh::Decimater::ModNormalFlippingT<Open_mesh>::Handle no_flip;
     decimater.add(quadric);
+    decimater.add(no_flip);
     decimater.module(quadric).unset_max_err();
     decimater.initialize();
     decimater.decimate_to(target);
+    set_times(r, stopwatch);
   }
   om.garbage_collection();
-  r.seconds = stopwatch.elapsed().wall;
   std::vector<Point_3> points;
   for(Open_mesh::VertexHandle v : om.vertices()) {
     const Open_mesh::Point& p = om.point(v);
@@ -644,9 +672,18 @@ private:
 
 const char* const csv_header =
   "mesh,input_vertices,input_faces,bbox_diagonal,study,setting,method,level,target_vertices,vertices,faces,"
-  "iterations,converged,valid,output,seconds,seconds_classification,seconds_cleanup,seconds_triangulation,"
+  "iterations,converged,valid,output,seconds,cpu_seconds,seconds_classification,seconds_cleanup,seconds_triangulation,"
   "hausdorff_pct,mean_pct,mean_input_to_output_pct,mean_output_to_input_pct,max_normal_angle_deg,"
   "p95_normal_angle_deg,mean_normal_angle_deg,parameter,note\n";
+
+// A CSV field, with its quotes doubled.
+std::string quoted(const std::string& text)
+{
+  std::string s = "\"";
+  for(char c : text)
+    s += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return s + "\"";
+}
 
 std::string csv_line(const Input& in, const Result& r)
 {
@@ -654,10 +691,10 @@ std::string csv_line(const Input& in, const Result& r)
   s << std::setprecision(6) << in.name << ',' << num_vertices(in.mesh) << ',' << num_faces(in.mesh) << ','
     << in.diagonal << ',' << r.study << ',' << r.setting << ',' << r.method << ',' << r.level << ',' << r.target
     << ',' << r.vertices << ',' << r.faces << ',' << r.iterations << ',' << (r.converged ? 1 : 0) << ','
-    << (r.valid ? 1 : 0) << ',' << to_string(r.status) << ',' << r.seconds << ',' << r.seconds_classification
+    << (r.valid ? 1 : 0) << ',' << to_string(r.status) << ',' << r.seconds << ',' << r.cpu_seconds << ',' << r.seconds_classification
     << ',' << r.seconds_cleanup << ',' << r.seconds_triangulation << ',' << r.errors.hausdorff << ','
     << r.errors.mean() << ',' << r.errors.mean_in_out << ',' << r.errors.mean_out_in << ','
-    << r.errors.max_angle << ',' << r.errors.p95_angle << ',' << r.errors.mean_angle << ",\"" << r.parameter << "\",\"" << r.note << "\"\n";
+    << r.errors.max_angle << ',' << r.errors.p95_angle << ',' << r.errors.mean_angle << ',' << quoted(r.parameter) << ',' << quoted(r.note) << "\n";
   return s.str();
 }
 
@@ -708,14 +745,24 @@ int measure_command(const Options& o)
   auto record = [&](Result& r, const std::string& study, const std::string& setting) {
     r.study = study;
     r.setting = setting;
-    if(r.vertices > 0)
+    if(r.vertices > 0) {
       r.errors = measure(in, r.output);
+      // An output reoriented here may have come out inside out as a whole:
+      // measured the other way round, as the method meant it.
+      if(r.status != AS_IS && r.errors.mean_angle > 90) {
+        PMP::reverse_face_orientations(r.output);
+        r.errors = measure(in, r.output);
+        r.note += std::string(r.note.empty() ? "" : "; ") + "orientation reversed";
+      }
+    }
     std::cerr << "  " << study << " " << setting << " " << r.method << ": " << r.vertices << " vertices, "
               << r.seconds << " s, Hausdorff " << r.errors.hausdorff << " %, normals " << r.errors.max_angle
               << " deg" << (r.note.empty() ? "" : " (" + r.note + ")") << "\n";
+    r.output_written = outputs.empty() || r.vertices == 0 || study != "levels" ||
+                       write_mesh(outputs + "/" + in.name + "_" + r.method + "_L" + setting + ".off", r.output);
+    if(!r.output_written)
+      r.note += std::string(r.note.empty() ? "" : "; ") + "output not written";
     csv << csv_line(in, r) << std::flush;
-    if(!outputs.empty() && r.vertices > 0 && study == "levels")
-      write_mesh(outputs + "/" + in.name + "_" + r.method + "_L" + setting + ".off", r.output);
     r.output.clear();
   };
   const std::size_t default_cap = 100;
@@ -797,7 +844,7 @@ int run_command(const std::string& method, const Options& o)
   if(!write_mesh(o.get("--output"), r.output))
     return EXIT_OUTPUT;
   std::cout << "method=" << method << " vertices=" << r.vertices << " faces=" << r.faces
-            << " seconds=" << r.seconds << " peak_mib=" << gss_benchmark::peak_resident_mib() << "\n";
+            << " seconds=" << r.seconds << " cpu_seconds=" << r.cpu_seconds << " peak_mib=" << gss_benchmark::peak_resident_mib() << "\n";
   return EXIT_DONE;
 }
 
@@ -837,6 +884,9 @@ int main(int argc, char** argv)
       return subdivide_command(o);
     }
     throw std::invalid_argument(command);
+  } catch(const CGAL::Failure_exception& e) {  // a precondition or an assertion of CGAL
+    std::cerr << "error: " << e.what() << "\n";
+    return EXIT_ALGORITHM;
   } catch(const std::logic_error& e) {  // invalid_argument, and out_of_range from std::stoul
     std::cerr << "error: bad argument " << e.what() << "\nusage: " << argv[0]
               << " measure --input MESH --csv FILE [options] | run METHOD --input MESH --output MESH [options]"

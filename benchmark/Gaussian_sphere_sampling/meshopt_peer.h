@@ -89,7 +89,9 @@ inline Meshopt_series simplify_to(const Soup& soup, std::size_t goal, bool keep_
 {
   Meshopt_series series;
   auto distance = [&](const Meshopt_run& r) { return std::abs(relative_difference(r.vertices, goal)); };
-  std::size_t target = 6 * goal;  // a closed triangle mesh has about twice as many faces as vertices
+  // meshopt_simplify() asserts that the target is at most the input's index count.
+  const std::size_t most = soup.indices.size();
+  std::size_t target = (std::min)(6 * goal, most);  // a closed triangle mesh has about twice as many faces as vertices
   for(int attempt = 0; attempt < 6; ++attempt) {
     series.runs.push_back(simplify(soup, target, keep_indices));
     const Meshopt_run& r = series.runs.back();
@@ -97,7 +99,9 @@ inline Meshopt_series simplify_to(const Soup& soup, std::size_t goal, bool keep_
       series.best = series.runs.size() - 1;
     if(distance(r) <= 0.01 || r.vertices == 0)
       break;
-    target = 3 * std::size_t(std::llround(double(target) * double(goal) / double(r.vertices) / 3));
+    if(r.vertices < goal && target == most)
+      break;  // the input itself has too few vertices: meshoptimizer cannot get closer
+    target = (std::min)(most, 3 * std::size_t(std::llround(double(target) * double(goal) / double(r.vertices) / 3)));
   }
   return series;
 }
