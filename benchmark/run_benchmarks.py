@@ -652,7 +652,7 @@ def expected_runs(mode):
     return runs
 
 
-def check(rows, processes, plots, pictures, report, mode):
+def check(rows, processes, plots, pictures, mode):
     """What the harness promises, whatever the timings: a failed check is an error of the harness."""
     problems = []
     for mesh, level, methods in expected_runs(mode):
@@ -677,7 +677,7 @@ def check(rows, processes, plots, pictures, report, mode):
             if p["exit_code"] != 0 or not p["peak_mib"]:
                 problems.append(f"{mesh} {p['method']} level {p['level']}: whole-process run ended with "
                                 f"{describe_exit(p['exit_code'])}")
-    for p in plots + ([report] if report else []):
+    for p in plots:
         if not os.path.isfile(p) or os.path.getsize(p) == 0:
             problems.append(f"{os.path.basename(p)} was not written")
     if mode.pictures and not pictures:
@@ -713,12 +713,14 @@ def report_only(out):
     with tempfile.TemporaryDirectory(prefix="gss_benchmark_") as work:
         plots = make_plots(rows, processes, mode, os.path.join(out, "plots"), work)
     report = os.path.join(out, "RESULTS.md")
-    problems = check(rows, processes, plots, pictures, None, mode)
+    problems = check(rows, processes, plots, pictures, mode)
     write_report(out, mode_name, mode, rows, processes, plots, pictures, reports, header, problems)
     return finish(report, problems)
 
 
 def finish(report, problems):
+    if not os.path.isfile(report) or os.path.getsize(report) == 0:
+        problems = problems + [f"{os.path.basename(report)} was not written"]
     for p in problems:
         print("check failed: " + p, file=sys.stderr)
     print(f"wrote {report}", file=sys.stderr)
@@ -773,11 +775,10 @@ def main():
         pictures = render_pictures(rows, paths, out, work) if mode.pictures else []
         minutes = (time.perf_counter() - clock) / 60
         report = os.path.join(out, "RESULTS.md")
-        problems = failures + check(rows, processes, plots, pictures, None, mode)
+        problems = failures + check(rows, processes, plots, pictures, mode)
         write_report(out, args.mode, mode, rows, processes, plots, pictures, reports,
                      machine_lines(args.mode, started, minutes, load_before, commit), problems)
-    # The report exists now: checked again, for its own presence.
-    return finish(report, failures + check(rows, processes, plots, pictures, report, mode))
+    return finish(report, problems)
 
 
 if __name__ == "__main__":

@@ -4,7 +4,9 @@
 # Usage: scripts/doc.sh [OUTPUT_DIR]   (default: build/doc; the manual is OUTPUT_DIR/html/index.html)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-out=$(mkdir -p "${1:-$root/build/doc}" && cd "${1:-$root/build/doc}" && pwd)
+out=${1:-$root/build/doc}
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
 if ! command -v doxygen >/dev/null; then
   echo "error: doxygen not found (Debian package doxygen; scripts/setup.sh installs it)" >&2
   exit 2

@@ -35,7 +35,9 @@ panel() { view "$1" "$2" 320 280 "${@:3}"; }
 ./build/bin/gsa features "$mesh" "$work/partitions.ply" --level "$level" >/dev/null
 ./build/bin/gsa approximate "$mesh" "$work/first.off" --level "$level" --iterations 1 \
   --patches "$work/first.ply" --quiet >/dev/null
-for l in 1 2 3 "$level"; do
+levels="1 2 3"
+case " $levels " in *" $level "*) ;; *) levels="$levels $level" ;; esac  # each level run once
+for l in $levels; do
   ./build/bin/gsa approximate "$mesh" "$work/final$l.off" --level "$l" --patches "$work/final$l.ply" \
     --quiet >/dev/null
 done

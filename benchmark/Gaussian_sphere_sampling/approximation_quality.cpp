@@ -137,6 +137,10 @@ const double vertex_count_tolerance = 0.03;
 // and the same count on every mesh so that the means compare.
 const std::size_t sample_size = 100000;
 
+// Ours is capped at the library's default number of iterations, except in
+// the series of the paper's Figure 10.
+const std::size_t ours_iteration_cap = 100;
+
 // The iteration caps of the paper's Figure 10; a series stops at the first
 // cap at which the run converged.
 const std::size_t iteration_caps[] = {1, 2, 3, 4, 5, 6, 8, 10, 12, 15, 20, 25, 30, 40, 50, 70, 100};
@@ -765,9 +769,8 @@ int measure_command(const Options& o)
     csv << csv_line(in, r) << std::flush;
     r.output.clear();
   };
-  const std::size_t default_cap = 100;
   for(std::size_t level : levels) {
-    Result ours = run_ours(in.mesh, level, 0, default_cap);
+    Result ours = run_ours(in.mesh, level, 0, ours_iteration_cap);
     const std::size_t target = ours.vertices;
     record(ours, "levels", std::to_string(level));
     if(target == 0)
@@ -795,11 +798,11 @@ int measure_command(const Options& o)
     }
   }
   for(std::size_t level : ours_levels) {
-    Result ours = run_ours(in.mesh, level, 0, default_cap);
+    Result ours = run_ours(in.mesh, level, 0, ours_iteration_cap);
     record(ours, "levels", std::to_string(level));
   }
   for(const std::string& degrees : deviations) {
-    Result ours = run_ours(in.mesh, 0, std::stod(degrees), default_cap);
+    Result ours = run_ours(in.mesh, 0, std::stod(degrees), ours_iteration_cap);
     record(ours, "deviation", degrees);
   }
   for(std::size_t level : series)
@@ -826,7 +829,7 @@ int run_command(const std::string& method, const Options& o)
   const std::size_t parameter = std::size_t(std::stoul(o.get("--parameter", "0")));
   Result r;
   if(method == "ours")
-    r = run_ours(mesh, std::size_t(std::stoul(o.get("--level", "2"))), 0, 100);
+    r = run_ours(mesh, std::size_t(std::stoul(o.get("--level", "2"))), 0, ours_iteration_cap);
   else if(method == "vsa")
     r = vsa_result(run_vsa(mesh, parameter), target, vsa_max_proxies(mesh));
   else if(method == "gh" || method == "lt")

@@ -81,11 +81,8 @@ void require_positional(const Arguments& args, std::size_t n, const char* help)
     throw Usage_error(std::string("expected ") + std::to_string(n) + " file arguments\n" + help);
 }
 
-void note(bool quiet, const std::string& line)
-{
-  if(!quiet)
-    std::cerr << "gsa: " << line << "\n";
-}
+// What gsa says of the input's repairs, even with --quiet.
+void note(const std::string& line) { std::cerr << "gsa: " << line << "\n"; }
 
 int approximate(const Arguments& args)
 {
@@ -108,10 +105,8 @@ int approximate(const Arguments& args)
 
   CGAL::Real_timer timer;
   timer.start();
-  const Mesh mesh = read_mesh(input, [](const std::string& s) { note(false, s); });  // repairs are said even with --quiet
+  const Mesh mesh = read_mesh(input, note);
 
-  std::vector<Point_3> anchors;
-  std::vector<std::array<std::size_t, 3>> triangles;
   std::vector<GSS::Approximation_iteration> reports;
   auto visitor = [&](const GSS::Approximation_iteration& it) {
     reports.push_back(it);
@@ -120,24 +115,23 @@ int approximate(const Arguments& args)
                 << std::setprecision(3) << it.seconds << " s\n" << std::defaultfloat;
   };
   auto np = CGAL::parameters::number_of_iterations(iterations).random_seed(seed)
-              .anchors(std::back_inserter(anchors)).triangles(std::back_inserter(triangles)).visitor(visitor);
+              .visitor(visitor);
   const std::size_t used_level = max_angle > 0 ? GSS::internal::approximation_level<K>(
                                                    CGAL::parameters::max_normal_deviation(max_angle))
                                                : level;
+  Mesh out;
   bool valid = false;
 #ifdef CGAL_LINKED_WITH_TBB
   if(threads > 1) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-    valid = GSS::approximate_triangle_mesh<CGAL::Parallel_tag>(mesh, np.gauss_sphere_level(used_level));
+    valid = GSS::approximate_triangle_mesh_into<CGAL::Parallel_tag>(mesh, out, np.gauss_sphere_level(used_level));
   } else
 #endif
-    valid = GSS::approximate_triangle_mesh(mesh, np.gauss_sphere_level(used_level));
+    valid = GSS::approximate_triangle_mesh_into(mesh, out, np.gauss_sphere_level(used_level));
   const double seconds = timer.time();
   if(!valid)
     throw std::runtime_error("the approximation is not a valid 2-manifold surface");
 
-  Mesh out;
-  PMP::polygon_soup_to_polygon_mesh(anchors, triangles, out);
   write_mesh(output, out);
   const Distances d = distances(mesh, out);
 
@@ -189,7 +183,7 @@ int features(const Arguments& args)
   if(extension_of(output) != ".ply")
     throw Usage_error("features writes a .ply file");
   check_output_path(output, {input});
-  Mesh mesh = read_mesh(input, [](const std::string& s) { note(false, s); });
+  Mesh mesh = read_mesh(input, note);
   auto is_feature = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
   const std::size_t n = GSS::detect_feature_edges(
     mesh, is_feature, CGAL::parameters::gauss_sphere_level(level_option(args)).random_seed(seed_option(args)));
@@ -218,7 +212,7 @@ int persistence(const Arguments& args)
     throw Usage_error("persistence writes a .ply file");
   check_output_path(output, {input});
   const std::size_t rotations = std::size_t(args.integer("--rotations", 100, 1, 100000));
-  Mesh mesh = read_mesh(input, [](const std::string& s) { note(false, s); });
+  Mesh mesh = read_mesh(input, note);
   auto edge_persistence = mesh.add_property_map<Mesh::Edge_index, double>("e:persistence", 0).first;
   auto vertex_persistence = mesh.add_property_map<Mesh::Vertex_index, double>("v:persistence", 0).first;
   GSS::compute_feature_persistence(mesh, edge_persistence, vertex_persistence,
@@ -241,8 +235,8 @@ int persistence(const Arguments& args)
 int distance(const Arguments& args)
 {
   require_positional(args, 2, distance_help);
-  const Mesh a = read_mesh(args.positional[0], [](const std::string& s) { note(false, s); });
-  const Mesh b = read_mesh(args.positional[1], [](const std::string& s) { note(false, s); });
+  const Mesh a = read_mesh(args.positional[0], note);
+  const Mesh b = read_mesh(args.positional[1], note);
   const Distances d = distances(a, b);
   std::cout << "Hausdorff: " << d.hausdorff_percent << " % of the diagonal of " << args.positional[0] << "\n"
             << "mean:      " << d.mean_percent << " %\n";

@@ -98,10 +98,10 @@ Iteration_statistics approximate_once(Working_mesh<GeomTraits>& w, const Gauss_s
     return std::lower_bound(number_by_input.begin(), number_by_input.end(),
                             std::make_pair(input, std::size_t(0)))->second;
   };
-  auto triple = [](const Mesh& mesh, const Working_mesh<GeomTraits>& m, Face f) {
+  auto triple = [](const Working_mesh<GeomTraits>& m, Face f) {
     std::array<std::size_t, 3> t;
     std::size_t i = 0;
-    for(auto v : vertices_around_face(mesh.halfedge(f), mesh))
+    for(auto v : vertices_around_face(m.mesh.halfedge(f), m.mesh))
       t[i++] = get(m.input, v);
     std::sort(t.begin(), t.end());
     return t;
@@ -126,14 +126,14 @@ Iteration_statistics approximate_once(Working_mesh<GeomTraits>& w, const Gauss_s
         number_by_input.emplace_back(get(before.input, v), v.idx());
       std::sort(number_by_input.begin(), number_by_input.end());
       for(Face f : faces(before.mesh))
-        input_faces.insert(triple(before.mesh, before, f));
+        input_faces.insert(triple(before, f));
     }
     // Two faces that are both faces of this iteration's input intersected
     // already there: nothing to repair. Otherwise keep every vertex of the
     // cells of the corners of the intersecting faces.
     std::vector<char> corner(anchors.size(), 0);
     for(const auto& fp : pairs) {
-      if(input_faces.count(triple(w.mesh, w, fp.first)) && input_faces.count(triple(w.mesh, w, fp.second)))
+      if(input_faces.count(triple(w, fp.first)) && input_faces.count(triple(w, fp.second)))
         continue;
       for(Face f : {fp.first, fp.second})
         for(auto v : vertices_around_face(w.mesh.halfedge(f), w.mesh))
