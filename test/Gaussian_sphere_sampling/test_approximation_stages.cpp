@@ -92,48 +92,75 @@ TEST_CASE("Partitions: the featureless regions of real meshes", "[stages][partit
 
 #include <CGAL/Gaussian_sphere_sampling/internal/clean_feature_graph.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/contract_partitions.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/flood_anchors.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/select_anchors.h>
 
 namespace {
 
-typedef GSS::internal::Feature_graph<Surface_mesh> Graph;
+typedef GSS::internal::Working_mesh<Point_3> Working;
+typedef GSS::internal::Feature_graph<Point_3> Graph;
+typedef GSS::internal::Index Index;
 const int grid_size = 8;
 
-SM_vertex grid_vertex(int i, int j) { return SM_vertex(i * (grid_size + 1) + j); }
+Index grid_vertex(int i, int j) { return Index(i * (grid_size + 1) + j); }
+
+Working working_grid()
+{
+  const Surface_mesh mesh = to_mesh<Surface_mesh>(open_grid(grid_size, false));
+  Working w;
+  std::vector<SM_vertex> input;
+  GSS::internal::make_working_mesh(mesh, get(CGAL::vertex_point, mesh), w, input);
+  for(Index v = 0; v < input.size(); ++v)
+    REQUIRE(input[v].idx() == v);  // vertex numbers are the grid's
+  return w;
+}
 
 // A grid whose only feature edges are its boundary edges.
 struct Grid
 {
-  Surface_mesh mesh = to_mesh<Surface_mesh>(open_grid(grid_size, false));
-  Graph graph{mesh, std::vector<char>(num_edges(mesh), 0)};
+  Working mesh = working_grid();
+  Graph graph{set_border_features(mesh)};
 
-  Grid()
+  static Working& set_border_features(Working& w)
   {
-    for(SM_edge e : edges(mesh))
-      graph.set_feature(e, is_border(e, mesh));
+    for(Index c = 0; c < w.corner_vertex.size(); ++c)
+      w.feature[c] = w.is_border(c);
+    return w;
   }
 
-  SM_edge edge_between(int i0, int j0, int i1, int j1) const
+  // A corner of the edge between two grid points.
+  Index edge_between(int i0, int j0, int i1, int j1) const
   {
-    const auto h = mesh.halfedge(grid_vertex(i0, j0), grid_vertex(i1, j1));
-    REQUIRE(h != Surface_mesh::null_halfedge());
-    return mesh.edge(h);
+    const Index a = grid_vertex(i0, j0), b = grid_vertex(i1, j1);
+    for(Index c = 0; c < mesh.corner_vertex.size(); ++c)
+      if((mesh.vertex(c) == a && mesh.target(c) == b) || (mesh.vertex(c) == b && mesh.target(c) == a))
+        return c;
+    FAIL("no edge between the grid points");
+    return GSS::internal::nil;
   }
 
   // Marks the path through the given grid points (consecutive points adjacent).
   void add_path(const std::vector<std::pair<int, int>>& points)
   {
-    for(std::size_t k = 1; k < points.size(); ++k)
-      graph.set_feature(edge_between(points[k - 1].first, points[k - 1].second, points[k].first, points[k].second), true);
+    for(std::size_t k = 1; k < points.size(); ++k) {
+      const Index c = edge_between(points[k - 1].first, points[k - 1].second, points[k].first, points[k].second);
+      REQUIRE(!graph.feature(c));
+      mesh.feature[c] = 1;
+      mesh.feature[mesh.opposite[c]] = 1;
+      ++graph.degree[mesh.vertex(c)];
+      ++graph.degree[mesh.target(c)];
+    }
   }
 
   std::size_t features() const
   {
     std::size_t n = 0;
-    for(char f : graph.is_feature)
-      n += f;
+    for(Index c = 0; c < mesh.corner_vertex.size(); ++c)
+      n += mesh.feature[c] && (mesh.is_border(c) || c < mesh.opposite[c]);
     return n;
   }
+
+  bool on_border(Index v) const { return mesh.is_border_vertex(v); }
 };
 
 std::vector<std::pair<int, int>> straight(int i0, int j0, int i1, int j1)
@@ -155,8 +182,8 @@ TEST_CASE("Cleanup (c): a dangling path of feature edges goes", "[stages][cleanu
   const auto stats = GSS::internal::clean_feature_graph(g.graph);
   CHECK(stats.dangling_edges == 5);
   CHECK(g.features() == 32);  // the mesh boundary stays
-  for(SM_vertex v : vertices(g.mesh))
-    CHECK(g.graph.degree(v) == (is_border(v, g.mesh) ? 2u : 0u));
+  for(Index v = 0; v < g.mesh.number_of_vertices(); ++v)
+    CHECK(g.graph.degree[v] == (g.on_border(v) ? 2u : 0u));
 }
 
 TEST_CASE("Cleanup (a): a partition bounded by one feature vertex merges with its neighbour", "[stages][cleanup]")
@@ -164,7 +191,7 @@ TEST_CASE("Cleanup (a): a partition bounded by one feature vertex merges with it
   Grid g;
   g.add_path(straight(0, 4, 3, 4));  // from the boundary to the loop's feature vertex (3,4)
   g.add_path({{3, 4}, {3, 5}, {4, 5}, {5, 5}, {5, 4}, {5, 3}, {4, 3}, {3, 3}, {3, 4}});  // a loop through (3,4)
-  REQUIRE(g.graph.degree(grid_vertex(3, 4)) == 3);
+  REQUIRE(g.graph.degree[grid_vertex(3, 4)] == 3);
   const auto stats = GSS::internal::clean_feature_graph(g.graph);
   CHECK(stats.loop_edges == 8);
   CHECK(stats.dangling_edges == 3);  // then the path to the loop dangles
@@ -187,14 +214,14 @@ TEST_CASE("Cleanup (b) and (d): of two paths between two feature vertices the sh
   g.add_path(straight(6, 4, 8, 4));                                 // v = (6,4) to boundary
   g.add_path(straight(2, 4, 6, 4));                                 // the short path u-v, length 4
   g.add_path({{2, 4}, {2, 5}, {2, 6}, {3, 6}, {4, 6}, {5, 6}, {6, 6}, {6, 5}, {6, 4}});  // the long one, length 8
-  REQUIRE(g.graph.degree(grid_vertex(2, 4)) == 3);
+  REQUIRE(g.graph.degree[grid_vertex(2, 4)] == 3);
   const auto stats = GSS::internal::clean_feature_graph(g.graph);
   CHECK(stats.digon_edges == 4);
   CHECK_FALSE(g.graph.feature(g.edge_between(3, 4, 4, 4)));
   CHECK(g.graph.feature(g.edge_between(4, 6, 5, 6)));
   // (d): u and v keep two feature edges each, so they are feature vertices no more
-  CHECK(g.graph.degree(grid_vertex(2, 4)) == 2);
-  CHECK(g.graph.degree(grid_vertex(6, 4)) == 2);
+  CHECK(g.graph.degree[grid_vertex(2, 4)] == 2);
+  CHECK(g.graph.degree[grid_vertex(6, 4)] == 2);
   CHECK(g.features() == 32 + 2 + 2 + 8);
 }
 
@@ -202,12 +229,12 @@ TEST_CASE("Feature vertices: a boundary with none gets three, evenly spaced", "[
 {
   Grid g;
   std::vector<char> anchor;
-  CHECK(GSS::internal::select_anchors(g.graph, anchor) == 3);
+  CHECK(GSS::internal::select_anchors(g.graph, anchor).promoted == 3);
   std::vector<Point_3> chosen;
-  for(SM_vertex v : vertices(g.mesh))
-    if(anchor[v.idx()]) {
-      CHECK(bool(is_border(v, g.mesh)));
-      chosen.push_back(g.mesh.point(v));
+  for(Index v = 0; v < g.mesh.number_of_vertices(); ++v)
+    if(anchor[v]) {
+      CHECK(g.on_border(v));
+      chosen.push_back(g.mesh.point[v]);
     }
   REQUIRE(chosen.size() == 3);
   // along a perimeter of 32, a third is 10.7; no two within 8 of each other
@@ -223,9 +250,25 @@ TEST_CASE("Feature vertices: a partition boundary meeting the mesh boundary", "[
   Grid g;
   g.add_path(straight(0, 4, 8, 4));  // cuts the grid in two
   std::vector<char> anchor;
-  CHECK(GSS::internal::select_anchors(g.graph, anchor) == 2);  // one more on each half's boundary
-  CHECK(anchor[grid_vertex(0, 4).idx()]);
-  CHECK(anchor[grid_vertex(8, 4).idx()]);
+  CHECK(GSS::internal::select_anchors(g.graph, anchor).promoted == 2);  // one more on each half's boundary
+  CHECK(anchor[grid_vertex(0, 4)]);
+  CHECK(anchor[grid_vertex(8, 4)]);
+  std::size_t count = 0;
+  for(char a : anchor)
+    count += a;
+  CHECK(count == 4);
+}
+
+TEST_CASE("Feature vertices: the corners of a flat sheet's boundary are kept", "[stages][anchors]")
+{
+  Grid g;
+  std::vector<char> anchor;
+  // epsilon of level 2 (33.6 degrees): the four right-angle corners turn by more
+  const auto stats = GSS::internal::select_anchors(g.graph, anchor, 33.557);
+  CHECK(stats.boundary_corners == 4);
+  CHECK(stats.promoted == 0);
+  for(Index v : {grid_vertex(0, 0), grid_vertex(0, 8), grid_vertex(8, 0), grid_vertex(8, 8)})
+    CHECK(anchor[v]);
   std::size_t count = 0;
   for(char a : anchor)
     count += a;
@@ -235,29 +278,23 @@ TEST_CASE("Feature vertices: a partition boundary meeting the mesh boundary", "[
 TEST_CASE("Contraction: a flat square with four corner anchors becomes two triangles", "[stages][triangulation]")
 {
   Grid g;
-  std::vector<char> anchor(num_vertices(g.mesh), 0);
-  for(SM_vertex v : {grid_vertex(0, 0), grid_vertex(0, 8), grid_vertex(8, 0), grid_vertex(8, 8)})
-    anchor[v.idx()] = 1;
-  auto input = g.mesh.add_property_map<SM_vertex, std::size_t>("v:gss_input", 0).first;
-  for(SM_vertex v : vertices(g.mesh))
-    put(input, v, v.idx());
-  GSS::internal::Partition_contraction<Surface_mesh> contraction(g.mesh, g.graph, anchor, input);
-  const auto stats = contraction.run();
+  std::vector<char> anchor(g.mesh.number_of_vertices(), 0);
+  for(Index v : {grid_vertex(0, 0), grid_vertex(0, 8), grid_vertex(8, 0), grid_vertex(8, 8)})
+    anchor[v] = 1;
+  const GSS::internal::Flood flood = GSS::internal::flood_from_anchors(g.graph, anchor);
+  CHECK(flood.unreached == 0);
+  GSS::internal::Collapse_engine<Point_3> engine(g.mesh);
+  const auto stats = GSS::internal::contract_partitions(engine, g.graph, flood, anchor);
   CHECK(stats.kept_for_validity == 0);
   CHECK(stats.collapses == 81 - 4);
-  // the boundary became the four wires between the corners (feature flags are
-  // by edge index, which garbage collection renumbers: count before it)
+  g.mesh.compact();
+  CHECK(g.mesh.number_of_vertices() == 4);
+  CHECK(g.mesh.number_of_faces() == 2);
+  // the boundary became the four wires between the corners, still features
   std::size_t border = 0;
-  for(SM_edge e : edges(g.mesh))
-    border += is_border(e, g.mesh) && g.graph.feature(e);
+  for(Index c = 0; c < g.mesh.corner_vertex.size(); ++c)
+    border += g.mesh.is_border(c) && g.mesh.feature[c];
   CHECK(border == 4);
-  g.mesh.collect_garbage();
-  CHECK(num_vertices(g.mesh) == 4);
-  CHECK(num_faces(g.mesh) == 2);
-  CHECK(CGAL::is_valid_polygon_mesh(g.mesh));
-  std::set<std::size_t> kept;
-  for(SM_vertex v : vertices(g.mesh))
-    kept.insert(get(input, v));
-  CHECK(kept == std::set<std::size_t>{grid_vertex(0, 0).idx(), grid_vertex(0, 8).idx(), grid_vertex(8, 0).idx(),
-                                      grid_vertex(8, 8).idx()});
+  std::set<std::size_t> kept(g.mesh.input.begin(), g.mesh.input.end());
+  CHECK(kept == std::set<std::size_t>{grid_vertex(0, 0), grid_vertex(0, 8), grid_vertex(8, 0), grid_vertex(8, 8)});
 }

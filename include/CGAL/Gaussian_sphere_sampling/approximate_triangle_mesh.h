@@ -6,8 +6,10 @@
 
 #include <CGAL/Gaussian_sphere_sampling/internal/approximation_iteration.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/parameters.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Random.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -44,7 +46,14 @@ struct Approximation_iteration
   double seconds;                 ///< wall-clock time of the iteration
   double seconds_classification;  ///< of which classification
   double seconds_cleanup;         ///< of which partition cleanup and feature vertices
-  double seconds_triangulation;   ///< of which wiring, triangulation and self-intersection repair
+  double seconds_triangulation;   ///< of which wiring and triangulation (flooding and contraction)
+  double seconds_repair;          ///< of which the self-intersection test and repair
+  std::size_t partitions;         ///< featureless regions after the cleanup of Figure 7
+  bool last;                      ///< whether this is the last iteration
+  bool converged;                 ///< on the last iteration: whether the vertex set converged (`false` when
+                                  ///< `number_of_iterations` stopped the iterations first)
+  bool target_reached;            ///< on the last iteration: whether `target_number_of_vertices` (or
+                                  ///< `max_error`) was met; always `true` in the paper's mode
 };
 
 /*!
@@ -65,10 +74,12 @@ namespace internal {
 
 constexpr std::size_t default_max_iterations = 100;
 
+constexpr double default_min_removed_fraction = 0.002;
+
 template <typename TriangleMesh, typename GeomTraits>
 struct Approximation
 {
-  Working_mesh<GeomTraits> mesh;
+  Working_mesh<typename GeomTraits::Point_3> mesh;
   std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> input_vertices;
 };
 
@@ -92,8 +103,24 @@ std::size_t approximation_level(const NamedParameters& np)
   }
 }
 
+// Validity of the input, checked on the working mesh's arrays: no vertex where
+// two fans meet (the corners around it do not all connect).
+template <typename Point>
+bool has_pinched_vertex(const Working_mesh<Point>& w)
+{
+  std::vector<Index> seen(w.number_of_vertices(), 0);
+  for(Index v = 0; v < w.number_of_vertices(); ++v)
+    if(w.vertex_corner[v] != nil)
+      w.for_each_corner_around(v, [&](Index) { ++seen[v]; });
+  std::vector<Index> total(w.number_of_vertices(), 0);
+  for(Index c = 0; c < w.corner_vertex.size(); ++c)
+    ++total[w.corner_vertex[c]];
+  return seen != total;
+}
+
 // Algorithm 1 of the paper: iterate, each time with a new random orientation
-// of the sphere, until an iteration removes no vertex.
+// of the sphere, until an iteration removes fewer than `min_removed_fraction`
+// of the vertices (at least one), or `number_of_iterations` iterations are done.
 template <typename ConcurrencyTag, typename TriangleMesh, typename NamedParameters>
 Approximation<TriangleMesh, typename Parameter_types<TriangleMesh, NamedParameters>::Geom_traits>
 approximate(const TriangleMesh& tm, const NamedParameters& np)
@@ -109,41 +136,51 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
   const std::size_t level = approximation_level<Geom_traits>(np);
   const std::size_t max_iterations =
     choose_parameter(get_parameter(np, internal_np::number_of_iterations), default_max_iterations);
+  const double min_removed =
+    choose_parameter(get_parameter(np, internal_np::min_removed_fraction), default_min_removed_fraction);
+  if(!(min_removed >= 0 && min_removed < 1))
+    throw std::invalid_argument("approximate_triangle_mesh: min_removed_fraction must be in [0, 1)");
   const int verbose = choose_parameter(get_parameter(np, internal_np::verbose_level), 0);
   auto visitor = choose_parameter(get_parameter(np, internal_np::visitor), Null_approximation_visitor());
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
 
-  Approximation<TriangleMesh, Geom_traits> result;
-  result.mesh = make_working_mesh<Geom_traits>(tm, vpm, result.input_vertices);
-  if(!CGAL::is_valid_polygon_mesh(result.mesh.mesh))
+  if(!CGAL::is_valid_polygon_mesh(tm))
     throw std::invalid_argument("approximate_triangle_mesh: the input is not a valid polygon mesh");
-  {
-    std::vector<typename Working_mesh<Geom_traits>::Halfedge> pinched;
-    CGAL::Polygon_mesh_processing::non_manifold_vertices(result.mesh.mesh, std::back_inserter(pinched));
-    if(!pinched.empty())
-      throw std::invalid_argument("approximate_triangle_mesh: the input has non-manifold vertices");
-  }
+  Approximation<TriangleMesh, Geom_traits> result;
+  make_working_mesh(tm, vpm, result.mesh, result.input_vertices);
+  if(has_pinched_vertex(result.mesh))
+    throw std::invalid_argument("approximate_triangle_mesh: the input has non-manifold vertices");
 
   CGAL::Random rng(random_seed(np));
   Gauss_sphere<Geom_traits> sphere(level, rng);
-  for(std::size_t i = 1; i <= max_iterations && num_faces(result.mesh.mesh) > 0; ++i) {
+  const Collapse_bounds bounds;
+  std::size_t live_vertices = 0;
+  for(Index v = 0; v < result.mesh.number_of_vertices(); ++v)
+    live_vertices += result.mesh.vertex_corner[v] != nil;
+  for(std::size_t i = 1; i <= max_iterations && result.mesh.number_of_faces() > 0; ++i) {
     if(i > 1)
       sphere.set_random_rotation(rng);
     CGAL::Real_timer timer;
     timer.start();
-    const std::size_t before = num_vertices(result.mesh.mesh);
-    const Iteration_statistics s = approximate_once<ConcurrencyTag>(result.mesh, sphere);
-    const Approximation_iteration report{i, num_vertices(result.mesh.mesh), num_faces(result.mesh.mesh),
-                                         s.feature_edges, s.feature_vertices, s.promoted_vertices,
+    const std::size_t before = live_vertices;
+    const Iteration_statistics s = approximate_once<ConcurrencyTag>(result.mesh, sphere, bounds);
+    live_vertices = result.mesh.number_of_vertices();
+    const std::size_t removed = before - live_vertices;
+    const bool converged = removed == 0 || double(removed) < min_removed * double(before);
+    const bool last = converged || i == max_iterations;
+    const Approximation_iteration report{i, live_vertices, result.mesh.number_of_faces(),
+                                         s.feature_edges, s.anchors.feature_vertices,
+                                         s.anchors.boundary_corners + s.anchors.promoted + s.contraction.unreached,
                                          s.contraction.kept_for_validity, s.repair_rounds, timer.time(),
-                                         s.seconds_classification, s.seconds_cleanup, s.seconds_triangulation};
+                                         s.seconds_classification, s.seconds_cleanup, s.seconds_triangulation,
+                                         s.seconds_repair, s.partitions, last, converged, true};
     visitor(report);
     if(verbose > 0)
       std::cerr << "iteration " << i << ": " << report.vertices << " vertices, " << report.faces << " faces, "
                 << report.seconds << " s\n";
-    if(report.vertices == before)
-      break;  // the vertex set converged
+    if(converged)
+      break;
   }
   return result;
 }
@@ -151,10 +188,17 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
 template <typename Approximation>
 bool is_valid_approximation(const Approximation& a)
 {
-  const auto& m = a.mesh.mesh;
-  std::vector<typename boost::graph_traits<std::decay_t<decltype(m)>>::halfedge_descriptor> pinched;
-  CGAL::Polygon_mesh_processing::non_manifold_vertices(m, std::back_inserter(pinched));
-  return CGAL::is_valid_polygon_mesh(m) && CGAL::is_triangle_mesh(m) && pinched.empty();
+  const auto& w = a.mesh;
+  if(w.number_of_faces() == 0 || has_pinched_vertex(w))
+    return false;
+  for(Index c = 0; c < w.corner_vertex.size(); ++c) {
+    const Index o = w.opposite[c];
+    if(o != nil && (w.opposite[o] != c || w.vertex(o) != w.target(c) || w.target(o) != w.vertex(c)))
+      return false;
+    if(w.vertex(c) == w.target(c))
+      return false;
+  }
+  return true;
 }
 
 } // namespace internal
@@ -298,23 +342,17 @@ bool approximate_triangle_mesh(const TriangleMesh& tm, const CGAL_NP_CLASS& np =
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const auto a = internal::approximate<ConcurrencyTag>(tm, np);
-  const auto& m = a.mesh.mesh;
-  typedef typename std::remove_cv<typename std::remove_reference<decltype(m)>::type>::type Mesh;
-
+  const auto& w = a.mesh;
   auto anchors = choose_parameter(get_parameter(np, internal_np::anchors), CGAL::Emptyset_iterator());
   auto triangles = choose_parameter(get_parameter(np, internal_np::triangles), CGAL::Emptyset_iterator());
   auto anchor_vertices = choose_parameter(get_parameter(np, internal_np::anchor_vertices), CGAL::Emptyset_iterator());
-  for(typename Mesh::Vertex_index v : vertices(m)) {
-    *anchors++ = m.point(v);
-    *anchor_vertices++ = a.input_vertices[get(a.mesh.input, v)];
+  for(std::size_t v = 0; v < w.number_of_vertices(); ++v) {
+    *anchors++ = w.point[v];
+    *anchor_vertices++ = a.input_vertices[w.input[v]];
   }
-  for(typename Mesh::Face_index f : faces(m)) {
-    std::array<std::size_t, 3> t;
-    std::size_t i = 0;
-    for(typename Mesh::Vertex_index v : vertices_around_face(m.halfedge(f), m))
-      t[i++] = v.idx();  // indices into the anchors: the mesh has no garbage
-    *triangles++ = t;
-  }
+  for(std::size_t f = 0; f < w.number_of_faces(); ++f)
+    *triangles++ = std::array<std::size_t, 3>{{w.corner_vertex[3 * f], w.corner_vertex[3 * f + 1],
+                                               w.corner_vertex[3 * f + 2]}};
   return internal::is_valid_approximation(a);
 }
 
@@ -328,7 +366,7 @@ the result into `output`, which is cleared first.
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam OutputMesh a model of `MutableFaceGraph` with an internal vertex point
 property map, which receives the points of the output vertices (converted to
-its point type by `CGAL::copy_face_graph()`)
+its point type by `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()`)
 \tparam NamedParameters a sequence of <a href="https://doc.cgal.org/latest/BGL/group__bgl__namedparameters.html">Named Parameters</a>
 
 \param tm the input triangle mesh, as for `approximate_triangle_mesh()`
@@ -356,8 +394,13 @@ bool approximate_triangle_mesh_into(const TriangleMesh& tm, OutputMesh& output,
                                     const CGAL_NP_CLASS& np = parameters::default_values())
 {
   const auto a = internal::approximate<ConcurrencyTag>(tm, np);
+  const auto& w = a.mesh;
+  std::vector<typename std::decay_t<decltype(w)>::Point_3> points(w.point.begin(), w.point.end());
+  std::vector<std::array<std::size_t, 3>> triangles(w.number_of_faces());
+  for(std::size_t f = 0; f < triangles.size(); ++f)
+    triangles[f] = {{w.corner_vertex[3 * f], w.corner_vertex[3 * f + 1], w.corner_vertex[3 * f + 2]}};
   clear(output);
-  CGAL::copy_face_graph(a.mesh.mesh, output);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, output);
   return internal::is_valid_approximation(a);
 }
 

@@ -1,85 +1,125 @@
 // Copyright (c) 2026 The Gaussian_sphere_sampling authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// All rights reserved.
 //
-// The feature edges of a working mesh and the boundary cycles of its
-// partitions, read from them (paper, Section 6: "the orientation of the
-// partition boundaries is given by the half-edges of the feature edges").
+// This file is part of the Gaussian_sphere_sampling package, proposed for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Gaussian_sphere_sampling authors
+//
+// The feature edges of the working mesh and the boundary cycles of its
+// partitions (paper, Section 6: "the orientation of the partition boundaries is
+// given by the half-edges of the feature edges"). The flags live in the working
+// mesh, one per corner; this header keeps the number of feature edges at each
+// vertex consistent with them.
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FEATURE_GRAPH_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FEATURE_GRAPH_H
 
-#include <CGAL/Surface_mesh.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/classify_faces.h>
 
 #include <cstddef>
-#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
 
-template <typename Mesh>
+template <typename Point>
 struct Feature_graph
 {
-  typedef typename Mesh::Vertex_index Vertex;
-  typedef typename Mesh::Halfedge_index Halfedge;
-  typedef typename Mesh::Edge_index Edge;
+  Working_mesh<Point>& mesh;
+  std::vector<Index> degree;  // feature edges at each vertex
 
-  const Mesh* mesh;
-  std::vector<char> is_feature;  // by edge index
-
-  Feature_graph(const Mesh& m, std::vector<char> feature) : mesh(&m), is_feature(std::move(feature)) {}
-
-  bool feature(Edge e) const { return is_feature[e.idx()] != 0; }
-  bool feature(Halfedge h) const { return feature(mesh->edge(h)); }
-  void set_feature(Edge e, bool f) { is_feature[e.idx()] = f; }
-
-  // The number of feature edges incident to v.
-  std::size_t degree(Vertex v) const
+  explicit Feature_graph(Working_mesh<Point>& m) : mesh(m), degree(m.number_of_vertices(), 0)
   {
-    std::size_t d = 0;
-    for(Halfedge h : halfedges_around_target(v, *mesh))
-      d += feature(h);
-    return d;
+    for(Index c = 0; c < m.corner_vertex.size(); ++c)
+      if(m.feature[c] && (m.opposite[c] == nil || c < m.opposite[c])) {
+        ++degree[m.vertex(c)];
+        ++degree[m.target(c)];
+      }
   }
 
-  // The halfedge that follows h on the boundary of h's partition: turning
-  // around target(h) through the partition's faces to the next feature edge.
-  // h must be a non-border halfedge of a feature edge.
-  Halfedge next_on_boundary(Halfedge h) const
+  bool feature(Index c) const { return mesh.feature[c] != 0; }
+  bool is_feature_vertex(Index v) const { return internal::is_feature_vertex(degree[v]); }
+
+  // Unmarks the edge of corner c (both of its halfedges).
+  void remove(Index c)
   {
-    Halfedge g = mesh->next(h);
-    while(!feature(g))
-      g = mesh->next(mesh->opposite(g));
+    CGAL_assertion(feature(c));
+    mesh.feature[c] = 0;
+    if(mesh.opposite[c] != nil)
+      mesh.feature[mesh.opposite[c]] = 0;
+    --degree[mesh.vertex(c)];
+    --degree[mesh.target(c)];
+  }
+
+  // The corner that follows c on the boundary of c's partition: turning around
+  // target(c) through the partition's faces to the next feature edge. c must be
+  // a corner of a feature edge; a non-feature edge is never on the mesh
+  // boundary, so the turn always finds a face.
+  Index next_on_boundary(Index c) const
+  {
+    Index g = next_corner(c);
+    while(!feature(g)) {
+      CGAL_assertion(mesh.opposite[g] != nil);
+      g = next_corner(mesh.opposite[g]);
+    }
     return g;
+  }
+
+  // Calls f(cycle) for the boundary cycle of each partition through a corner of
+  // `starts` that is not yet visited, the cycle being its corners in order
+  // (counterclockwise around the partition). A corner is visited when
+  // visited[c] == stamp, so that rounds reuse the array with a new stamp
+  // instead of clearing it.
+  template <typename Starts, typename F>
+  void for_each_boundary_cycle(const Starts& starts, std::vector<Index>& visited, Index stamp, const F& f) const
+  {
+    std::vector<Index> cycle;
+    for(Index s : starts) {
+      if(visited[s] == stamp || !feature(s) || mesh.face_removed[face_of(s)])
+        continue;
+      cycle.clear();
+      Index c = s;
+      do {
+        CGAL_assertion(visited[c] != stamp);
+        visited[c] = stamp;
+        cycle.push_back(c);
+        c = next_on_boundary(c);
+      } while(c != s);
+      f(cycle);
+    }
+  }
+
+  // Calls f(c) for each corner c of a feature edge at v, outgoing (c) or
+  // incoming (the edge of c ends at v).
+  template <typename F>
+  void for_each_feature_corner_at(Index v, const F& f) const
+  {
+    mesh.for_each_corner_around(v, [&](Index c) {
+      if(feature(c))
+        f(c);
+      const Index p = prev_corner(c);
+      if(feature(p) && mesh.opposite[p] == nil)
+        f(p);  // a border edge ending at v: no face on its other side shows it as outgoing
+    });
   }
 };
 
-// The boundary cycles of all partitions, each as its halfedges in order
-// (counterclockwise around the partition). Border halfedges belong to no
-// partition and appear in no cycle; border edges appear through their
-// non-border halfedge.
-template <typename Mesh>
-std::vector<std::vector<typename Mesh::Halfedge_index>>
-partition_boundary_cycles(const Feature_graph<Mesh>& g)
+// All corners of live faces: the start set that visits every boundary cycle.
+template <typename Point>
+std::vector<Index> all_corners(const Working_mesh<Point>& m)
 {
-  typedef typename Mesh::Halfedge_index Halfedge;
-  const Mesh& m = *g.mesh;
-  std::vector<std::vector<Halfedge>> cycles;
-  std::vector<char> visited(m.number_of_halfedges(), 0);
-  for(Halfedge h : halfedges(m)) {
-    if(visited[h.idx()] || m.is_border(h) || !g.feature(h))
-      continue;
-    std::vector<Halfedge> cycle;
-    Halfedge c = h;
-    do {
-      visited[c.idx()] = 1;
-      cycle.push_back(c);
-      c = g.next_on_boundary(c);
-    } while(c != h);
-    cycles.push_back(std::move(cycle));
-  }
-  return cycles;
+  std::vector<Index> corners;
+  corners.reserve(m.corner_vertex.size());
+  for(Index c = 0; c < m.corner_vertex.size(); ++c)
+    if(!m.face_removed[face_of(c)])
+      corners.push_back(c);
+  return corners;
 }
 
 } // namespace internal

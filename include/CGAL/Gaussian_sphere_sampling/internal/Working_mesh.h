@@ -1,70 +1,205 @@
 // Copyright (c) 2026 The Gaussian_sphere_sampling authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// All rights reserved.
 //
-// The mesh that the iterations of the approximation transform: a
-// Surface_mesh whose every vertex remembers which input vertex it is, so that
-// the output's vertices are input vertices with their coordinates untouched.
+// This file is part of the Gaussian_sphere_sampling package, proposed for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Gaussian_sphere_sampling authors
+//
+// The mesh that the iterations of the approximation transform, in flat arrays
+// (meshoptimizer's layout rather than a halfedge data structure): an index
+// buffer of three corners per face, the opposite corner of each corner, and
+// per-vertex arrays. It is built once from the user's mesh, which is not
+// touched again until the result is written; every later stage indexes these
+// arrays by plain integers.
+//
+// Corner c is corner c % 3 of face c / 3; it stands for the halfedge from its
+// vertex to the vertex of the next corner of the face. opposite[c] is the
+// corner of the twin halfedge, or `nil` on the mesh boundary.
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_WORKING_MESH_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_WORKING_MESH_H
 
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/assertions.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Kernel/global_functions.h>
+#include <CGAL/number_utils.h>
+#include <CGAL/squared_distance_3.h>
 
+#include <array>
 #include <cstddef>
-#include <iterator>
-#include <utility>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
 #include <vector>
 
 namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
 
-template <typename GeomTraits>
+typedef std::uint32_t Index;
+constexpr Index nil = (std::numeric_limits<Index>::max)();
+
+inline Index face_of(Index c) { return c / 3; }
+inline Index next_corner(Index c) { return c % 3 == 2 ? c - 2 : c + 1; }
+inline Index prev_corner(Index c) { return c % 3 == 0 ? c + 2 : c - 1; }
+
+template <typename Point>
 struct Working_mesh
 {
-  typedef CGAL::Surface_mesh<typename GeomTraits::Point_3> Mesh;
-  typedef typename Mesh::Vertex_index Vertex;
-  typedef typename Mesh::Halfedge_index Halfedge;
-  typedef typename Mesh::Edge_index Edge;
-  typedef typename Mesh::Face_index Face;
+  typedef Point Point_3;
 
-  Mesh mesh;
-  typename Mesh::template Property_map<Vertex, std::size_t> input;  // input vertex number
+  // By vertex.
+  std::vector<Point> point;            // the input vertex's point, as the input has it
+  std::vector<std::size_t> input;      // the input vertex number (the order of vertices(tm))
+  std::vector<Index> vertex_corner;    // a corner of a live face at the vertex; nil once removed
+  // By corner.
+  std::vector<Index> corner_vertex;
+  std::vector<Index> opposite;
+  std::vector<char> feature;           // the corner's edge is a feature edge (same value as its opposite)
+  // By face.
+  std::vector<char> face_removed;
 
-  Working_mesh() { input = mesh.template add_property_map<Vertex, std::size_t>("v:gss_input", 0).first; }
-  Working_mesh(const Working_mesh& other) : mesh(other.mesh)
+  std::size_t number_of_faces() const { return face_removed.size(); }
+  std::size_t number_of_vertices() const { return point.size(); }
+
+  Index vertex(Index c) const { return corner_vertex[c]; }
+  Index target(Index c) const { return corner_vertex[next_corner(c)]; }
+  bool is_border(Index c) const { return opposite[c] == nil; }
+
+  // Calls f(c) for each corner c at vertex v, in the faces around v. Two
+  // directions of rotation, so that boundary vertices are covered too.
+  template <typename F>
+  void for_each_corner_around(Index v, const F& f) const
   {
-    input = mesh.template property_map<Vertex, std::size_t>("v:gss_input").first;
+    const Index start = vertex_corner[v];
+    CGAL_assertion(start != nil && corner_vertex[start] == v);
+    Index c = start;
+    do {
+      f(c);
+      c = opposite[prev_corner(c)];
+    } while(c != nil && c != start);
+    if(c == start)
+      return;
+    for(c = opposite[start]; c != nil; c = opposite[c]) {
+      c = next_corner(c);
+      f(c);
+    }
   }
-  Working_mesh& operator=(const Working_mesh& other)
+
+  // Calls f(w, c) once for each neighbour w of v, c being a corner of the edge
+  // between them.
+  template <typename F>
+  void for_each_neighbor(Index v, const F& f) const
   {
-    mesh = other.mesh;
-    input = mesh.template property_map<Vertex, std::size_t>("v:gss_input").first;
-    return *this;
+    for_each_corner_around(v, [&](Index c) {
+      f(target(c), c);
+      const Index p = prev_corner(c);
+      if(opposite[p] == nil)
+        f(corner_vertex[p], p);  // across a border edge ending at v
+    });
+  }
+
+  bool is_border_vertex(Index v) const
+  {
+    bool border = false;
+    for_each_corner_around(v, [&](Index c) { border = border || opposite[c] == nil || opposite[prev_corner(c)] == nil; });
+    return border;
+  }
+
+  // Removes the faces and vertices marked removed and renumbers the rest in
+  // their order, keeping every array dense (the next iteration reads them
+  // with no gap). Linear in the size before.
+  void compact()
+  {
+    std::vector<Index> new_vertex(point.size(), nil);
+    Index nv = 0;
+    for(std::size_t v = 0; v < point.size(); ++v)
+      if(vertex_corner[v] != nil) {
+        new_vertex[v] = nv;
+        point[nv] = point[v];
+        input[nv] = input[v];
+        ++nv;
+      }
+    point.resize(nv);
+    input.resize(nv);
+    std::vector<Index> new_corner(corner_vertex.size(), nil);
+    Index nc = 0;
+    for(std::size_t f = 0; f < face_removed.size(); ++f)
+      if(!face_removed[f])
+        for(Index k = 0; k < 3; ++k, ++nc)
+          new_corner[3 * f + k] = nc;
+    for(std::size_t c = 0; c < corner_vertex.size(); ++c) {
+      const Index to = new_corner[c];
+      if(to == nil)
+        continue;
+      corner_vertex[to] = new_vertex[corner_vertex[c]];
+      opposite[to] = opposite[c] == nil ? nil : new_corner[opposite[c]];
+      feature[to] = feature[c];
+      CGAL_assertion(opposite[c] == nil || new_corner[opposite[c]] != nil);
+    }
+    corner_vertex.resize(nc);
+    opposite.resize(nc);
+    feature.resize(nc);
+    face_removed.assign(nc / 3, 0);
+    vertex_corner.assign(nv, nil);
+    for(Index c = 0; c < nc; ++c)
+      vertex_corner[corner_vertex[c]] = c;
   }
 };
 
-// Copies `tm` into a working mesh; `input_vertices[i]` is the input vertex
-// behind the vertex of input number i.
-template <typename GeomTraits, typename TriangleMesh, typename VertexPointMap>
-Working_mesh<GeomTraits>
-make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm,
-                  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& input_vertices)
+// Builds the working mesh of `tm`, a triangle mesh; `vertex_of_input[i]`
+// receives the input vertex of input number i. Works on meshes with removed
+// elements (garbage), since it numbers what it iterates over.
+template <typename TriangleMesh, typename VertexPointMap, typename Point>
+void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<Point>& w,
+                       std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_of_input)
 {
-  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor input_vertex;
-  typedef typename Working_mesh<GeomTraits>::Vertex Vertex;
-  Working_mesh<GeomTraits> w;
-  std::vector<std::pair<input_vertex, Vertex>> v2v;
-  CGAL::copy_face_graph(tm, w.mesh,
-                        CGAL::parameters::vertex_point_map(vpm).vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
-  input_vertices.clear();
-  input_vertices.reserve(v2v.size());
-  for(const auto& p : v2v) {
-    put(w.input, p.second, input_vertices.size());
-    input_vertices.push_back(p.first);
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  if(3 * std::size_t(faces(tm).size()) >= std::size_t(nil) || std::size_t(vertices(tm).size()) >= std::size_t(nil))
+    throw std::invalid_argument("approximate_triangle_mesh: the mesh is too large for 32-bit indices");
+
+  auto vertex_number = get(CGAL::dynamic_vertex_property_t<Index>(), tm);
+  auto halfedge_corner = get(CGAL::dynamic_halfedge_property_t<Index>(), tm);
+  w = Working_mesh<Point>();
+  vertex_of_input.clear();
+  for(auto v : vertices(tm)) {
+    put(vertex_number, v, Index(vertex_of_input.size()));
+    vertex_of_input.push_back(v);
+    w.point.push_back(get(vpm, v));
   }
-  return w;
+  const std::size_t n = vertex_of_input.size();
+  w.input.resize(n);
+  for(std::size_t i = 0; i < n; ++i)
+    w.input[i] = i;
+  w.vertex_corner.assign(n, nil);
+
+  Index c = 0;
+  for(auto f : faces(tm)) {
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
+      put(halfedge_corner, h, c);
+      const Index v = get(vertex_number, source(h, tm));
+      w.corner_vertex.push_back(v);
+      w.vertex_corner[v] = c;
+      ++c;
+    }
+    CGAL_assertion(c % 3 == 0);
+  }
+  w.opposite.assign(c, nil);
+  w.feature.assign(c, 0);
+  w.face_removed.assign(c / 3, 0);
+  for(auto f : faces(tm))
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
+      const halfedge_descriptor o = opposite(h, tm);
+      if(!is_border(o, tm))
+        w.opposite[get(halfedge_corner, h)] = get(halfedge_corner, o);
+    }
 }
 
 } // namespace internal

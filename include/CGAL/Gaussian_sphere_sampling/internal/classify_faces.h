@@ -29,8 +29,10 @@ namespace internal {
 // so that its result does not depend on the order of the faces. Faces with no
 // non-degenerate face in their connected component keep `null_triangle`: they
 // agree with each other and make no feature edge among themselves.
-template <typename ConcurrencyTag, typename TriangleMesh, typename GeomTraits>
-void classify_faces(const Mesh_arrays<TriangleMesh, GeomTraits>& a,
+// `Arrays` is Mesh_arrays or any class with the same `face_normals` and
+// `degenerate_faces` members (the approximation's working mesh has its own).
+template <typename ConcurrencyTag, typename Arrays, typename GeomTraits>
+void classify_faces(const Arrays& a,
                     const Gauss_sphere<GeomTraits>& sphere,
                     std::vector<std::size_t>& pierced)
 {

@@ -1,8 +1,16 @@
 // Copyright (c) 2026 The Gaussian_sphere_sampling authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// All rights reserved.
 //
-// Stage 4 of the approximation: removal of the noise configurations of the
-// paper's Figure 7 from the feature graph, before feature vertices are wired.
+// This file is part of the Gaussian_sphere_sampling package, proposed for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Gaussian_sphere_sampling authors
+//
+// Stage 2 of an iteration: removal of the noise configurations of the paper's
+// Figure 7 from the feature graph, before feature vertices are wired.
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_CLEAN_FEATURE_GRAPH_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_CLEAN_FEATURE_GRAPH_H
@@ -24,48 +32,43 @@ struct Cleanup_statistics
   std::size_t dangling_edges = 0;  // case (c): a feature vertex with one feature edge
   std::size_t loop_edges = 0;      // case (a): a partition boundary with at most one feature vertex
   std::size_t digon_edges = 0;     // case (b): a partition boundary with two feature vertices
+  std::size_t rounds = 0;
 };
 
-// Case (c): a vertex with a single feature edge ends a dangling path (it does
-// not occur in a manifold's raw feature graph, only after other removals);
-// the path is removed edge by edge until a vertex with more edges is reached.
-template <typename Mesh>
-std::size_t remove_dangling_feature_edges(Feature_graph<Mesh>& g)
+template <typename Point>
+double edge_length(const Working_mesh<Point>& m, Index c)
 {
-  typedef typename Mesh::Vertex_index Vertex;
-  typedef typename Mesh::Halfedge_index Halfedge;
-  const Mesh& m = *g.mesh;
-  std::size_t removed = 0;
-  std::vector<Vertex> stack;
-  for(Vertex v : vertices(m))
-    if(g.degree(v) == 1)
-      stack.push_back(v);
-  while(!stack.empty()) {
-    const Vertex v = stack.back();
-    stack.pop_back();
-    if(g.degree(v) != 1)
-      continue;
-    for(Halfedge h : halfedges_around_target(v, m))
-      if(g.feature(h)) {
-        if(m.is_border(m.edge(h)))
-          break;  // the mesh boundary is always kept (it is closed, so never dangling)
-        g.set_feature(m.edge(h), false);
-        ++removed;
-        if(g.degree(m.source(h)) == 1)
-          stack.push_back(m.source(h));
-        break;
-      }
-  }
-  return removed;
+  return CGAL::sqrt(CGAL::to_double(CGAL::squared_distance(m.point[m.vertex(c)], m.point[m.target(c)])));
 }
 
-template <typename Mesh, typename Halfedges>
-double length_of(const Mesh& m, const Halfedges& path)
+// Case (c): a vertex with a single feature edge ends a dangling path (it does
+// not occur in a manifold's raw feature graph, only after other removals); the
+// path is removed edge by edge until a vertex with more edges is reached.
+// `candidates` are the vertices to look at; `changed` receives the vertices
+// whose feature edges changed.
+template <typename Point>
+std::size_t remove_dangling_feature_edges(Feature_graph<Point>& g, std::vector<Index> candidates,
+                                          std::vector<Index>& changed)
 {
-  double l = 0;
-  for(auto h : path)
-    l += CGAL::sqrt(CGAL::to_double(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h)))));
-  return l;
+  const Working_mesh<Point>& m = g.mesh;
+  std::size_t removed = 0;
+  while(!candidates.empty()) {
+    const Index v = candidates.back();
+    candidates.pop_back();
+    if(g.degree[v] != 1)
+      continue;
+    Index edge = nil;
+    g.for_each_feature_corner_at(v, [&](Index c) { edge = c; });
+    if(m.opposite[edge] == nil)
+      continue;  // the mesh boundary is always kept (it is closed, so never dangling)
+    const Index other = m.vertex(edge) == v ? m.target(edge) : m.vertex(edge);
+    g.remove(edge);
+    ++removed;
+    changed.push_back(v);
+    changed.push_back(other);
+    candidates.push_back(other);
+  }
+  return removed;
 }
 
 // Cases (a) and (b), then (c) again, until nothing changes. A boundary cycle
@@ -76,53 +79,87 @@ double length_of(const Mesh& m, const Halfedges& path)
 // handled by promoting vertices (select_anchors.h). Case (d), a feature vertex
 // left with two feature edges, needs no work here: feature vertices are those
 // with more than two feature edges, counted after the cleanup.
-template <typename Mesh>
-Cleanup_statistics clean_feature_graph(Feature_graph<Mesh>& g)
+//
+// The first round visits every cycle; each later round only the cycles
+// through a vertex whose feature edges changed, so that the work after the
+// first round is proportional to what changed.
+template <typename Point>
+Cleanup_statistics clean_feature_graph(Feature_graph<Point>& g)
 {
-  typedef typename Mesh::Halfedge_index Halfedge;
-  const Mesh& m = *g.mesh;
+  const Working_mesh<Point>& m = g.mesh;
   Cleanup_statistics stats;
-  stats.dangling_edges += remove_dangling_feature_edges(g);
-  for(;;) {
-    bool changed = false;
-    // A removal changes the cycles next to it: each round removes only from
-    // cycles none of whose edges was touched earlier in the round.
-    std::vector<char> touched(m.number_of_edges(), 0);
-    for(const std::vector<Halfedge>& cycle : partition_boundary_cycles(g)) {
-      bool skip = false;
-      for(Halfedge h : cycle)
-        skip = skip || touched[m.edge(h).idx()] || m.is_border(m.edge(h)) || !g.feature(h);
+  std::vector<Index> changed;
+  {
+    std::vector<Index> ones;
+    for(Index v = 0; v < g.degree.size(); ++v)
+      if(g.degree[v] == 1)
+        ones.push_back(v);
+    stats.dangling_edges += remove_dangling_feature_edges(g, std::move(ones), changed);
+  }
+  std::vector<Index> visited(m.corner_vertex.size(), 0), touched(m.corner_vertex.size(), 0);
+  std::vector<Index> starts = all_corners(m), removed_path, corners;
+  for(Index round = 1; !starts.empty(); ++round) {
+    stats.rounds = round;
+    std::vector<Index> next_changed;
+    // A removal changes the cycles next to it: a round removes only from
+    // cycles none of whose edges was touched earlier in the round; the others
+    // are looked at again in the next round.
+    g.for_each_boundary_cycle(starts, visited, round, [&](const std::vector<Index>& cycle) {
+      bool skip = false, retry = false;
+      for(Index c : cycle) {
+        skip = skip || m.opposite[c] == nil;
+        retry = retry || touched[c] == round;
+      }
       if(skip)
-        continue;
-      std::vector<std::size_t> corners;  // positions of the feature vertices on the cycle
+        return;
+      if(retry) {
+        next_changed.push_back(m.vertex(cycle.front()));
+        return;
+      }
+      corners.clear();  // positions of the feature vertices on the cycle
       for(std::size_t i = 0; i < cycle.size() && corners.size() < 3; ++i)
-        if(g.degree(m.target(cycle[i])) > 2)
-          corners.push_back(i);
-      std::vector<Halfedge> removed_path;
+        if(g.is_feature_vertex(m.target(cycle[i])))
+          corners.push_back(Index(i));
+      removed_path.clear();
       if(corners.size() <= 1) {
         removed_path = cycle;
         stats.loop_edges += cycle.size();
       } else if(corners.size() == 2) {
-        std::vector<Halfedge> first, second;
+        double first = 0, second = 0;
         for(std::size_t i = 0; i < cycle.size(); ++i) {
-          const std::size_t k = (corners[0] + 1 + i) % cycle.size();
-          (i < corners[1] - corners[0] ? first : second).push_back(cycle[k]);
+          const Index c = cycle[(corners[0] + 1 + i) % cycle.size()];
+          (i < corners[1] - corners[0] ? first : second) += edge_length(m, c);
         }
-        removed_path = length_of(m, first) <= length_of(m, second) ? first : second;
+        for(std::size_t i = 0; i < cycle.size(); ++i)
+          if((i < corners[1] - corners[0]) == (first <= second))
+            removed_path.push_back(cycle[(corners[0] + 1 + i) % cycle.size()]);
         stats.digon_edges += removed_path.size();
       } else {
-        continue;
+        return;
       }
-      for(Halfedge h : cycle)
-        touched[m.edge(h).idx()] = 1;
-      for(Halfedge h : removed_path)
-        g.set_feature(m.edge(h), false);
-      changed = true;
-    }
-    stats.dangling_edges += remove_dangling_feature_edges(g);
-    if(!changed)
-      return stats;
+      for(Index c : cycle) {
+        touched[c] = round;
+        if(m.opposite[c] != nil)
+          touched[m.opposite[c]] = round;
+      }
+      for(Index c : removed_path) {
+        g.remove(c);
+        next_changed.push_back(m.vertex(c));
+        next_changed.push_back(m.target(c));
+      }
+    });
+    std::vector<Index> dangling = next_changed;
+    stats.dangling_edges += remove_dangling_feature_edges(g, std::move(dangling), next_changed);
+    // The cycles to look at next: those through the vertices that changed.
+    starts.clear();
+    for(Index v : next_changed)
+      g.for_each_feature_corner_at(v, [&](Index c) {
+        starts.push_back(c);
+        if(m.opposite[c] != nil)
+          starts.push_back(m.opposite[c]);
+      });
   }
+  return stats;
 }
 
 } // namespace internal

@@ -8,6 +8,7 @@
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_PARTITION_FACES_H
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Mesh_arrays.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 
 #include <cstddef>
 #include <numeric>
@@ -66,6 +67,28 @@ std::size_t partition_faces(const Mesh_arrays<TriangleMesh, GeomTraits>& a,
     if(!edge_is_feature[e])
       sets.unite(a.edge_table[e].face[0], a.edge_table[e].face[1]);
 
+  std::vector<std::size_t> number_of_root(n, npos);
+  partition.resize(n);
+  std::size_t count = 0;
+  for(std::size_t f = 0; f < n; ++f) {
+    std::size_t& number = number_of_root[sets.find(f)];
+    if(number == npos)
+      number = count++;
+    partition[f] = number;
+  }
+  return count;
+}
+
+// The same on the approximation's working mesh, whose feature flags are by
+// corner: the partitions of an iteration, after its cleanup.
+template <typename Point>
+std::size_t partition_faces(const Working_mesh<Point>& m, std::vector<std::size_t>& partition)
+{
+  const std::size_t n = m.number_of_faces();
+  Union_find sets(n);
+  for(Index c = 0; c < m.corner_vertex.size(); ++c)
+    if(!m.feature[c] && m.opposite[c] != nil && c < m.opposite[c])
+      sets.unite(face_of(c), face_of(m.opposite[c]));
   std::vector<std::size_t> number_of_root(n, npos);
   partition.resize(n);
   std::size_t count = 0;

@@ -1,14 +1,22 @@
 // Copyright (c) 2026 The Gaussian_sphere_sampling authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// All rights reserved.
 //
-// Stage 3 of the approximation: the feature vertices, which become the
-// vertices (anchors) of the output.
+// This file is part of the Gaussian_sphere_sampling package, proposed for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Gaussian_sphere_sampling authors
+//
+// Stage 3 of an iteration: the feature vertices, which become the vertices
+// (anchors) of the output.
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_SELECT_ANCHORS_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_SELECT_ANCHORS_H
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Feature_graph.h>
-#include <CGAL/Gaussian_sphere_sampling/internal/classify_faces.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/clean_feature_graph.h>
 
 #include <CGAL/number_utils.h>
 
@@ -21,15 +29,36 @@ namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
 
+struct Anchor_statistics
+{
+  std::size_t feature_vertices = 0;   // more than two feature edges
+  std::size_t boundary_corners = 0;   // where the mesh boundary turns by epsilon or more
+  std::size_t promoted = 0;           // to give each polygon three vertices and to bound boundary chords
+};
+
+constexpr double pi = 3.14159265358979323846;
+
+// The angle in degrees by which a polyline turns at b, going from a to c.
+template <typename Point>
+double turning_angle(const Point& a, const Point& b, const Point& c)
+{
+  const auto u = b - a, v = c - b;
+  const double uu = CGAL::to_double(u * u), vv = CGAL::to_double(v * v);
+  if(!(uu > 0) || !(vv > 0))
+    return 0;
+  const double cosine = CGAL::to_double(u * v) / std::sqrt(uu * vv);
+  return std::acos((std::max)(-1.0, (std::min)(1.0, cosine))) * 180 / pi;
+}
+
 // Chord subdivision of the stretches of `cycle` between consecutive corners
 // that run along the mesh boundary (see select_anchors()).
-template <typename Mesh>
-std::size_t subdivide_boundary_chords(const Mesh& m, const std::vector<typename Mesh::Halfedge_index>& cycle,
+template <typename Point>
+std::size_t subdivide_boundary_chords(const Working_mesh<Point>& m, const std::vector<Index>& cycle,
                                       const std::vector<std::size_t>& corners, double epsilon_degrees,
                                       std::vector<char>& is_anchor)
 {
-  typedef typename Kernel_traits<typename Mesh::Point>::Kernel K;
-  const double ratio = std::tan(epsilon_degrees * 3.14159265358979323846 / 720) / 2;
+  typedef typename Kernel_traits<Point>::Kernel K;
+  const double ratio = std::tan(epsilon_degrees * pi / 720) / 2;
   const std::size_t n = cycle.size();
   std::size_t promoted = 0;
   for(std::size_t k = 0; k < corners.size(); ++k) {
@@ -37,7 +66,7 @@ std::size_t subdivide_boundary_chords(const Mesh& m, const std::vector<typename 
     const std::size_t steps = b > a ? b - a : n - a + b;
     bool on_boundary = true;
     for(std::size_t s = 1; s <= steps && on_boundary; ++s)
-      on_boundary = m.is_border(m.edge(cycle[(a + s) % n]));
+      on_boundary = m.is_border(cycle[(a + s) % n]);
     if(!on_boundary)
       continue;
     // stretches still to check, as (start, number of steps) along the cycle
@@ -47,13 +76,13 @@ std::size_t subdivide_boundary_chords(const Mesh& m, const std::vector<typename 
       todo.pop_back();
       if(length < 2)
         continue;
-      const auto& p = m.point(m.target(cycle[start]));
-      const auto& q = m.point(m.target(cycle[(start + length) % n]));
+      const Point& p = m.point[m.target(cycle[start])];
+      const Point& q = m.point[m.target(cycle[(start + length) % n])];
       const double chord = CGAL::sqrt(CGAL::to_double(CGAL::squared_distance(p, q)));
       double farthest = -1;
       std::size_t at = 0;
       for(std::size_t s = 1; s < length; ++s) {
-        const auto& r = m.point(m.target(cycle[(start + s) % n]));
+        const Point& r = m.point[m.target(cycle[(start + s) % n])];
         const double d = chord > 0 ? CGAL::to_double(CGAL::squared_distance(r, typename K::Segment_3(p, q)))
                                    : CGAL::to_double(CGAL::squared_distance(r, p));
         if(d > farthest) {
@@ -63,7 +92,7 @@ std::size_t subdivide_boundary_chords(const Mesh& m, const std::vector<typename 
       }
       if(!(CGAL::sqrt(farthest) > ratio * chord))
         continue;
-      is_anchor[m.target(cycle[(start + at) % n]).idx()] = 1;
+      is_anchor[m.target(cycle[(start + at) % n])] = 1;
       ++promoted;
       todo.emplace_back(start, at);
       todo.emplace_back((start + at) % n, length - at);
@@ -74,50 +103,62 @@ std::size_t subdivide_boundary_chords(const Mesh& m, const std::vector<typename 
 
 // Feature vertices: more than two feature edges (paper, Section 4), which
 // includes the vertices where a partition boundary meets the mesh boundary.
+// The mesh boundary is a feature of its own: a boundary vertex where the
+// boundary turns by epsilon or more is kept too, as the corners of a flat
+// sheet, whose normals say nothing of its outline.
 // Then every partition boundary cycle with fewer than three of them (after the
 // cleanup, only cycles along the mesh boundary, such as a hole inside one
-// partition) gets vertices promoted until it has three, each at the
-// middle, by length, of the longest stretch between two anchors: a polygon
-// needs three vertices, and a hole must stay a hole.
+// partition) gets vertices promoted until it has three, each at the middle, by
+// length, of the longest stretch between two anchors: a polygon needs three
+// vertices, and a hole must stay a hole.
 // Last, the stretches of the mesh boundary between two anchors are subdivided
 // as VSA subdivides chords: at the vertex farthest from the chord, while that
 // distance exceeds tan(epsilon/4)/2 of the chord's length, the sagitta of an
-// arc turning by epsilon. The normals say nothing of how the boundary curves
-// within a surface; this bounds it at the sphere's angular resolution.
-// Returns the number of promoted vertices.
-template <typename Mesh>
-std::size_t select_anchors(const Feature_graph<Mesh>& g, std::vector<char>& is_anchor,
-                           double epsilon_degrees = 0)
+// arc turning by epsilon. This bounds how the boundary curves within a surface
+// at the sphere's angular resolution.
+template <typename Point>
+Anchor_statistics select_anchors(const Feature_graph<Point>& g, std::vector<char>& is_anchor,
+                                 double epsilon_degrees = 0)
 {
-  typedef typename Mesh::Vertex_index Vertex;
-  typedef typename Mesh::Halfedge_index Halfedge;
-  const Mesh& m = *g.mesh;
+  const Working_mesh<Point>& m = g.mesh;
+  Anchor_statistics stats;
   is_anchor.assign(m.number_of_vertices(), 0);
-  for(Vertex v : vertices(m))
-    is_anchor[v.idx()] = is_feature_vertex(g.degree(v));
-
-  std::size_t promoted = 0;
-  for(const std::vector<Halfedge>& cycle : partition_boundary_cycles(g)) {
-    const std::size_t n = cycle.size();
-    // arc[i]: length along the cycle from target(cycle[0]) to target(cycle[i])
-    std::vector<double> arc(n + 1, 0);
-    for(std::size_t i = 1; i <= n; ++i) {
-      const Halfedge h = cycle[i % n];
-      arc[i] = arc[i - 1] + CGAL::sqrt(CGAL::to_double(
-                 CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h)))));
+  for(Index v = 0; v < is_anchor.size(); ++v)
+    if(g.is_feature_vertex(v)) {
+      is_anchor[v] = 1;
+      ++stats.feature_vertices;
     }
+
+  std::vector<Index> visited(m.corner_vertex.size(), 0);
+  std::vector<double> arc;
+  std::vector<std::size_t> c;
+  g.for_each_boundary_cycle(all_corners(m), visited, 1, [&](const std::vector<Index>& cycle) {
+    const std::size_t n = cycle.size();
+    if(epsilon_degrees > 0)
+      for(std::size_t i = 0; i < n; ++i) {
+        const Index in = cycle[i], out = cycle[(i + 1) % n];
+        const Index b = m.target(in);
+        if(m.is_border(in) && m.is_border(out) && !is_anchor[b] &&
+           turning_angle(m.point[m.vertex(in)], m.point[b], m.point[m.target(out)]) >= epsilon_degrees * (1 - 1e-9)) {
+          is_anchor[b] = 1;
+          ++stats.boundary_corners;
+        }
+      }
+    // arc[i]: length along the cycle from target(cycle[0]) to target(cycle[i])
+    arc.assign(n + 1, 0);
+    for(std::size_t i = 1; i <= n; ++i)
+      arc[i] = arc[i - 1] + edge_length(m, cycle[i % n]);
     auto corners = [&] {
-      std::vector<std::size_t> c;
+      c.clear();
       for(std::size_t i = 0; i < n; ++i)
-        if(is_anchor[m.target(cycle[i]).idx()])
+        if(is_anchor[m.target(cycle[i])])
           c.push_back(i);
-      return c;
     };
-    std::vector<std::size_t> c = corners();
+    corners();
     if(c.empty() && n >= 3) {
-      is_anchor[m.target(cycle[0]).idx()] = 1;
-      ++promoted;
-      c = corners();
+      is_anchor[m.target(cycle[0])] = 1;
+      ++stats.promoted;
+      corners();
     }
     while(c.size() < 3 && c.size() < n) {
       // the longest stretch between consecutive corners, from c[k] to c[k+1]
@@ -146,14 +187,14 @@ std::size_t select_anchors(const Feature_graph<Mesh>& g, std::vector<char>& is_a
           middle = i;
         }
       }
-      is_anchor[m.target(cycle[middle]).idx()] = 1;
-      ++promoted;
-      c = corners();
+      is_anchor[m.target(cycle[middle])] = 1;
+      ++stats.promoted;
+      corners();
     }
     if(epsilon_degrees > 0 && c.size() >= 2)
-      promoted += subdivide_boundary_chords(m, cycle, c, epsilon_degrees, is_anchor);
-  }
-  return promoted;
+      stats.promoted += subdivide_boundary_chords(m, cycle, c, epsilon_degrees, is_anchor);
+  });
+  return stats;
 }
 
 } // namespace internal

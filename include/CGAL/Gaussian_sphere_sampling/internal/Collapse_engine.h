@@ -1,0 +1,334 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// All rights reserved.
+//
+// This file is part of the Gaussian_sphere_sampling package, proposed for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Gaussian_sphere_sampling authors
+//
+// The one edge collapse engine of the package: half-edge collapses v -> u on
+// the working mesh, where u keeps its point, so that every output vertex is an
+// input vertex with its coordinates untouched. As in CGAL's
+// Surface_mesh_simplification, whether a collapse may be made is two named
+// predicates, and the order in which collapses are tried is the caller's
+// policy (contract_partitions.h for the paper's flooding order,
+// complete_by_quadrics.h for the error-driven order).
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COLLAPSE_ENGINE_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COLLAPSE_ENGINE_H
+
+#include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
+
+#include <CGAL/assertions.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Gaussian_sphere_sampling {
+namespace internal {
+
+// The geometric bounds a collapse must keep.
+struct Collapse_bounds
+{
+  // No fold: two adjacent faces whose normals are further apart than this
+  // (degrees) are made only where the faces they replace were already that far
+  // apart, so that a crease of the input may be followed but none is created.
+  double max_fold_degrees = 150;
+  // No sliver: twice the area of a new face over its longest edge squared (the
+  // sine of its smallest angle, up to a factor of two at most) stays above
+  // this.
+  double min_sine = 1e-6;
+  // Angle (degrees) between the normal of a face after and before the
+  // collapse; 90 forbids reversal only.
+  double max_normal_change_degrees = 90;
+};
+
+template <typename Point>
+class Collapse_engine
+{
+  typedef typename Kernel_traits<Point>::Kernel K;
+  typedef std::array<double, 3> Vec;
+
+public:
+  explicit Collapse_engine(Working_mesh<Point>& m, Collapse_bounds bounds = Collapse_bounds())
+    : m_(m), mark_(m.number_of_vertices(), 0), collapsed_into_(m.number_of_vertices(), nil),
+      changed_(m.number_of_faces(), 0)
+  {
+    fold_cosine_ = std::cos(bounds.max_fold_degrees * 3.14159265358979323846 / 180);
+    change_cosine_ = std::cos(bounds.max_normal_change_degrees * 3.14159265358979323846 / 180);
+    min_sine_ = bounds.min_sine;
+  }
+
+  Working_mesh<Point>& mesh() { return m_; }
+  // The vertex each removed vertex was collapsed into; nil for the others.
+  const std::vector<Index>& collapsed_into() const { return collapsed_into_; }
+  // Faces whose vertices a collapse changed.
+  bool changed(Index f) const { return changed_[f] != 0; }
+  std::size_t collapses() const { return collapses_; }
+
+  // The collapse v -> u: the faces of the edge, through their corners of the
+  // halfedges v -> u (h0) and u -> v (h1); nil where the edge has no such face.
+  struct Edge_faces
+  {
+    Index h0 = nil, h1 = nil;
+    bool exists() const { return h0 != nil || h1 != nil; }
+  };
+
+  Edge_faces edge_faces(Index v, Index u) const
+  {
+    Edge_faces e;
+    if(m_.vertex_corner[v] == nil || m_.vertex_corner[u] == nil)
+      return e;
+    m_.for_each_corner_around(v, [&](Index c) {
+      if(m_.target(c) == u)
+        e.h0 = c;
+      if(m_.vertex(prev_corner(c)) == u)
+        e.h1 = prev_corner(c);
+    });
+    return e;
+  }
+
+  // The link condition (the neighbours common to v and u are the apexes of the
+  // edge's faces), no pinching of two boundaries into one vertex, no
+  // collapse of a tetrahedron or of a lone triangle.
+  bool is_collapse_topologically_valid(Index v, Index u, const Edge_faces& e)
+  {
+    if(!e.exists())
+      return false;
+    const Index x = e.h0 != nil ? m_.vertex(prev_corner(e.h0)) : nil;
+    const Index y = e.h1 != nil ? m_.vertex(prev_corner(e.h1)) : nil;
+    if(e.h0 == nil || e.h1 == nil) {
+      const Index h = e.h0 != nil ? e.h0 : e.h1;
+      if(m_.is_border(next_corner(h)) && m_.is_border(prev_corner(h)))
+        return false;  // the face is a whole component
+    } else if(m_.is_border_vertex(v) && m_.is_border_vertex(u)) {
+      return false;  // an inner edge joining two boundary points
+    }
+    ++stamp_;
+    std::size_t ring_v = 0, ring_u = 0;
+    m_.for_each_neighbor(v, [&](Index w, Index) {
+      mark_[w] = stamp_;
+      ++ring_v;
+    });
+    bool common_ok = true;
+    m_.for_each_neighbor(u, [&](Index w, Index) {
+      ++ring_u;
+      if(mark_[w] == stamp_ && w != x && w != y)
+        common_ok = false;
+    });
+    if(!common_ok)
+      return false;
+    // A closed tetrahedron would become two faces back to back.
+    return !(e.h0 != nil && e.h1 != nil && ring_v == 3 && ring_u == 3);
+  }
+
+  // No face reversed or turned by more than the bound, no sliver, no fold
+  // between adjacent faces that was not there before.
+  bool is_collapse_geometrically_valid(Index v, Index u, const Edge_faces& e)
+  {
+    const Index f0 = e.h0 != nil ? face_of(e.h0) : nil, f1 = e.h1 != nil ? face_of(e.h1) : nil;
+    around_.clear();
+    folded_ = false;
+    m_.for_each_corner_around(v, [&](Index c) {
+      const Index f = face_of(c);
+      if(f != f0 && f != f1)
+        around_.push_back({c, f, normal(v, m_.target(c), m_.vertex(prev_corner(c))),
+                           normal(u, m_.target(c), m_.vertex(prev_corner(c)))});
+    });
+    for(const Around& a : around_) {
+      const double before = dot(a.old_normal, a.new_normal);
+      const double nb = norm(a.old_normal), na = norm(a.new_normal);
+      if(!(before > change_cosine_ * nb * na))
+        return false;
+      const Point& pu = m_.point[u];
+      const Point& pa = m_.point[m_.target(a.corner)];
+      const Point& pb = m_.point[m_.vertex(prev_corner(a.corner))];
+      const double longest = (std::max)({sq(pu, pa), sq(pu, pb), sq(pa, pb)});
+      if(!(na > min_sine_ * longest))
+        return false;
+    }
+    // Folds: each new face against its three neighbours after the collapse.
+    for(const Around& a : around_) {
+      const Index c = a.corner;
+      // across the edge opposite v, the neighbour keeps its place
+      check_pair(a, neighbor_normals(m_.opposite[next_corner(c)], nil, nil));
+      // across (v, a): another face around v, or, if that is f0, the face
+      // that f0's collapse glues to it
+      check_pair(a, neighbor_normals(m_.opposite[c], f0, e.h0 != nil ? m_.opposite[next_corner(e.h0)] : nil));
+      // across (b, v): likewise with f1
+      check_pair(a, neighbor_normals(m_.opposite[prev_corner(c)], f1, e.h1 != nil ? m_.opposite[prev_corner(e.h1)] : nil));
+      if(folded_)
+        return false;
+    }
+    return true;
+  }
+
+  // Collapses v into u if both predicates allow it.
+  bool try_collapse(Index v, Index u)
+  {
+    const Edge_faces e = edge_faces(v, u);
+    if(!is_collapse_topologically_valid(v, u, e))
+      return false;
+    if(!is_collapse_geometrically_valid(v, u, e))
+      return false;
+    collapse(v, u, e);
+    return true;
+  }
+
+  // The collapse itself. The two edges of each collapsed face merge into one:
+  // a feature edge if either was.
+  void collapse(Index v, Index u, const Edge_faces& e)
+  {
+    CGAL_precondition(e.exists());
+    renamed_.clear();
+    m_.for_each_corner_around(v, [&](Index c) {
+      const Index f = face_of(c);
+      if((e.h0 == nil || f != face_of(e.h0)) && (e.h1 == nil || f != face_of(e.h1)))
+        renamed_.push_back(c);
+    });
+    auto glue = [&](Index n, Index p) {  // the outer neighbours of the two surviving edges of a removed face
+      const Index a = m_.opposite[n], b = m_.opposite[p];
+      const char merged = m_.feature[n] || m_.feature[p];
+      if(a != nil) {
+        m_.opposite[a] = b;
+        m_.feature[a] = merged;
+      }
+      if(b != nil) {
+        m_.opposite[b] = a;
+        m_.feature[b] = merged;
+      }
+    };
+    Index x = nil, y = nil;
+    if(e.h0 != nil) {
+      x = m_.vertex(prev_corner(e.h0));
+      glue(next_corner(e.h0), prev_corner(e.h0));
+      m_.face_removed[face_of(e.h0)] = 1;
+    }
+    if(e.h1 != nil) {
+      y = m_.vertex(prev_corner(e.h1));
+      glue(next_corner(e.h1), prev_corner(e.h1));
+      m_.face_removed[face_of(e.h1)] = 1;
+    }
+    for(Index c : renamed_) {
+      m_.corner_vertex[c] = u;
+      changed_[face_of(c)] = 1;
+    }
+    m_.vertex_corner[v] = nil;
+    collapsed_into_[v] = u;
+    ++collapses_;
+    // u, x and y may have lost the corner they pointed to.
+    for(Index w : {u, x, y})
+      if(w != nil && m_.face_removed[face_of(m_.vertex_corner[w])])
+        m_.vertex_corner[w] = live_corner_at(w, e);
+  }
+
+private:
+  struct Around
+  {
+    Index corner, face;
+    Vec old_normal, new_normal;
+  };
+  struct Neighbor
+  {
+    bool exists = false;
+    Vec old_normal, new_normal;
+  };
+
+  static double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+  static double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
+  double sq(const Point& a, const Point& b) const { return CGAL::to_double(CGAL::squared_distance(a, b)); }
+
+  Vec normal(Index a, Index b, Index c) const
+  {
+    const auto n = CGAL::cross_product(m_.point[b] - m_.point[a], m_.point[c] - m_.point[a]);
+    return {{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())}};
+  }
+  Vec face_normal(Index f) const
+  {
+    return normal(m_.corner_vertex[3 * f], m_.corner_vertex[3 * f + 1], m_.corner_vertex[3 * f + 2]);
+  }
+
+  // The normals before and after the collapse of the face across corner o (a
+  // corner of the neighbour); if that face is `removed`, the face across
+  // `glued` takes its place after the collapse.
+  Neighbor neighbor_normals(Index o, Index removed, Index glued) const
+  {
+    Neighbor n;
+    if(o == nil)
+      return n;
+    Index f = face_of(o);
+    if(f == removed) {
+      if(glued == nil)
+        return n;
+      f = face_of(glued);
+    }
+    for(const Around& a : around_)
+      if(a.face == f) {
+        n.exists = true;
+        n.old_normal = a.old_normal;
+        n.new_normal = a.new_normal;
+        return n;
+      }
+    n.exists = true;
+    n.old_normal = n.new_normal = face_normal(f);
+    return n;
+  }
+
+  void check_pair(const Around& a, const Neighbor& n)
+  {
+    if(!n.exists)
+      return;
+    auto cosine = [](const Vec& p, const Vec& q) {
+      const double l = norm(p) * norm(q);
+      return l > 0 ? dot(p, q) / l : 1.0;
+    };
+    if(cosine(a.new_normal, n.new_normal) < fold_cosine_ && !(cosine(a.old_normal, n.old_normal) < fold_cosine_))
+      folded_ = true;
+  }
+
+  Index live_corner_at(Index w, const Edge_faces& e) const
+  {
+    for(Index c : renamed_)
+      if(m_.corner_vertex[c] == w)
+        return c;
+    for(Index h : {e.h0, e.h1}) {
+      if(h == nil)
+        continue;
+      for(Index k : {next_corner(h), prev_corner(h)}) {
+        const Index o = m_.opposite[k];
+        if(o == nil)
+          continue;
+        for(Index c : {o, next_corner(o), prev_corner(o)})
+          if(m_.corner_vertex[c] == w && !m_.face_removed[face_of(c)])
+            return c;
+      }
+    }
+    CGAL_assertion(!"a vertex lost its last face");
+    return nil;
+  }
+
+  Working_mesh<Point>& m_;
+  std::vector<Index> mark_;
+  Index stamp_ = 0;
+  std::vector<Index> collapsed_into_;
+  std::vector<char> changed_;
+  std::vector<Around> around_;
+  std::vector<Index> renamed_;
+  double fold_cosine_, change_cosine_, min_sine_;
+  bool folded_ = false;
+  std::size_t collapses_ = 0;
+};
+
+} // namespace internal
+} // namespace Gaussian_sphere_sampling
+} // namespace CGAL
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COLLAPSE_ENGINE_H

@@ -1,0 +1,111 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// All rights reserved.
+//
+// This file is part of the Gaussian_sphere_sampling package, proposed for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Gaussian_sphere_sampling authors
+//
+// Stage 1 of an iteration (paper, Section 4): the feature edges of the working
+// mesh against a rotated Gauss sphere, through the package's one
+// classification routine (classify_faces.h).
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_CLASSIFY_WORKING_MESH_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_CLASSIFY_WORKING_MESH_H
+
+#include <CGAL/Gaussian_sphere_sampling/Gauss_sphere.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Mesh_arrays.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/classify_faces.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Gaussian_sphere_sampling {
+namespace internal {
+
+// What classify_faces() reads: face normals (null for degenerate faces) and the
+// degenerate faces with their neighbours by decreasing length of the shared edge.
+template <typename GeomTraits>
+struct Working_face_normals
+{
+  struct Degenerate_face
+  {
+    std::size_t face;
+    std::array<std::size_t, 3> neighbor;
+  };
+  std::vector<typename GeomTraits::Vector_3> face_normals;
+  std::vector<Degenerate_face> degenerate_faces;
+};
+
+template <typename ConcurrencyTag, typename GeomTraits, typename Point>
+Working_face_normals<GeomTraits> working_face_normals(const Working_mesh<Point>& m)
+{
+  typedef typename GeomTraits::Vector_3 Vector_3;
+  Working_face_normals<GeomTraits> a;
+  const std::size_t nf = m.number_of_faces();
+  a.face_normals.resize(nf);
+  std::vector<char> degenerate(nf, 0);
+  auto to_array = [](const Vector_3& v) {
+    return std::array<double, 3>{{CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z())}};
+  };
+  for_each_index<ConcurrencyTag>(nf, [&](std::size_t f) {
+    const Point& p = m.point[m.corner_vertex[3 * f]];
+    const Vector_3 u = m.point[m.corner_vertex[3 * f + 1]] - p;
+    const Vector_3 v = m.point[m.corner_vertex[3 * f + 2]] - p;
+    const Vector_3 n = CGAL::cross_product(u, v);
+    if(is_degenerate_normal(to_array(u), to_array(v), to_array(n))) {
+      a.face_normals[f] = CGAL::NULL_VECTOR;
+      degenerate[f] = 1;
+    } else {
+      a.face_normals[f] = n;
+    }
+  });
+  for(std::size_t f = 0; f < nf; ++f) {
+    if(!degenerate[f])
+      continue;
+    std::array<std::pair<double, std::size_t>, 3> by_length;
+    for(Index k = 0; k < 3; ++k) {
+      const Index c = Index(3 * f + k);
+      const double length = CGAL::to_double(CGAL::squared_distance(m.point[m.vertex(c)], m.point[m.target(c)]));
+      by_length[k] = {std::isfinite(length) ? -length : 0.0,
+                      m.opposite[c] == nil ? npos : std::size_t(face_of(m.opposite[c]))};
+    }
+    // stable_sort: equal lengths keep the order around the face, deterministically.
+    std::stable_sort(by_length.begin(), by_length.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    a.degenerate_faces.push_back({f, {{by_length[0].second, by_length[1].second, by_length[2].second}}});
+  }
+  return a;
+}
+
+// Marks the feature edges of `m` against `sphere`: edges whose faces pierce
+// different Gauss triangles, and the mesh boundary. Returns their number.
+template <typename ConcurrencyTag, typename GeomTraits, typename Point>
+std::size_t classify_working_mesh(Working_mesh<Point>& m, const Gauss_sphere<GeomTraits>& sphere)
+{
+  std::vector<std::size_t> pierced;
+  classify_faces<ConcurrencyTag>(working_face_normals<ConcurrencyTag, GeomTraits>(m), sphere, pierced);
+  std::size_t count = 0;
+  for(Index c = 0; c < m.corner_vertex.size(); ++c) {
+    const Index o = m.opposite[c];
+    m.feature[c] = is_feature_edge(face_of(c), o == nil ? npos : std::size_t(face_of(o)), pierced);
+    count += m.feature[c] && (o == nil || c < o);
+  }
+  return count;
+}
+
+} // namespace internal
+} // namespace Gaussian_sphere_sampling
+} // namespace CGAL
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_CLASSIFY_WORKING_MESH_H
