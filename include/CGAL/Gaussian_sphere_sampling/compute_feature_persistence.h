@@ -1,5 +1,13 @@
 // Copyright (c) 2026 The Gaussian_sphere_sampling authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// All rights reserved.
+//
+// This file is part of the Gaussian_sphere_sampling package, proposed for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Gaussian_sphere_sampling authors
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_COMPUTE_FEATURE_PERSISTENCE_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_COMPUTE_FEATURE_PERSISTENCE_H
