@@ -21,33 +21,35 @@ if(GSS_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 find_package(CGAL 5.5 REQUIRED)
+include(GNUInstallDirs)
+include(cmake/Gaussian_sphere_sampling_dependencies.cmake)
+gss_cgal_includes_as_system()
 
 add_library(Gaussian_sphere_sampling INTERFACE)
 add_library(CGAL::Gaussian_sphere_sampling ALIAS Gaussian_sphere_sampling)
 # The overlay directory comes first: it registers the package's named
-# parameters with CGAL (see include/CGAL/Gaussian_sphere_sampling/named_parameters.h).
+# parameters with CGAL (see include/CGAL/Gaussian_sphere_sampling/named_parameters.h
+# and cmake/Gaussian_sphere_sampling_dependencies.cmake).
 target_include_directories(Gaussian_sphere_sampling INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include/CGAL/Gaussian_sphere_sampling/internal/np_overlay>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include/CGAL/Gaussian_sphere_sampling/internal/np_overlay>
-  $<INSTALL_INTERFACE:include>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/CGAL/Gaussian_sphere_sampling/internal/np_overlay>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(Gaussian_sphere_sampling INTERFACE cxx_std_17)
 target_link_libraries(Gaussian_sphere_sampling INTERFACE CGAL::CGAL)
 
+# TBB for CGAL::Parallel_tag. The installed package config finds it again on
+# the consumer's machine, hence BUILD_INTERFACE here.
 set(GSS_HAS_TBB OFF)
 if(GSS_WITH_TBB)
-  find_package(TBB QUIET)
-  if(TBB_FOUND)
-    include(CGAL_TBB_support)
-    if(TARGET CGAL::TBB_support)
-      set(GSS_HAS_TBB ON)
-    endif()
-  endif()
+  gss_find_tbb(GSS_HAS_TBB)
+endif()
+if(GSS_HAS_TBB)
+  target_link_libraries(Gaussian_sphere_sampling INTERFACE $<BUILD_INTERFACE:CGAL::TBB_support>)
 endif()
 message(STATUS "Gaussian_sphere_sampling: TBB support ${GSS_HAS_TBB}")
 
 # --- install and package config, so that find_package(Gaussian_sphere_sampling) works
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS Gaussian_sphere_sampling EXPORT Gaussian_sphere_sampling_targets)
@@ -55,21 +57,20 @@ set(GSS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Gaussian_sphere_sampling)
 install(EXPORT Gaussian_sphere_sampling_targets NAMESPACE CGAL::
         FILE Gaussian_sphere_samplingTargets.cmake DESTINATION ${GSS_CMAKE_DIR})
 configure_package_config_file(cmake/Gaussian_sphere_samplingConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/Gaussian_sphere_samplingConfig.cmake INSTALL_DESTINATION ${GSS_CMAKE_DIR})
+  ${PROJECT_BINARY_DIR}/Gaussian_sphere_samplingConfig.cmake INSTALL_DESTINATION ${GSS_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/Gaussian_sphere_samplingConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${PROJECT_BINARY_DIR}/Gaussian_sphere_samplingConfig.cmake
               ${PROJECT_BINARY_DIR}/Gaussian_sphere_samplingConfigVersion.cmake
+              cmake/Gaussian_sphere_sampling_dependencies.cmake
         DESTINATION ${GSS_CMAKE_DIR})
 
-# Programs of this project: warnings on, TBB when available.
+# Programs of this project: warnings on (TBB comes with the package's target).
 function(gss_program target)
   target_link_libraries(${target} PRIVATE CGAL::Gaussian_sphere_sampling)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
   target_compile_definitions(${target} PRIVATE "GSS_DATA_DIR=\"${GSS_DATA_DIR}\"")
-  if(GSS_HAS_TBB)
-    target_link_libraries(${target} PRIVATE CGAL::TBB_support)
-  endif()
 endfunction()
 
 if(GSS_BUILD_TESTS)
@@ -79,7 +80,12 @@ if(GSS_BUILD_EXAMPLES)
   add_subdirectory(examples/Gaussian_sphere_sampling)
 endif()
 if(GSS_BUILD_TESTS)
+  list(GET CGAL_INCLUDE_DIRS 0 gss_cgal_include_dir)  # the folder holding CGAL/
   add_subdirectory(test/Gaussian_sphere_sampling)
+  # The package as it would sit in a CGAL branch: CGAL's list patched, no overlay.
+  add_test(NAME cgal_branch_layout
+           COMMAND ${CMAKE_COMMAND} -E env CXX=${CMAKE_CXX_COMPILER} CGAL_INCLUDE_DIR=${gss_cgal_include_dir}
+                   bash ${PROJECT_SOURCE_DIR}/scripts/cgal_branch_check.sh ${PROJECT_BINARY_DIR}/cgal_branch_check)
 endif()
 if(GSS_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Gaussian_sphere_sampling)

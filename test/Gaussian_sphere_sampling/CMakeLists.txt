@@ -14,12 +14,21 @@ gss_program(test_gaussian_sphere_sampling)
 target_link_libraries(test_gaussian_sphere_sampling PRIVATE Catch2::Catch2)
 catch_discover_tests(test_gaussian_sphere_sampling)
 
-# The installed package, found by another project with find_package.
-add_test(NAME install_and_find_package
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
-                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/find_package_consumer
-                 -DWORK_DIR=${PROJECT_BINARY_DIR}/find_package_consumer
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/find_package_consumer/run.cmake)
+# The installed package, found by another project with find_package: with CGAL
+# where this build found it, and with a copy of that CGAL in another prefix.
+foreach(location system relocated)
+  set(name install_and_find_package)
+  if(location STREQUAL "relocated")
+    set(name find_package_relocated_cgal)
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/find_package_consumer
+                   -DWORK_DIR=${PROJECT_BINARY_DIR}/find_package_consumer_${location}
+                   -DCGAL_LOCATION=${location} -DPROJECT_VERSION=${PROJECT_VERSION}
+                   -DCGAL_INCLUDE_DIR=${gss_cgal_include_dir} -DCGAL_CONFIG_DIR=${CGAL_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/find_package_consumer/run.cmake)
+endforeach()
 
 # The command-line tool, end to end, with bad input of every kind.
 add_test(NAME gsa_command_line

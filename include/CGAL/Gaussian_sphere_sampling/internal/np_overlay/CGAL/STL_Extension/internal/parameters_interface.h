@@ -23,7 +23,3 @@
 
 #include_next <CGAL/STL_Extension/internal/parameters_interface.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/parameters_interface.h>
-
-#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_NAMED_PARAMETERS_REGISTERED
-#  define CGAL_GAUSSIAN_SPHERE_SAMPLING_NAMED_PARAMETERS_REGISTERED 1
-#endif
