@@ -3,7 +3,7 @@
 # when its work is already done, so that a second run neither reinstalls nor
 # rebuilds from scratch.
 
-GSS_PACKAGES="cmake make g++ ccache libcgal-dev libeigen3-dev libboost-dev catch2 libtbb-dev doxygen libmeshoptimizer-dev libopenmesh-dev gnuplot-nox python3"
+GSS_PACKAGES="cmake make g++ ccache patch libcgal-dev libeigen3-dev libboost-dev catch2 libtbb-dev doxygen libmeshoptimizer-dev libopenmesh-dev gnuplot-nox python3"
 GSS_DATA_ARCHIVE=/usr/share/doc/libcgal-dev/data.tar.gz
 
 gss_missing_packages() {
