@@ -1,5 +1,13 @@
 // Copyright (c) 2026 The Gaussian_sphere_sampling authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// All rights reserved.
+//
+// This file is part of the Gaussian_sphere_sampling package, proposed for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Gaussian_sphere_sampling authors
 //
 // Overlay of CGAL's list of named parameters. CGAL builds its named-parameter
 // class by expanding this one file (three times, with three meanings of the
@@ -15,7 +23,3 @@
 
 #include_next <CGAL/STL_Extension/internal/parameters_interface.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/parameters_interface.h>
-
-#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_NAMED_PARAMETERS_REGISTERED
-#  define CGAL_GAUSSIAN_SPHERE_SAMPLING_NAMED_PARAMETERS_REGISTERED 1
-#endif
