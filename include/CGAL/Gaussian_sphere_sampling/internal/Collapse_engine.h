@@ -68,6 +68,7 @@ public:
   }
 
   Working_mesh<Point>& mesh() { return m_; }
+  const Working_mesh<Point>& mesh() const { return m_; }
   // The vertex each removed vertex was collapsed into; nil for the others.
   const std::vector<Index>& collapsed_into() const { return collapsed_into_; }
   // Faces whose vertices a collapse changed.
@@ -75,23 +76,32 @@ public:
   std::size_t collapses() const { return collapses_; }
 
   // The collapse v -> u: the faces of the edge, through their corners of the
-  // halfedges v -> u (h0) and u -> v (h1); nil where the edge has no such face.
+  // halfedges v -> u (h0) and u -> v (h1), nil where the edge has no such face;
+  // and the corners around v, read once and shared by the predicates and the
+  // collapse.
   struct Edge_faces
   {
-    Index h0 = nil, h1 = nil;
+    Index v = nil, u = nil, h0 = nil, h1 = nil;
+    bool v_on_border = false;
     bool exists() const { return h0 != nil || h1 != nil; }
   };
 
-  Edge_faces edge_faces(Index v, Index u) const
+  Edge_faces edge_faces(Index v, Index u)
   {
     Edge_faces e;
+    e.v = v;
+    e.u = u;
+    ring_.clear();
     if(m_.vertex_corner[v] == nil || m_.vertex_corner[u] == nil)
       return e;
     m_.for_each_corner_around(v, [&](Index c) {
+      ring_.push_back(c);
+      const Index p = prev_corner(c);
       if(m_.target(c) == u)
         e.h0 = c;
-      if(m_.vertex(prev_corner(c)) == u)
-        e.h1 = prev_corner(c);
+      if(m_.vertex(p) == u)
+        e.h1 = p;
+      e.v_on_border = e.v_on_border || m_.opposite[c] == nil || m_.opposite[p] == nil;
     });
     return e;
   }
@@ -99,61 +109,65 @@ public:
   // The link condition (the neighbours common to v and u are the apexes of the
   // edge's faces), no pinching of two boundaries into one vertex, no
   // collapse of a tetrahedron or of a lone triangle.
-  bool is_collapse_topologically_valid(Index v, Index u, const Edge_faces& e)
+  bool is_collapse_topologically_valid(const Edge_faces& e)
   {
     if(!e.exists())
       return false;
-    const Index x = e.h0 != nil ? m_.vertex(prev_corner(e.h0)) : nil;
-    const Index y = e.h1 != nil ? m_.vertex(prev_corner(e.h1)) : nil;
-    if(e.h0 == nil || e.h1 == nil) {
+    const bool inner_edge = e.h0 != nil && e.h1 != nil;
+    if(!inner_edge) {
       const Index h = e.h0 != nil ? e.h0 : e.h1;
       if(m_.is_border(next_corner(h)) && m_.is_border(prev_corner(h)))
         return false;  // the face is a whole component
-    } else if(m_.is_border_vertex(v) && m_.is_border_vertex(u)) {
-      return false;  // an inner edge joining two boundary points
     }
+    const Index x = e.h0 != nil ? m_.vertex(prev_corner(e.h0)) : nil;
+    const Index y = e.h1 != nil ? m_.vertex(prev_corner(e.h1)) : nil;
     ++stamp_;
-    std::size_t ring_v = 0, ring_u = 0;
-    m_.for_each_neighbor(v, [&](Index w, Index) {
-      mark_[w] = stamp_;
-      ++ring_v;
+    for(Index c : ring_) {
+      mark_[m_.target(c)] = stamp_;
+      mark_[m_.vertex(prev_corner(c))] = stamp_;
+    }
+    bool valid = true, u_on_border = false;
+    std::size_t u_corners = 0;
+    m_.for_each_corner_around(e.u, [&](Index c) {
+      ++u_corners;
+      const Index p = prev_corner(c);
+      u_on_border = u_on_border || m_.opposite[c] == nil || m_.opposite[p] == nil;
+      for(Index w : {m_.target(c), m_.vertex(p)})
+        if(mark_[w] == stamp_ && w != x && w != y && w != e.v)
+          valid = false;
     });
-    bool common_ok = true;
-    m_.for_each_neighbor(u, [&](Index w, Index) {
-      ++ring_u;
-      if(mark_[w] == stamp_ && w != x && w != y)
-        common_ok = false;
-    });
-    if(!common_ok)
+    if(!valid)
       return false;
+    if(inner_edge && e.v_on_border && u_on_border)
+      return false;  // an inner edge joining two boundary points
     // A closed tetrahedron would become two faces back to back.
-    return !(e.h0 != nil && e.h1 != nil && ring_v == 3 && ring_u == 3);
+    return !(inner_edge && !e.v_on_border && !u_on_border && ring_.size() == 3 && u_corners == 3);
   }
 
   // No face reversed or turned by more than the bound, no sliver, no fold
   // between adjacent faces that was not there before.
-  bool is_collapse_geometrically_valid(Index v, Index u, const Edge_faces& e)
+  bool is_collapse_geometrically_valid(const Edge_faces& e)
   {
+    const Index v = e.v, u = e.u;
     const Index f0 = e.h0 != nil ? face_of(e.h0) : nil, f1 = e.h1 != nil ? face_of(e.h1) : nil;
     around_.clear();
     folded_ = false;
-    m_.for_each_corner_around(v, [&](Index c) {
+    const Point& pu = m_.point[u];
+    for(Index c : ring_) {
       const Index f = face_of(c);
-      if(f != f0 && f != f1)
-        around_.push_back({c, f, normal(v, m_.target(c), m_.vertex(prev_corner(c))),
-                           normal(u, m_.target(c), m_.vertex(prev_corner(c)))});
-    });
-    for(const Around& a : around_) {
-      const double before = dot(a.old_normal, a.new_normal);
-      const double nb = norm(a.old_normal), na = norm(a.new_normal);
-      if(!(before > change_cosine_ * nb * na))
+      if(f == f0 || f == f1)
+        continue;
+      const Index a = m_.target(c), b = m_.vertex(prev_corner(c));
+      Around r{c, f, normal(v, a, b), normal(u, a, b)};
+      const double nb = norm(r.old_normal), na = norm(r.new_normal);
+      if(!(dot(r.old_normal, r.new_normal) > change_cosine_ * nb * na))
         return false;
-      const Point& pu = m_.point[u];
-      const Point& pa = m_.point[m_.target(a.corner)];
-      const Point& pb = m_.point[m_.vertex(prev_corner(a.corner))];
+      const Point& pa = m_.point[a];
+      const Point& pb = m_.point[b];
       const double longest = (std::max)({sq(pu, pa), sq(pu, pb), sq(pa, pb)});
       if(!(na > min_sine_ * longest))
         return false;
+      around_.push_back(r);
     }
     // Folds: each new face against its three neighbours after the collapse.
     for(const Around& a : around_) {
@@ -175,25 +189,18 @@ public:
   bool try_collapse(Index v, Index u)
   {
     const Edge_faces e = edge_faces(v, u);
-    if(!is_collapse_topologically_valid(v, u, e))
+    if(!is_collapse_topologically_valid(e) || !is_collapse_geometrically_valid(e))
       return false;
-    if(!is_collapse_geometrically_valid(v, u, e))
-      return false;
-    collapse(v, u, e);
+    collapse(e);
     return true;
   }
 
-  // The collapse itself. The two edges of each collapsed face merge into one:
-  // a feature edge if either was.
-  void collapse(Index v, Index u, const Edge_faces& e)
+  // The collapse itself, after edge_faces(v, u). The two edges of each
+  // collapsed face merge into one: a feature edge if either was.
+  void collapse(const Edge_faces& e)
   {
     CGAL_precondition(e.exists());
-    renamed_.clear();
-    m_.for_each_corner_around(v, [&](Index c) {
-      const Index f = face_of(c);
-      if((e.h0 == nil || f != face_of(e.h0)) && (e.h1 == nil || f != face_of(e.h1)))
-        renamed_.push_back(c);
-    });
+    const Index v = e.v, u = e.u;
     auto glue = [&](Index n, Index p) {  // the outer neighbours of the two surviving edges of a removed face
       const Index a = m_.opposite[n], b = m_.opposite[p];
       const char merged = m_.feature[n] || m_.feature[p];
@@ -217,10 +224,13 @@ public:
       glue(next_corner(e.h1), prev_corner(e.h1));
       m_.face_removed[face_of(e.h1)] = 1;
     }
-    for(Index c : renamed_) {
-      m_.corner_vertex[c] = u;
-      changed_[face_of(c)] = 1;
-    }
+    renamed_.clear();
+    for(Index c : ring_)
+      if(!m_.face_removed[face_of(c)]) {
+        m_.corner_vertex[c] = u;
+        changed_[face_of(c)] = 1;
+        renamed_.push_back(c);
+      }
     m_.vertex_corner[v] = nil;
     collapsed_into_[v] = u;
     ++collapses_;
@@ -321,7 +331,7 @@ private:
   std::vector<Index> collapsed_into_;
   std::vector<char> changed_;
   std::vector<Around> around_;
-  std::vector<Index> renamed_;
+  std::vector<Index> ring_, renamed_;
   double fold_cosine_, change_cosine_, min_sine_;
   bool folded_ = false;
   std::size_t collapses_ = 0;

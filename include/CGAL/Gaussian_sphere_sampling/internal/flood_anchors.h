@@ -92,9 +92,22 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
     ++flood.unreached;
     seed(next_unreached);
   }
-  // Pop order is by increasing distance, a parent before its children:
-  // reversed, it is the contraction's order, with no sort.
-  std::reverse(flood.order.begin(), flood.order.end());
+  // Pop order is by increasing distance, a parent before its children.
+  // Grouped by anchor (a counting sort, stable) and reversed, it is the
+  // contraction's order with no sort: farthest first within each cell, and one
+  // cell after the other, so that the collapses of a cell touch memory that is
+  // close together.
+  std::vector<Index> root(n, nil), start(n + 1, 0);
+  for(Index x : flood.order) {
+    root[x] = flood.parent[x] == nil ? x : root[flood.parent[x]];
+    ++start[root[x] + 1];
+  }
+  for(std::size_t i = 0; i < n; ++i)
+    start[i + 1] += start[i];
+  std::vector<Index> grouped(flood.order.size());
+  for(auto it = flood.order.rbegin(); it != flood.order.rend(); ++it)
+    grouped[start[root[*it]]++] = *it;
+  flood.order.swap(grouped);
   return flood;
 }
 

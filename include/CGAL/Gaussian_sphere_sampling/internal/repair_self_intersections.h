@@ -10,63 +10,105 @@
 // Author(s)     : The Gaussian_sphere_sampling authors
 //
 // Stage 6 of an iteration: the self-intersection test of the contracted mesh.
-// Only its live faces are tested (the output of the iteration, so the cost
-// follows the output's size), and a pair of faces that the contraction left
-// untouched is no defect of the contraction: the input intersected there
-// already.
+// Only the faces that a collapse changed are tested, against every live face
+// near them (a box intersection of the two sets): a pair of faces that the
+// contraction left as they were is no defect of the contraction, the input
+// intersected there already. The cost follows the output's size.
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_REPAIR_SELF_INTERSECTIONS_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_REPAIR_SELF_INTERSECTIONS_H
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
 
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Surface_mesh.h>
+#include <CGAL/Bbox_3.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
 
+#include <array>
 #include <cstddef>
-#include <iterator>
-#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
 
+// Whether two faces of a manifold triangle mesh intersect other than along
+// what they share: nothing, a vertex, or an edge (the rules of
+// Polygon_mesh_processing::self_intersections(), on the working mesh).
+template <typename Point>
+bool faces_intersect(const Working_mesh<Point>& w, Index f, Index g)
+{
+  typedef typename Kernel_traits<Point>::Kernel K;
+  typedef typename K::Triangle_3 Triangle;
+  typedef typename K::Segment_3 Segment;
+  const Index* a = &w.corner_vertex[3 * f];
+  const Index* b = &w.corner_vertex[3 * g];
+  int shared = 0, fa = -1, gb = -1;  // the positions of the (last) shared vertex in f and in g
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 3; ++j)
+      if(a[i] == b[j]) {
+        ++shared;
+        fa = i;
+        gb = j;
+      }
+  auto P = [&](Index v) -> const Point& { return w.point[v]; };
+  if(shared == 0)
+    return CGAL::do_intersect(Triangle(P(a[0]), P(a[1]), P(a[2])), Triangle(P(b[0]), P(b[1]), P(b[2])));
+  if(shared == 3)
+    return true;  // the same face twice
+  if(shared == 1) {
+    // Sharing a vertex: they meet elsewhere only if the edge of one opposite
+    // the shared vertex meets the other.
+    const Triangle tf(P(a[0]), P(a[1]), P(a[2])), tg(P(b[0]), P(b[1]), P(b[2]));
+    return CGAL::do_intersect(Segment(P(b[(gb + 1) % 3]), P(b[(gb + 2) % 3])), tf) ||
+           CGAL::do_intersect(Segment(P(a[(fa + 1) % 3]), P(a[(fa + 2) % 3])), tg);
+  }
+  // Sharing an edge: they overlap only when coplanar, with the two other
+  // vertices on the same side of the edge.
+  Index r = nil, s = nil;
+  for(int i = 0; i < 3; ++i) {
+    if(a[i] != b[0] && a[i] != b[1] && a[i] != b[2])
+      r = a[i];
+    if(b[i] != a[0] && b[i] != a[1] && b[i] != a[2])
+      s = b[i];
+  }
+  Index p = nil, q = nil;
+  for(int i = 0; i < 3; ++i)
+    if(a[i] != r)
+      (p == nil ? p : q) = a[i];
+  return CGAL::coplanar(P(p), P(q), P(r), P(s)) && CGAL::coplanar_orientation(P(p), P(q), P(r), P(s)) == CGAL::POSITIVE;
+}
+
 // The vertices of the faces that intersect, where at least one of the two
 // faces was changed by a collapse.
 template <typename ConcurrencyTag, typename Point>
 std::vector<Index> vertices_of_new_intersections(const Collapse_engine<Point>& engine)
 {
-  typedef CGAL::Surface_mesh<Point> Mesh;
-  const Working_mesh<Point>& w = const_cast<Collapse_engine<Point>&>(engine).mesh();
-  Mesh sm;
-  std::vector<typename Mesh::Vertex_index> vertex_of(w.number_of_vertices());
-  std::vector<Index> working_vertex, working_face;
-  for(Index v = 0; v < w.number_of_vertices(); ++v)
-    if(w.vertex_corner[v] != nil) {
-      vertex_of[v] = sm.add_vertex(w.point[v]);
-      working_vertex.push_back(v);
-    }
-  for(Index f = 0; f < w.number_of_faces(); ++f)
-    if(!w.face_removed[f]) {
-      const auto added = sm.add_face(vertex_of[w.corner_vertex[3 * f]], vertex_of[w.corner_vertex[3 * f + 1]],
-                                     vertex_of[w.corner_vertex[3 * f + 2]]);
-      CGAL_assertion(added != Mesh::null_face());
-      CGAL_USE(added);
-      working_face.push_back(f);
-    }
-  std::vector<std::pair<typename Mesh::Face_index, typename Mesh::Face_index>> pairs;
-  CGAL::Polygon_mesh_processing::self_intersections<ConcurrencyTag>(sm, std::back_inserter(pairs));
-  std::vector<Index> result;
-  for(const auto& p : pairs) {
-    const Index f = working_face[p.first.idx()], g = working_face[p.second.idx()];
-    if(!engine.changed(f) && !engine.changed(g))
+  typedef CGAL::Box_intersection_d::Box_with_info_d<double, 3, Index> Box;
+  const Working_mesh<Point>& w = engine.mesh();
+  std::vector<Box> changed, all;
+  for(Index f = 0; f < w.number_of_faces(); ++f) {
+    if(w.face_removed[f])
       continue;
+    const CGAL::Bbox_3 b = w.point[w.corner_vertex[3 * f]].bbox() + w.point[w.corner_vertex[3 * f + 1]].bbox() +
+                           w.point[w.corner_vertex[3 * f + 2]].bbox();
+    all.emplace_back(b, f);
+    if(engine.changed(f))
+      changed.emplace_back(b, f);
+  }
+  std::vector<Index> result;
+  auto report = [&](const Box& x, const Box& y) {
+    const Index f = x.info(), g = y.info();
+    // A pair of two changed faces comes twice: keep one.
+    if(f == g || (engine.changed(g) && g < f) || !faces_intersect(w, f, g))
+      return;
     for(Index k = 0; k < 3; ++k) {
       result.push_back(w.corner_vertex[3 * f + k]);
       result.push_back(w.corner_vertex[3 * g + k]);
     }
-  }
+  };
+  if(!changed.empty())
+    CGAL::box_intersection_d(changed.begin(), changed.end(), all.begin(), all.end(), report);
   return result;
 }
 
