@@ -3,6 +3,10 @@
 
 #include "test_meshes.h"
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -108,8 +112,47 @@ Topology output_topology(const Surface_mesh& input, const Output& o)
   });
 }
 
+// The largest angle, in degrees, between the normals of two adjacent faces.
+double largest_fold(const Surface_mesh& m)
+{
+  double largest = 0;
+  for(SM_edge e : edges(m)) {
+    if(is_border(e, m))
+      continue;
+    const Vector_3 a = PMP::compute_face_normal(face(halfedge(e, m), m), m);
+    const Vector_3 b = PMP::compute_face_normal(face(opposite(halfedge(e, m), m), m), m);
+    largest = (std::max)(largest, std::acos((std::max)(-1.0, (std::min)(1.0, a * b))) * 180 / 3.14159265358979323846);
+  }
+  return largest;
+}
+
+// Output faces whose normal points against that of the input face nearest to
+// their centroid: the output turned inside out there.
+std::size_t faces_against_input(const Surface_mesh& input, const Surface_mesh& output)
+{
+  typedef CGAL::AABB_face_graph_triangle_primitive<Surface_mesh> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
+  Tree tree(faces(input).first, faces(input).second, input);
+  std::size_t against = 0;
+  for(SM_face f : faces(output)) {
+    const auto h = halfedge(f, output);
+    const Point_3 c = CGAL::centroid(output.point(source(h, output)), output.point(target(h, output)),
+                                     output.point(target(next(h, output), output)));
+    const SM_face g = tree.closest_point_and_primitive(c).second;
+    against += PMP::compute_face_normal(f, output) * PMP::compute_face_normal(g, input) < 0;
+  }
+  return against;
+}
+
 void check_output(const Surface_mesh& input, const Output& o, bool input_self_intersects)
 {
+  // no fold that the input does not have (150 degrees, the engine's bound),
+  // and no face turned against the surface it replaces
+  const double input_fold = largest_fold(input);
+  if(input_fold <= 150)
+    CHECK(largest_fold(o.mesh) <= 150.0 + 1e-6);
+  CHECK(faces_against_input(input, o.mesh) == 0);
+
   CHECK(o.valid);
   CHECK(num_faces(o.mesh) == o.triangles.size());
   CHECK(o.anchors.size() < num_vertices(input));
@@ -324,4 +367,81 @@ TEST_CASE("Meshes the algorithm cannot approximate are refused clearly", "[appro
   pinched.collect_garbage();
   REQUIRE(num_vertices(pinched) == 7);
   CHECK_THROWS_AS(GSS::approximate_triangle_mesh(pinched), std::invalid_argument);
+}
+
+TEST_CASE("A flat sheet keeps its corners: a grid becomes two triangles, a strip keeps its ends", "[approximation][synthetic]")
+{
+  for(std::size_t level = 1; level <= 4; ++level) {
+    INFO("level " << level);
+    const Surface_mesh grid = to_mesh<Surface_mesh>(open_grid(100, false));
+    const Output g = approximate(grid, level, 2);
+    check_output(grid, g, false);
+    CHECK(g.anchors.size() == 4);
+    CHECK(g.triangles.size() == 2);
+    // a 200 x 2 strip: its four corners, so that its ends are not cut off
+    Soup strip;
+    for(int i = 0; i <= 200; ++i)
+      for(int j = 0; j <= 2; ++j)
+        strip.points.emplace_back(i, j, 0.0);
+    for(int i = 0; i < 200; ++i)
+      for(int j = 0; j < 2; ++j) {
+        const std::size_t a = i * 3 + j;
+        strip.triangles.push_back({{a, a + 3, a + 4}});
+        strip.triangles.push_back({{a, a + 4, a + 1}});
+      }
+    const Surface_mesh band = to_mesh<Surface_mesh>(strip);
+    const Output s = approximate(band, level, 2);
+    check_output(band, s, false);
+    std::set<std::pair<double, double>> corners;
+    for(const Point_3& p : s.anchors)
+      corners.emplace(p.x(), p.y());
+    for(const auto& c : {std::make_pair(0.0, 0.0), std::make_pair(0.0, 2.0), std::make_pair(200.0, 0.0),
+                         std::make_pair(200.0, 2.0)})
+      CHECK(corners.count(c) == 1);
+  }
+}
+
+TEST_CASE("Removed elements in the input change nothing", "[approximation][garbage]")
+{
+  // fandisk and a second component; removing the second leaves garbage
+  Surface_mesh m = read_data_mesh<Surface_mesh>("fandisk.off");
+  Surface_mesh clean = m;
+  const Surface_mesh cube = to_mesh<Surface_mesh>(subdivided_cube(3));
+  CGAL::copy_face_graph(cube, m);
+  REQUIRE(PMP::keep_largest_connected_components(m, 1) == 1);
+  REQUIRE(m.has_garbage());
+  const Output with_garbage = approximate(m, 2, 4), collected = approximate(clean, 2, 4);
+  CHECK(with_garbage.anchors == collected.anchors);
+  CHECK(with_garbage.triangles == collected.triangles);
+}
+
+TEST_CASE("The iterations say whether the vertex set converged", "[approximation][convergence]")
+{
+  const Surface_mesh m = read_data_mesh<Surface_mesh>("triceratops.off");
+  for(std::size_t cap : {std::size_t(1), std::size_t(100)}) {
+    std::vector<GSS::Approximation_iteration> reports;
+    GSS::approximate_triangle_mesh(m, params::gauss_sphere_level(2).number_of_iterations(cap).visitor(
+                                        [&](const GSS::Approximation_iteration& it) { reports.push_back(it); }));
+    REQUIRE(!reports.empty());
+    for(std::size_t i = 0; i + 1 < reports.size(); ++i)
+      CHECK_FALSE(reports[i].last);
+    CHECK(reports.back().last);
+    if(cap == 1) {
+      CHECK_FALSE(reports.back().converged);  // one iteration removes many vertices on triceratops
+    } else {
+      CHECK(reports.size() < 100);
+      CHECK(reports.back().converged);
+      const auto& r = reports.back();
+      const std::size_t before = reports.size() > 1 ? reports[reports.size() - 2].vertices : num_vertices(m);
+      CHECK(double(before - r.vertices) < 0.001 * double(before) + 1);
+    }
+  }
+  // a larger fraction stops earlier, with more vertices
+  std::size_t strict = 0, loose = 0;
+  GSS::approximate_triangle_mesh(m, params::gauss_sphere_level(2).min_removed_fraction(0).visitor(
+                                      [&](const GSS::Approximation_iteration& it) { strict = it.vertices; }));
+  GSS::approximate_triangle_mesh(m, params::gauss_sphere_level(2).min_removed_fraction(0.02).visitor(
+                                      [&](const GSS::Approximation_iteration& it) { loose = it.vertices; }));
+  CHECK(loose > strict);
+  CHECK_THROWS_AS(GSS::approximate_triangle_mesh(m, params::min_removed_fraction(1.5)), std::invalid_argument);
 }

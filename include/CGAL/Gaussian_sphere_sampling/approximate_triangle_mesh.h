@@ -82,7 +82,7 @@ namespace internal {
 
 constexpr std::size_t default_max_iterations = 100;
 
-constexpr double default_min_removed_fraction = 0.002;
+constexpr double default_min_removed_fraction = 0.001;
 
 template <typename TriangleMesh, typename GeomTraits>
 struct Approximation
@@ -162,7 +162,9 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
 
   CGAL::Random rng(random_seed(np));
   Gauss_sphere<Geom_traits> sphere(level, rng);
-  const Collapse_bounds bounds;
+  Iteration_options options;
+  options.merge_single_face_partitions =
+    choose_parameter(get_parameter(np, internal_np::merge_single_face_partitions), false);
   std::size_t live_vertices = 0;
   for(Index v = 0; v < result.mesh.number_of_vertices(); ++v)
     live_vertices += result.mesh.vertex_corner[v] != nil;
@@ -172,7 +174,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     CGAL::Real_timer timer;
     timer.start();
     const std::size_t before = live_vertices;
-    const Iteration_statistics s = approximate_once<ConcurrencyTag>(result.mesh, sphere, bounds);
+    const Iteration_statistics s = approximate_once<ConcurrencyTag>(result.mesh, sphere, options);
     live_vertices = result.mesh.number_of_vertices();
     const std::size_t removed = before - live_vertices;
     const bool converged = removed == 0 || double(removed) < min_removed * double(before);
@@ -221,7 +223,8 @@ Each iteration maps the faces to a randomly rotated Gauss sphere, partitions
 the mesh along the feature edges, removes the noise configurations of the
 paper's Figure 7, takes the feature vertices as the vertices of the output,
 wires them around each partition and triangulates each partition. The next
-iteration starts from the output, until an iteration removes no vertex or
+iteration starts from the output, until the vertex set converges (an
+iteration removes fewer than `min_removed_fraction` of the vertices) or
 `number_of_iterations` iterations are done.
 
 Unlike the paper, no hole is ever filled, and the output keeps the topology of
@@ -230,10 +233,15 @@ boundary cycles. Every output vertex is an input vertex, with the same
 coordinates. A boundary cycle with fewer than three feature vertices gets
 vertices promoted until it has three, and the stretches of the mesh boundary
 between two output vertices are subdivided where they deviate from their chord
-by more than the sagitta of an arc turning by \f$ \epsilon \f$. A vertex whose
-removal would break the link condition, or reverse or flatten a face, is kept;
-where the output of an iteration intersects itself, the vertices around the
-intersecting faces are kept and the iteration's triangulation is redone.
+by more than the sagitta of an arc turning by \f$ \epsilon \f$; a boundary
+vertex where the boundary turns by \f$ \epsilon \f$ or more is kept (the
+corners of a flat sheet). The triangulation is made of half-edge collapses,
+each of which keeps the surviving vertex where it is; a vertex whose removal
+would break the link condition, reverse a face, make a sliver (the sine of a
+smallest angle below \f$ 10^{-6} \f$) or fold two adjacent faces by more than
+150 degrees where the faces they replace were not already folded that much, is
+kept; where the output of an iteration intersects itself, the vertices around
+the intersecting faces are kept and the iteration's triangulation is redone.
 
 The results are given through the output iterators of the named parameters
 `anchors`, `triangles` and `anchor_vertices`; `approximate_triangle_mesh_into()`
@@ -271,8 +279,43 @@ among the ones listed below
                           random orientation of the Gauss sphere}
     \cgalParamType{`std::size_t`}
     \cgalParamDefault{100}
-    \cgalParamExtra{the iterations stop earlier, at the first one that removes
-                    no vertex; with 0 the output is the input}
+    \cgalParamExtra{the iterations stop earlier when the vertex set converges
+                    (see `min_removed_fraction`); with 0 the output is the
+                    input; the visitor's `converged` tells which rule stopped them}
+  \cgalParamNEnd
+  \cgalParamNBegin{min_removed_fraction}
+    \cgalParamDescription{the vertex set is taken as converged, and the
+                          iterations stop, after an iteration that removes no
+                          vertex or fewer than this fraction of its input's
+                          vertices}
+    \cgalParamType{`double`, in [0, 1)}
+    \cgalParamDefault{0.001: on CGAL's meshes the counts of the paper's Figure 8
+                      are those of full convergence (below 1000 output vertices
+                      the rule is "no vertex removed"), while large organic
+                      meshes, which lose about 0.2 % of their vertices per
+                      iteration for hundreds of iterations at about the same
+                      Hausdorff distance, stop after a few dozen}
+    \cgalParamExtra{0 iterates until an iteration removes no vertex, as the paper
+                    does}
+  \cgalParamNEnd
+  \cgalParamNBegin{merge_single_face_partitions}
+    \cgalParamDescription{a rule added after the cleanup of Figure 7, which the
+                          paper does not have: a partition of a single face whose
+                          normal is within \f$ 3\epsilon/4 \f$ of the normal of a
+                          neighbour across one of its feature edges merges with
+                          the closest such neighbour, and the cleanup runs again}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`false`}
+    \cgalParamExtra{on coarse inputs one-face partitions are most of what the
+                    iterations keep (triceratops: 46 % of the output faces at
+                    level 1); with the rule the counts of the paper's Figure 8
+                    are within 0.84 to 1.21 times the paper's (without it, up to
+                    2 times), at a larger
+                    Hausdorff distance for the same level (about the same for
+                    the same number of vertices), and the normals of one
+                    output polygon are within \f$ 2\epsilon \f$ of its Gauss
+                    triangle instead of \f$ \epsilon \f$ (see the manual's section on
+                    the paper's counts)}
   \cgalParamNEnd
   \cgalParamNBegin{random_seed}
     \cgalParamDescription{the seed of the sequence of orientations of the Gauss
@@ -334,11 +377,13 @@ not a valid polygon mesh or has a non-manifold vertex, if `gauss_sphere_level`
 exceeds 8, or if `max_normal_deviation` is not positive.
 
 \cgalHeading{Complexity}
-Each iteration is `O(n log n)` in the number `n` of vertices of its input for
-the flooding (a Dijkstra search), plus a test of its output for
-self-intersections, repeated for each repair round; iterations after the first
-work on the output of the previous one, so their cost falls with the number of
-vertices.
+The input is read once into flat arrays; each iteration is linear in the size
+`n` of its input (classification, cleanup, feature vertices, one half-edge
+collapse per removed vertex), plus `O(n log n)` for the flooding (a Dijkstra
+search on a binary heap) and `O(k log k)` for the self-intersection test of the
+`k` faces that the contraction changed; a repair round redoes the flooding and
+the contraction. Iterations after the first work on the output of the
+previous one, so their cost falls with the number of vertices.
 
 \sa `detect_feature_edges()`, `approximate_triangle_mesh_into()`
 */

@@ -49,6 +49,11 @@ struct Collapse_bounds
   // Angle (degrees) between the normal of a face after and before the
   // collapse; 90 forbids reversal only.
   double max_normal_change_degrees = 90;
+  // Angle (degrees) between the normal of a face after the collapse and that
+  // of the input face it stands for (Working_mesh::reference_normal): 90 keeps
+  // every face from turning against the input surface, which small steps of
+  // less than 90 degrees each could otherwise do over many collapses.
+  double max_reference_deviation_degrees = 90;
 };
 
 template <typename Point>
@@ -64,6 +69,7 @@ public:
   {
     fold_cosine_ = std::cos(bounds.max_fold_degrees * 3.14159265358979323846 / 180);
     change_cosine_ = std::cos(bounds.max_normal_change_degrees * 3.14159265358979323846 / 180);
+    reference_cosine_ = std::cos(bounds.max_reference_deviation_degrees * 3.14159265358979323846 / 180);
     min_sine_ = bounds.min_sine;
   }
 
@@ -162,6 +168,10 @@ public:
       const double nb = norm(r.old_normal), na = norm(r.new_normal);
       if(!(dot(r.old_normal, r.new_normal) > change_cosine_ * nb * na))
         return false;
+      const auto& ref = m_.reference_normal[f];
+      const Vec reference{{ref[0], ref[1], ref[2]}};
+      if(dot(reference, reference) > 0 && !(dot(reference, r.new_normal) > reference_cosine_ * na))
+        return false;
       const Point& pa = m_.point[a];
       const Point& pb = m_.point[b];
       const double longest = (std::max)({sq(pu, pa), sq(pu, pb), sq(pa, pb)});
@@ -248,7 +258,7 @@ private:
   };
   struct Neighbor
   {
-    bool exists = false;
+    bool exists = false, new_adjacency = false;
     Vec old_normal, new_normal;
   };
 
@@ -276,9 +286,13 @@ private:
       return n;
     Index f = face_of(o);
     if(f == removed) {
+      // A new adjacency: nothing was folded there before.
       if(glued == nil)
         return n;
-      f = face_of(glued);
+      n.exists = true;
+      n.new_adjacency = true;
+      n.old_normal = n.new_normal = face_normal(face_of(glued));
+      return n;
     }
     for(const Around& a : around_)
       if(a.face == f) {
@@ -300,7 +314,8 @@ private:
       const double l = norm(p) * norm(q);
       return l > 0 ? dot(p, q) / l : 1.0;
     };
-    if(cosine(a.new_normal, n.new_normal) < fold_cosine_ && !(cosine(a.old_normal, n.old_normal) < fold_cosine_))
+    if(cosine(a.new_normal, n.new_normal) < fold_cosine_ &&
+       (n.new_adjacency || !(cosine(a.old_normal, n.old_normal) < fold_cosine_)))
       folded_ = true;
   }
 
@@ -332,7 +347,7 @@ private:
   std::vector<char> changed_;
   std::vector<Around> around_;
   std::vector<Index> ring_, renamed_;
-  double fold_cosine_, change_cosine_, min_sine_;
+  double fold_cosine_, change_cosine_, reference_cosine_, min_sine_;
   bool folded_ = false;
   std::size_t collapses_ = 0;
 };

@@ -32,6 +32,7 @@
 #include <CGAL/squared_distance_3.h>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -64,6 +65,10 @@ struct Working_mesh
   std::vector<char> feature;           // the corner's edge is a feature edge (same value as its opposite)
   // By face.
   std::vector<char> face_removed;
+  // The unit normal of the input face that the face is (collapses change a
+  // face's vertices, never which input face it stands for); zero where the
+  // input face is degenerate. The engine keeps faces from turning against it.
+  std::vector<std::array<float, 3>> reference_normal;
 
   std::size_t number_of_faces() const { return face_removed.size(); }
   std::size_t number_of_vertices() const { return point.size(); }
@@ -143,6 +148,10 @@ struct Working_mesh
       feature[to] = feature[c];
       CGAL_assertion(opposite[c] == nil || new_corner[opposite[c]] != nil);
     }
+    for(std::size_t f = 0; f < face_removed.size(); ++f)
+      if(!face_removed[f])
+        reference_normal[new_corner[3 * f] / 3] = reference_normal[f];
+    reference_normal.resize(nc / 3);
     corner_vertex.resize(nc);
     opposite.resize(nc);
     feature.resize(nc);
@@ -194,6 +203,15 @@ void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<
   w.opposite.assign(c, nil);
   w.feature.assign(c, 0);
   w.face_removed.assign(c / 3, 0);
+  w.reference_normal.assign(c / 3, {{0.f, 0.f, 0.f}});
+  for(Index f = 0; f < c / 3; ++f) {
+    const Point& p = w.point[w.corner_vertex[3 * f]];
+    const auto n = CGAL::cross_product(w.point[w.corner_vertex[3 * f + 1]] - p, w.point[w.corner_vertex[3 * f + 2]] - p);
+    const double l = std::sqrt(CGAL::to_double(n * n));
+    if(l > 0 && std::isfinite(l))
+      w.reference_normal[f] = {{float(CGAL::to_double(n.x()) / l), float(CGAL::to_double(n.y()) / l),
+                                float(CGAL::to_double(n.z()) / l)}};
+  }
   for(auto f : faces(tm))
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
       const halfedge_descriptor o = opposite(h, tm);

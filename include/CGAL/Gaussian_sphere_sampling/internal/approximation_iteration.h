@@ -84,9 +84,20 @@ void triangulate_partitions(Working_mesh<Point>& w, std::vector<char> is_anchor,
 
 // Replaces `w` by its approximation against `sphere`. The vertices of the
 // result are vertices of `w`.
+// What a user may change in an iteration.
+struct Iteration_options
+{
+  Collapse_bounds bounds;
+  bool merge_single_face_partitions = false;  // the rule after Figure 7 (clean_feature_graph.h)
+  // The angle of that rule, in epsilons: 3/4 brought the counts of the
+  // paper's Figure 8 within 0.84 to 1.21 times the paper's (median of seeds 0
+  // to 4), where 1 left triceratops at 0.72 times at level 1 and 1/2 at 1.6.
+  double merge_angle = 0.75;
+};
+
 template <typename ConcurrencyTag, typename GeomTraits, typename Point>
 Iteration_statistics approximate_once(Working_mesh<Point>& w, const Gauss_sphere<GeomTraits>& sphere,
-                                      const Collapse_bounds& bounds)
+                                      const Iteration_options& options = Iteration_options())
 {
   Iteration_statistics stats;
   CGAL::Real_timer timer;
@@ -101,11 +112,19 @@ Iteration_statistics approximate_once(Working_mesh<Point>& w, const Gauss_sphere
     stats.cleanup = clean_feature_graph(g);
     std::vector<std::size_t> partition;
     stats.partitions = partition_faces(w, partition);
+    if(options.merge_single_face_partitions &&
+       merge_single_face_partitions(g, partition, stats.partitions, options.merge_angle * sphere.epsilon()) > 0) {
+      const Cleanup_statistics again = clean_feature_graph(g);
+      stats.cleanup.dangling_edges += again.dangling_edges;
+      stats.cleanup.loop_edges += again.loop_edges;
+      stats.cleanup.digon_edges += again.digon_edges;
+      stats.partitions = partition_faces(w, partition);
+    }
     stats.anchors = select_anchors(g, is_anchor, sphere.epsilon());
   }
   stats.seconds_cleanup = timer.time();
 
-  triangulate_partitions<ConcurrencyTag>(w, std::move(is_anchor), bounds, stats);
+  triangulate_partitions<ConcurrencyTag>(w, std::move(is_anchor), options.bounds, stats);
   w.compact();
   return stats;
 }

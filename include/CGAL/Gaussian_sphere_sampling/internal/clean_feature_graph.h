@@ -19,6 +19,8 @@
 
 #include <CGAL/number_utils.h>
 
+#include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -160,6 +162,58 @@ Cleanup_statistics clean_feature_graph(Feature_graph<Point>& g)
       });
   }
   return stats;
+}
+
+// An added rule, after Figure 7 (not in the paper): a partition of a single
+// face whose normal is within epsilon of the normal across one of its inner
+// feature edges merges through the closest such edge. Figure 7 has no rule
+// for noise with three corners, and on coarse inputs (triceratops: median
+// dihedral angle 10 degrees) such one-face partitions are most of what an
+// iteration keeps; the merged face stays within 2 epsilon of its new
+// partition's Gauss triangle. Decisions are taken on one labelling and applied
+// together, then the cleanup runs again. Returns the number of edges unmarked.
+template <typename Point>
+std::size_t merge_single_face_partitions(Feature_graph<Point>& g, const std::vector<std::size_t>& partition,
+                                         std::size_t number_of_partitions, double epsilon_degrees)
+{
+  const Working_mesh<Point>& m = g.mesh;
+  std::vector<Index> size(number_of_partitions, 0);
+  for(std::size_t f = 0; f < partition.size(); ++f)
+    size[partition[f]] += !m.face_removed[f];
+  auto normal = [&](Index f) {
+    const auto n = CGAL::cross_product(m.point[m.corner_vertex[3 * f + 1]] - m.point[m.corner_vertex[3 * f]],
+                                       m.point[m.corner_vertex[3 * f + 2]] - m.point[m.corner_vertex[3 * f]]);
+    const double l = std::sqrt(CGAL::to_double(n * n));
+    return std::array<double, 3>{{CGAL::to_double(n.x()) / l, CGAL::to_double(n.y()) / l, CGAL::to_double(n.z()) / l}};
+  };
+  const double bound = std::cos(epsilon_degrees * 3.14159265358979323846 / 180);
+  std::vector<Index> unmark;
+  for(Index f = 0; f < partition.size(); ++f) {
+    if(m.face_removed[f] || size[partition[f]] != 1)
+      continue;
+    const auto n = normal(f);
+    double best = -2;
+    Index best_corner = nil;
+    for(Index c = 3 * f; c < 3 * f + 3; ++c) {
+      if(!g.feature(c) || m.opposite[c] == nil)
+        continue;
+      const auto o = normal(face_of(m.opposite[c]));
+      const double cosine = n[0] * o[0] + n[1] * o[1] + n[2] * o[2];
+      if(cosine > best) {
+        best = cosine;
+        best_corner = c;
+      }
+    }
+    if(best_corner != nil && best >= bound)
+      unmark.push_back(best_corner);
+  }
+  std::size_t removed = 0;
+  for(Index c : unmark)
+    if(g.feature(c)) {  // two one-face partitions may choose their shared edge
+      g.remove(c);
+      ++removed;
+    }
+  return removed;
 }
 
 } // namespace internal

@@ -25,3 +25,4 @@ CGAL_add_named_parameter(target_number_of_vertices_t, target_number_of_vertices,
 CGAL_add_named_parameter(max_error_t, max_error, max_error)
 CGAL_add_named_parameter(flip_edges_t, flip_edges, flip_edges)
 CGAL_add_named_parameter(min_removed_fraction_t, min_removed_fraction, min_removed_fraction)
+CGAL_add_named_parameter(merge_single_face_partitions_t, merge_single_face_partitions, merge_single_face_partitions)

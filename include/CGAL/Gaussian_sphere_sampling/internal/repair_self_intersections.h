@@ -79,6 +79,12 @@ bool faces_intersect(const Working_mesh<Point>& w, Index f, Index g)
   return CGAL::coplanar(P(p), P(q), P(r), P(s)) && CGAL::coplanar_orientation(P(p), P(q), P(r), P(s)) == CGAL::POSITIVE;
 }
 
+// Below this many boxes, box_intersection_d() compares all pairs instead of
+// splitting further: the faces of a contracted mesh are few and their boxes
+// overlap their neighbours', and 1000 measured 1.5 to 2 times faster than the
+// default of 10 on the subdivided bunny's iterations.
+constexpr std::ptrdiff_t box_cutoff = 1000;
+
 // The vertices of the faces that intersect, where at least one of the two
 // faces was changed by a collapse.
 template <typename ConcurrencyTag, typename Point>
@@ -108,7 +114,7 @@ std::vector<Index> vertices_of_new_intersections(const Collapse_engine<Point>& e
     }
   };
   if(!changed.empty())
-    CGAL::box_intersection_d(changed.begin(), changed.end(), all.begin(), all.end(), report);
+    CGAL::box_intersection_d(changed.begin(), changed.end(), all.begin(), all.end(), report, box_cutoff);
   return result;
 }
 
