@@ -22,12 +22,20 @@ if(GSS_BUILD_TESTS)
            COMMAND user_property_maps ${GSS_DATA_DIR}/fandisk.off 3)
   set_tests_properties(example_user_property_maps PROPERTIES
     PASS_REGULAR_EXPRESSION "stretched: [1-9][0-9]* feature vertices, [1-9][0-9]* Gauss triangles pierced")
+  # A level beyond the Gauss sphere's is a bad argument: exit code 1, as the
+  # examples' header comments document.
+  foreach(example approximate_polyhedron user_property_maps)
+    add_test(NAME example_${example}_bad_level
+             COMMAND sh -c "\"$0\" \"$1\" 9; test $? -eq 1" $<TARGET_FILE:${example}> ${GSS_DATA_DIR}/fandisk.off)
+  endforeach()
   add_test(NAME example_feature_persistence
            COMMAND feature_persistence ${GSS_DATA_DIR}/triceratops.off 3 50)
   set_tests_properties(example_feature_persistence PROPERTIES
     PASS_REGULAR_EXPRESSION "persistent edges: [1-9][0-9]*")
 endif()
 
-# The command-line tool.
+# The command-line tool, installed with the package.
 add_executable(gsa gsa/gsa.cpp)
 gss_program(gsa)
+target_compile_definitions(gsa PRIVATE "GSS_VERSION=\"${PROJECT_VERSION}\"")
+install(TARGETS gsa RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -30,6 +30,10 @@ int main(int argc, char** argv)
     std::cerr << "error: the level must be a non-negative integer\n";
     return 1;
   }
+  if(level > GSS::Gauss_sphere<K>::max_level) {
+    std::cerr << "error: level " << level << " exceeds " << GSS::Gauss_sphere<K>::max_level << "\n";
+    return 1;
+  }
   Polyhedron poly;
   if(!CGAL::IO::read_polygon_mesh(path, poly) || is_empty(poly) || !CGAL::is_triangle_mesh(poly)) {
     std::cerr << "error: " << path << " is not a readable, non-empty triangle mesh\n";

@@ -17,6 +17,7 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,10 @@ int main(int argc, char** argv)
     std::cerr << "error: the level must be a non-negative integer\n";
     return 1;
   }
+  if(level > GSS::Gauss_sphere<K>::max_level) {
+    std::cerr << "error: level " << level << " exceeds " << GSS::Gauss_sphere<K>::max_level << "\n";
+    return 1;
+  }
   Polyhedron mesh;
   if(!CGAL::IO::read_polygon_mesh(path, mesh) || is_empty(mesh) || !CGAL::is_triangle_mesh(mesh)) {
     std::cerr << "error: " << path << " is not a readable, non-empty triangle mesh\n";
@@ -55,11 +60,17 @@ int main(int argc, char** argv)
   auto is_feature = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
   auto gauss_triangle = get(CGAL::dynamic_face_property_t<std::size_t>(), mesh);
   auto degree = get(CGAL::dynamic_vertex_property_t<std::size_t>(), mesh);
-  const std::size_t own = GSS::detect_feature_edges(mesh, is_feature, CGAL::parameters::gauss_sphere_level(level));
-  const std::size_t n = GSS::detect_feature_edges(
-    mesh, is_feature,
-    CGAL::parameters::vertex_point_map(point_map).gauss_sphere_level(level)
-      .face_gauss_triangle_map(gauss_triangle).vertex_feature_degree_map(degree));
+  std::size_t own = 0, n = 0;
+  try {
+    own = GSS::detect_feature_edges(mesh, is_feature, CGAL::parameters::gauss_sphere_level(level));
+    n = GSS::detect_feature_edges(
+      mesh, is_feature,
+      CGAL::parameters::vertex_point_map(point_map).gauss_sphere_level(level)
+        .face_gauss_triangle_map(gauss_triangle).vertex_feature_degree_map(degree));
+  } catch(const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
 
   std::set<std::size_t> pierced;
   for(face_descriptor f : faces(mesh))

@@ -19,6 +19,10 @@
 #include <memory>
 #include <sstream>
 
+#ifndef GSS_VERSION
+#  error "GSS_VERSION, the project's version, is defined by the build"
+#endif
+
 namespace GSS = CGAL::Gaussian_sphere_sampling;
 using namespace gsa;
 
@@ -29,14 +33,20 @@ const char* usage_text =
   "\n"
   "usage:\n"
   "  gsa approximate INPUT OUTPUT [--level L | --max-angle DEG] [--iterations N] [--seed S]\n"
-  "                  [--threads T] [--stats FILE.json] [--patches FILE.ply] [--quiet]\n"
-  "  gsa features INPUT OUTPUT.ply [--level L] [--seed S]\n"
-  "  gsa persistence INPUT OUTPUT.ply [--level L] [--rotations N] [--seed S]\n"
-  "  gsa distance A B\n"
+  "                  [--threads T] [--measure] [--stats FILE.json] [--patches FILE.ply] [--quiet]\n"
+  "  gsa features INPUT OUTPUT.ply [--level L] [--seed S] [--quiet]\n"
+  "  gsa persistence INPUT OUTPUT.ply [--level L] [--rotations N] [--seed S] [--quiet]\n"
+  "  gsa distance A B [--quiet]\n"
   "  gsa COMMAND --help\n"
+  "  gsa --version\n"
   "\n"
   "Meshes: .off .obj .ply .stl, read and written by extension; coordinates are\n"
-  "written exactly (17 digits, binary PLY and STL).\n"
+  "written exactly (17 digits, binary PLY and STL). Inputs are repaired and the\n"
+  "repairs reported on stderr: duplicated vertices merged, degenerate faces\n"
+  "removed, non-manifold vertices split, polygons triangulated, and faces\n"
+  "reoriented so that the orientation is consistent and closed components face\n"
+  "outward. An input whose faces all have zero area is refused.\n"
+  "Outputs appear all together or not at all.\n"
   "Exit codes: 0 success, 1 bad arguments, 2 unreadable or unsuitable input,\n"
   "3 output not written, 4 the approximation is not a valid surface.\n";
 
@@ -45,26 +55,33 @@ const char* approximate_help =
   "  Approximates INPUT (paper, Algorithm 1); the output's vertices are input vertices.\n"
   "  --level L        Gauss sphere subdivision level, 0..8 (default 2)\n"
   "  --max-angle DEG  instead of --level: the coarsest level whose epsilon is at most DEG (0 < DEG <= 90)\n"
-  "  --iterations N   at most N iterations, 1..1000 (default 32; stops when the vertex set converges)\n"
+  "  --iterations N   at most N iterations, 1..1000 (default: the library's cap; it stops earlier\n"
+  "                   when the vertex set converges)\n"
   "  --seed S         seed of the random orientations (default 0)\n"
   "  --threads T      threads for the classification (default 1)\n"
-  "  --stats F.json   writes counts, level, epsilon, seed, per-iteration vertices and seconds per stage\n"
+  "  --measure        measures the symmetric Hausdorff distance and the mean distance between\n"
+  "                   INPUT and OUTPUT (percent of INPUT's bounding-box diagonal), printed and\n"
+  "                   written to --stats; without it nothing is measured (it can take longer\n"
+  "                   than the approximation)\n"
+  "  --stats F.json   writes counts, level, epsilon, seed, per-iteration vertices, seconds per\n"
+  "                   stage, read_seconds, algorithm_seconds (the library call alone),\n"
+  "                   write_seconds, measure_seconds (with --measure) and total_seconds\n"
   "  --patches F.ply  writes the output with faces coloured by partition\n"
-  "  --quiet          no progress lines on stderr\n";
+  "  --quiet          no progress lines on stderr (repairs of the input are still reported)\n";
 
 const char* features_help =
-  "gsa features INPUT OUTPUT.ply [--level L] [--seed S]\n"
+  "gsa features INPUT OUTPUT.ply [--level L] [--seed S] [--quiet]\n"
   "  Writes INPUT with faces coloured by partition, and OUTPUT.polylines.txt with one line\n"
   "  '2 x0 y0 z0 x1 y1 z1' per feature edge.\n";
 
 const char* persistence_help =
-  "gsa persistence INPUT OUTPUT.ply [--level L] [--rotations N] [--seed S]\n"
+  "gsa persistence INPUT OUTPUT.ply [--level L] [--rotations N] [--seed S] [--quiet]\n"
   "  Writes INPUT with the persistence of each vertex (the fraction of N random orientations,\n"
   "  default 100, in which it is a feature vertex) as the vertex property 'persistence' and\n"
   "  as colours (viridis: dark blue 0, yellow 1).\n";
 
 const char* distance_help =
-  "gsa distance A B\n"
+  "gsa distance A B [--quiet]\n"
   "  Prints the symmetric Hausdorff distance and the mean distance between A and B, in\n"
   "  percent of the diagonal of A's bounding box.\n";
 
@@ -84,6 +101,29 @@ void require_positional(const Arguments& args, std::size_t n, const char* help)
 // What gsa says of the input's repairs, even with --quiet.
 void note(const std::string& line) { std::cerr << "gsa: " << line << "\n"; }
 
+std::string fixed_3(double x)
+{
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(3) << x;
+  return s.str();
+}
+
+// Reading a large mesh takes seconds: said before and after, unless quiet.
+Mesh read_input(const std::string& path, bool quiet, double* seconds = nullptr)
+{
+  if(!quiet)
+    std::cerr << "reading " << path << " ...\n";
+  CGAL::Real_timer timer;
+  timer.start();
+  Mesh mesh = read_mesh(path, note);
+  if(seconds)
+    *seconds = timer.time();
+  if(!quiet)
+    std::cerr << "read " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces in "
+              << fixed_3(timer.time()) << " s\n";
+  return mesh;
+}
+
 int approximate(const Arguments& args)
 {
   require_positional(args, 2, approximate_help);
@@ -92,66 +132,85 @@ int approximate(const Arguments& args)
     throw Usage_error("give --level or --max-angle, not both");
   const std::size_t level = args.has("--max-angle") ? 0 : level_option(args);
   const double max_angle = args.has("--max-angle") ? args.number("--max-angle", 0, 90) : 0;
-  const std::size_t iterations = std::size_t(args.integer("--iterations", 32, 1, 1000));
+  // Checked here, before any work; used only when given (see below).
+  const std::size_t iterations = std::size_t(args.integer("--iterations", 0, 1, 1000));
   const unsigned seed = seed_option(args);
   const long threads = args.integer("--threads", 1, 1, 256);
-  const bool quiet = args.has("--quiet");
+  const bool quiet = args.has("--quiet"), measure = args.has("--measure");
   const std::string stats_path = args.text("--stats"), patches_path = args.text("--patches");
-  check_output_path(output, {input});
+  check_output_path("output", output, {{input, "the input file"}});
   if(!patches_path.empty())
-    check_output_path(patches_path, {input, output});
-  if(!stats_path.empty() && extension_of(stats_path) != ".json")
-    throw Usage_error("--stats needs a .json file");
+    check_output_path("--patches", patches_path, {{input, "the input file"}, {output, "the same file as OUTPUT"}});
+  if(!stats_path.empty()) {
+    if(extension_of(stats_path) != ".json")
+      throw Usage_error("--stats needs a .json file");
+    check_output_folder(stats_path);
+  }
 
-  CGAL::Real_timer timer;
-  timer.start();
-  const Mesh mesh = read_mesh(input, note);
+  CGAL::Real_timer total;
+  total.start();
+  double read_seconds = 0;
+  const Mesh mesh = read_input(input, quiet, &read_seconds);
 
   std::vector<GSS::Approximation_iteration> reports;
   auto visitor = [&](const GSS::Approximation_iteration& it) {
     reports.push_back(it);
     if(!quiet)
-      std::cerr << "iteration " << it.iteration << ": " << it.vertices << " vertices, " << std::fixed
-                << std::setprecision(3) << it.seconds << " s\n" << std::defaultfloat;
+      std::cerr << "iteration " << it.iteration << ": " << it.vertices << " vertices, " << fixed_3(it.seconds)
+                << " s\n";
   };
-  auto np = CGAL::parameters::number_of_iterations(iterations).random_seed(seed)
-              .visitor(visitor);
   const std::size_t used_level = max_angle > 0 ? GSS::internal::approximation_level<K>(
                                                    CGAL::parameters::max_normal_deviation(max_angle))
                                                : level;
+  const auto np = CGAL::parameters::gauss_sphere_level(used_level).random_seed(seed).visitor(visitor);
   Mesh out;
   bool valid = false;
+  CGAL::Real_timer algorithm;
+  auto run = [&](const auto& parameters) {
+    algorithm.start();
 #ifdef CGAL_LINKED_WITH_TBB
-  if(threads > 1) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-    valid = GSS::approximate_triangle_mesh_into<CGAL::Parallel_tag>(mesh, out, np.gauss_sphere_level(used_level));
-  } else
+    if(threads > 1) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+      valid = GSS::approximate_triangle_mesh_into<CGAL::Parallel_tag>(mesh, out, parameters);
+    } else
 #endif
-    valid = GSS::approximate_triangle_mesh_into(mesh, out, np.gauss_sphere_level(used_level));
-  const double seconds = timer.time();
+      valid = GSS::approximate_triangle_mesh_into(mesh, out, parameters);
+    algorithm.stop();
+  };
+  // Without --iterations the library's own cap applies, so that gsa and the
+  // library stop alike.
+  if(args.has("--iterations"))
+    run(np.number_of_iterations(iterations));
+  else
+    run(np);
   if(!valid)
     throw std::runtime_error("the approximation is not a valid 2-manifold surface");
 
-  write_mesh(output, out);
-  const Distances d = distances(mesh, out);
-
-  const double epsilon = GSS::Gauss_sphere<K>::epsilon(used_level);
-  std::cout << "input:      " << input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n"
-            << "output:     " << output << ": " << num_vertices(out) << " vertices, " << num_faces(out) << " faces\n"
-            << "level:      " << used_level << " (epsilon " << std::setprecision(4) << epsilon << " degrees), seed "
-            << seed << "\n"
-            << "iterations: " << reports.size() << "\n"
-            << "Hausdorff:  " << d.hausdorff_percent << " % of the diagonal (mean " << d.mean_percent << " %)\n"
-            << "time:       " << seconds << " s\n";
-
+  CGAL::Real_timer writing;
+  writing.start();
+  Outputs outputs;
+  outputs.mesh(output, out);
   if(!patches_path.empty()) {
     Mesh patches = out;
     auto is_feature = patches.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
     GSS::detect_feature_edges(patches, is_feature, CGAL::parameters::gauss_sphere_level(used_level).random_seed(seed));
     color_partitions(patches, is_feature);
     patches.remove_property_map(is_feature);
-    write_mesh(patches_path, patches);
+    outputs.mesh(patches_path, patches);
   }
+  writing.stop();
+
+  Distances d{0, 0};
+  CGAL::Real_timer measuring;
+  if(measure) {
+    if(!quiet)
+      std::cerr << "measuring the Hausdorff and mean distances ...\n";
+    measuring.start();
+    d = distances(mesh, out);
+    measuring.stop();
+  }
+
+  const double epsilon = GSS::Gauss_sphere<K>::epsilon(used_level);
   if(!stats_path.empty()) {
     std::ostringstream json;
     double classification = 0, cleanup = 0, triangulation = 0;
@@ -167,12 +226,39 @@ int approximate(const Arguments& args)
       json << (i ? ", " : "") << "{\"vertices\": " << r.vertices << ", \"faces\": " << r.faces
            << ", \"seconds\": " << r.seconds << "}";
     }
-    json << "],\n  \"seconds\": {\"total\": " << seconds << ", \"classification\": " << classification
-         << ", \"cleanup\": " << cleanup << ", \"triangulation\": " << triangulation << "},\n"
-         << "  \"hausdorff_percent_of_diagonal\": " << d.hausdorff_percent
-         << ",\n  \"mean_distance_percent_of_diagonal\": " << d.mean_percent << "\n}\n";
-    write_text(stats_path, json.str());
+    // The stats file itself is written after these times are taken.
+    json << "],\n  \"seconds\": {\"classification\": " << classification << ", \"cleanup\": " << cleanup
+         << ", \"triangulation\": " << triangulation << "},\n"
+         << "  \"read_seconds\": " << read_seconds << ",\n  \"algorithm_seconds\": " << algorithm.time()
+         << ",\n  \"write_seconds\": " << writing.time() << ",\n";
+    if(measure)
+      json << "  \"measure_seconds\": " << measuring.time() << ",\n";
+    json << "  \"total_seconds\": " << total.time();
+    if(measure)
+      json << ",\n  \"hausdorff_percent_of_diagonal\": " << d.hausdorff_percent
+           << ",\n  \"mean_distance_percent_of_diagonal\": " << d.mean_percent;
+    json << "\n}\n";
+    writing.start();
+    outputs.text(stats_path, json.str());
+    writing.stop();
   }
+  writing.start();
+  outputs.commit();
+  writing.stop();
+  total.stop();
+
+  std::cout << "input:      " << input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n"
+            << "output:     " << output << ": " << num_vertices(out) << " vertices, " << num_faces(out) << " faces\n"
+            << "level:      " << used_level << " (epsilon " << std::setprecision(4) << epsilon << " degrees), seed "
+            << seed << "\n"
+            << "iterations: " << reports.size() << "\n";
+  if(measure)
+    std::cout << "Hausdorff:  " << d.hausdorff_percent << " % of the diagonal (mean " << d.mean_percent << " %)\n";
+  std::cout << "time:       " << total.time() << " s (read " << read_seconds << ", algorithm " << algorithm.time()
+            << ", write " << writing.time();
+  if(measure)
+    std::cout << ", measure " << measuring.time();
+  std::cout << ")\n";
   return success;
 }
 
@@ -182,8 +268,8 @@ int features(const Arguments& args)
   const std::string input = args.positional[0], output = args.positional[1];
   if(extension_of(output) != ".ply")
     throw Usage_error("features writes a .ply file");
-  check_output_path(output, {input});
-  Mesh mesh = read_mesh(input, note);
+  check_output_path("output", output, {{input, "the input file"}});
+  Mesh mesh = read_input(input, args.has("--quiet"));
   auto is_feature = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
   const std::size_t n = GSS::detect_feature_edges(
     mesh, is_feature, CGAL::parameters::gauss_sphere_level(level_option(args)).random_seed(seed_option(args)));
@@ -197,8 +283,10 @@ int features(const Arguments& args)
       lines << "2 " << mesh.point(source(halfedge(e, mesh), mesh)) << ' ' << mesh.point(target(halfedge(e, mesh), mesh))
             << '\n';
   mesh.remove_property_map(is_feature);
-  write_mesh(output, mesh);
-  write_text(polylines, lines.str());
+  Outputs outputs;
+  outputs.mesh(output, mesh);
+  outputs.text(polylines, lines.str());
+  outputs.commit();
   std::cout << input << ": " << n << " feature edges, " << partitions << " partitions\n"
             << "wrote " << output << " and " << polylines << "\n";
   return success;
@@ -210,9 +298,9 @@ int persistence(const Arguments& args)
   const std::string input = args.positional[0], output = args.positional[1];
   if(extension_of(output) != ".ply")
     throw Usage_error("persistence writes a .ply file");
-  check_output_path(output, {input});
+  check_output_path("output", output, {{input, "the input file"}});
   const std::size_t rotations = std::size_t(args.integer("--rotations", 100, 1, 100000));
-  Mesh mesh = read_mesh(input, note);
+  Mesh mesh = read_input(input, args.has("--quiet"));
   auto edge_persistence = mesh.add_property_map<Mesh::Edge_index, double>("e:persistence", 0).first;
   auto vertex_persistence = mesh.add_property_map<Mesh::Vertex_index, double>("v:persistence", 0).first;
   GSS::compute_feature_persistence(mesh, edge_persistence, vertex_persistence,
@@ -225,7 +313,9 @@ int persistence(const Arguments& args)
     put(color, v, perceptual_color(get(vertex_persistence, v)));
     persistent += get(vertex_persistence, v) >= 0.9;
   }
-  write_mesh(output, mesh);
+  Outputs outputs;
+  outputs.mesh(output, mesh);
+  outputs.commit();
   std::cout << input << ": " << persistent << " of " << num_vertices(mesh)
             << " vertices are feature vertices in at least 90% of " << rotations << " orientations\n"
             << "wrote " << output << "\n";
@@ -235,8 +325,8 @@ int persistence(const Arguments& args)
 int distance(const Arguments& args)
 {
   require_positional(args, 2, distance_help);
-  const Mesh a = read_mesh(args.positional[0], note);
-  const Mesh b = read_mesh(args.positional[1], note);
+  const Mesh a = read_input(args.positional[0], args.has("--quiet"));
+  const Mesh b = read_input(args.positional[1], args.has("--quiet"));
   const Distances d = distances(a, b);
   std::cout << "Hausdorff: " << d.hausdorff_percent << " % of the diagonal of " << args.positional[0] << "\n"
             << "mean:      " << d.mean_percent << " %\n";
@@ -256,25 +346,29 @@ int main(int argc, char** argv)
     std::cout << usage_text;
     return success;
   }
+  if(command == "--version") {
+    std::cout << "gsa " << GSS_VERSION << "\n";
+    return success;
+  }
   try {
     if(command == "approximate") {
-      const Arguments args(argc, argv, 2, {"--quiet"},
+      const Arguments args(argc, argv, 2, {"--quiet", "--measure"},
                            {"--level", "--max-angle", "--iterations", "--seed", "--threads", "--stats", "--patches"});
       if(args.help) { std::cout << approximate_help; return success; }
       return approximate(args);
     }
     if(command == "features") {
-      const Arguments args(argc, argv, 2, {}, {"--level", "--seed"});
+      const Arguments args(argc, argv, 2, {"--quiet"}, {"--level", "--seed"});
       if(args.help) { std::cout << features_help; return success; }
       return features(args);
     }
     if(command == "persistence") {
-      const Arguments args(argc, argv, 2, {}, {"--level", "--seed", "--rotations"});
+      const Arguments args(argc, argv, 2, {"--quiet"}, {"--level", "--seed", "--rotations"});
       if(args.help) { std::cout << persistence_help; return success; }
       return persistence(args);
     }
     if(command == "distance") {
-      const Arguments args(argc, argv, 2, {}, {});
+      const Arguments args(argc, argv, 2, {"--quiet"}, {});
       if(args.help) { std::cout << distance_help; return success; }
       return distance(args);
     }

@@ -1,6 +1,6 @@
 // Mesh input and output of gsa: every format CGAL reads by extension, checked
 // and repaired with CGAL's polygon-soup functions before any algorithm runs,
-// and written through a temporary file so that no partial output is left.
+// and written through temporary files so that no partial output is left.
 
 #ifndef GSA_IO_H
 #define GSA_IO_H
@@ -8,22 +8,34 @@
 #include "gsa_options.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/OFF/File_header_OFF.h>
 #include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Face_filtered_graph.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <climits>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 namespace gsa {
@@ -63,8 +75,38 @@ inline void check_mesh_extension(const std::string& path, const char* role)
 // cross products that the algorithms compute in double precision.
 constexpr double largest_coordinate = 1e150;
 
-// Reads `path` as a triangle mesh; `note` receives one line per repair made.
-inline Mesh read_mesh(const std::string& path, const std::function<void(const std::string&)>& note)
+// CGAL's OFF reader allocates every vertex and face that the header declares
+// before it reads one: a 50-byte file declaring 10^9 of each would take 23 GB.
+// A vertex takes at least 6 bytes in ASCII ("0 0 0" and a separator) and 12
+// in binary, a face at least 2 and 4, so a header declaring more than the
+// file can hold is refused before anything is allocated.
+inline void check_off_header(const std::string& path, std::uintmax_t file_size)
+{
+  std::ifstream in(path, std::ios::binary);
+  CGAL::File_header_OFF header(false);
+  in >> header;
+  const std::streamoff end_of_header = in ? std::streamoff(in.tellg()) : -1;
+  if(end_of_header < 0)
+    return;  // not an OFF header: CGAL's reader says so
+  // The header holds the counts as ints: larger values are negative ones.
+  const auto count = [](std::size_t n) { return std::to_string(static_cast<long long>(static_cast<int>(n))); };
+  const std::size_t v = header.size_of_vertices(), f = header.size_of_facets();
+  if(v > std::size_t(INT_MAX) || f > std::size_t(INT_MAX))
+    throw Input_error(path + ": the header declares " + count(v) + " vertices and " + count(f) +
+                      " faces: a count cannot be negative");
+  const std::uintmax_t coordinates = std::uintmax_t((std::max)(header.dimension(), 1));
+  const std::uintmax_t vertex_bytes = header.binary() ? 4 * coordinates : 2 * coordinates;
+  const std::uintmax_t face_bytes = header.binary() ? 4 : 2;
+  const std::uintmax_t body = file_size - std::uintmax_t(end_of_header);
+  if(v * vertex_bytes + f * face_bytes > body)
+    throw Input_error(path + ": the header declares " + std::to_string(v) + " vertices and " + std::to_string(f) +
+                      " faces, more than the file's " + std::to_string(file_size) + " bytes can hold");
+}
+
+// Reads `path` as a polygon soup, checked: every index names a vertex, every
+// coordinate is a finite number of a magnitude double precision can square.
+inline void read_checked_soup(const std::string& path, std::vector<Point_3>& points,
+                              std::vector<std::vector<std::size_t>>& polygons)
 {
   check_mesh_extension(path, "input");
   std::error_code ec;
@@ -72,11 +114,14 @@ inline Mesh read_mesh(const std::string& path, const std::function<void(const st
     throw Input_error(path + ": no such file");
   if(!fs::is_regular_file(path, ec))
     throw Input_error(path + ": not a regular file");
-  if(fs::file_size(path, ec) == 0)
+  const std::uintmax_t file_size = fs::file_size(path, ec);
+  if(ec)
+    throw Input_error(path + ": cannot read the file's size");
+  if(file_size == 0)
     throw Input_error(path + ": empty file");
+  if(extension_of(path) == ".off")
+    check_off_header(path, file_size);
 
-  std::vector<Point_3> points;
-  std::vector<std::vector<std::size_t>> polygons;
   bool read = false;
   try {
     read = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
@@ -87,18 +132,110 @@ inline Mesh read_mesh(const std::string& path, const std::function<void(const st
     throw Input_error(path + ": not a valid " + extension_of(path).substr(1) + " mesh (cannot parse it)");
   if(polygons.empty())
     throw Input_error(path + ": has " + std::to_string(points.size()) + " points and no faces");
-  for(const auto& polygon : polygons)
-    for(std::size_t i : polygon)
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(std::size_t i : polygons[f])
       if(i >= points.size())
-        throw Input_error(path + ": a face uses vertex " + std::to_string(i) + " of only " +
-                          std::to_string(points.size()));
-  for(const Point_3& p : points)
+        // A negative index in the file arrives here converted to a huge one.
+        throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " +
+                          std::to_string(static_cast<long long>(i)) + ", but the vertices are numbered 0 to " +
+                          std::to_string(static_cast<long long>(points.size()) - 1));
+  static const char* const axis[] = {"x", "y", "z"};
+  for(std::size_t v = 0; v < points.size(); ++v)
     for(int c = 0; c < 3; ++c) {
-      if(!std::isfinite(p[c]))
-        throw Input_error(path + ": a vertex has a coordinate that is not a finite number");
-      if(std::abs(p[c]) > largest_coordinate)
-        throw Input_error(path + ": a coordinate exceeds 1e150 in magnitude, too large for double precision geometry");
+      const double x = points[v][c];
+      if(std::isnan(x))
+        throw Input_error(path + ": vertex " + std::to_string(v) + " has " + axis[c] +
+                          " = NaN (not a number); coordinates must be finite numbers");
+      if(std::isinf(x))
+        throw Input_error(path + ": vertex " + std::to_string(v) + " has " + axis[c] + " = " + (x < 0 ? "-" : "") +
+                          "infinity; coordinates must be finite numbers");
+      if(std::abs(x) > largest_coordinate)
+        throw Input_error(path + ": vertex " + std::to_string(v) + " has a coordinate exceeding 1e150 in magnitude, " +
+                          "too large for double precision geometry");
     }
+}
+
+// Runs orient_to_bound_a_volume() on the closed mesh `m` and returns the
+// faces it reversed. A face keeps its index when reversed: one directed edge
+// of each face, taken before, tells whether it was.
+inline std::vector<Mesh::Face_index> orient_closed_mesh(Mesh& m)
+{
+  std::vector<std::pair<Mesh::Vertex_index, Mesh::Vertex_index>> edge_before;
+  for(auto f : faces(m))
+    edge_before.emplace_back(source(halfedge(f, m), m), target(halfedge(f, m), m));
+  PMP::orient_to_bound_a_volume(m);
+  std::vector<Mesh::Face_index> reversed;
+  for(auto f : faces(m))
+    if(face(CGAL::halfedge(edge_before[f].first, edge_before[f].second, m).first, m) != f)
+      reversed.push_back(f);
+  return reversed;
+}
+
+// Reverses the connected components of `mesh` that are oriented against the
+// input: a closed component is oriented outward (a cavity inward, as
+// orient_to_bound_a_volume() does), an open one like the majority of its
+// input faces. The orientation of a soup follows its first face, so that one
+// reversed face would otherwise turn a whole component inside out.
+// `reversed` tells for each face whether it is reversed against the input; it
+// is kept up to date.
+template <typename ReversedMap>
+void orient_components(Mesh& mesh, ReversedMap reversed)
+{
+  std::vector<std::size_t> component(num_faces(mesh));
+  auto component_map = CGAL::make_property_map(component);
+  const std::size_t n = PMP::connected_components(mesh, component_map);
+  std::vector<char> closed(n, 1);
+  std::vector<std::size_t> size(n, 0), reversed_faces(n, 0);
+  for(auto h : halfedges(mesh))
+    if(is_border(h, mesh))
+      closed[component[face(opposite(h, mesh), mesh)]] = 0;
+  for(auto f : faces(mesh)) {
+    ++size[component[f]];
+    reversed_faces[component[f]] += get(reversed, f);
+  }
+  std::vector<char> reverse(n, 0);
+  for(std::size_t c = 0; c < n; ++c)
+    reverse[c] = !closed[c] && 2 * reversed_faces[c] > size[c];
+
+  const std::size_t closed_components = std::size_t(std::count(closed.begin(), closed.end(), 1));
+  if(closed_components == n) {
+    for(auto f : orient_closed_mesh(mesh))
+      put(reversed, f, !get(reversed, f));
+  } else if(closed_components > 0) {
+    // orient_to_bound_a_volume() needs a closed mesh: it runs on a copy of
+    // the closed components.
+    std::vector<std::size_t> closed_ids;
+    for(std::size_t c = 0; c < n; ++c)
+      if(closed[c])
+        closed_ids.push_back(c);
+    CGAL::Face_filtered_graph<Mesh> filtered(mesh, closed_ids, component_map);
+    Mesh closed_part;
+    std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> face_pairs;
+    CGAL::copy_face_graph(filtered, closed_part,
+                          CGAL::parameters::face_to_face_output_iterator(std::back_inserter(face_pairs)));
+    std::vector<Mesh::Face_index> original(num_faces(closed_part));
+    for(const auto& p : face_pairs)
+      original[p.second] = p.first;
+    for(auto f : orient_closed_mesh(closed_part))
+      reverse[component[original[f]]] = 1;
+  }
+
+  std::vector<Mesh::Face_index> to_reverse;
+  for(auto f : faces(mesh))
+    if(reverse[component[f]]) {
+      to_reverse.push_back(f);
+      put(reversed, f, !get(reversed, f));
+    }
+  if(!to_reverse.empty())
+    PMP::reverse_face_orientations(to_reverse, mesh);
+}
+
+// Reads `path` as a triangle mesh; `note` receives one line per repair made.
+inline Mesh read_mesh(const std::string& path, const std::function<void(const std::string&)>& note)
+{
+  std::vector<Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  read_checked_soup(path, points, polygons);
 
   const std::size_t points_before = points.size(), polygons_before = polygons.size();
   PMP::repair_polygon_soup(points, polygons);
@@ -108,90 +245,169 @@ inline Mesh read_mesh(const std::string& path, const std::function<void(const st
          " degenerate or duplicated faces removed");
   if(polygons.empty())
     throw Input_error(path + ": no face is left after removing degenerate faces");
-  if(!PMP::orient_polygon_soup(points, polygons))
+
+  struct Reversal_visitor : PMP::Default_orientation_visitor
+  {
+    std::vector<char>* reversed;
+    void polygon_orientation_reversed(std::size_t p) { (*reversed)[p] = !(*reversed)[p]; }
+  };
+  std::vector<char> reversed(polygons.size(), 0);
+  Reversal_visitor visitor;
+  visitor.reversed = &reversed;
+  if(!PMP::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor)))
     note("repaired: vertices duplicated to make the surface manifold");
   if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
     throw Input_error(path + ": the faces do not form an orientable 2-manifold surface, even after repair");
 
   Mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  // Face i of a new Surface_mesh is polygon i.
+  auto is_reversed = mesh.add_property_map<Mesh::Face_index, bool>("f:gsa_reversed", false).first;
+  for(auto f : faces(mesh))
+    put(is_reversed, f, reversed[std::size_t(f)] != 0);
   if(!CGAL::is_triangle_mesh(mesh)) {
     std::size_t non_triangles = 0;
     for(auto f : faces(mesh))
       non_triangles += (degree(f, mesh) != 3);
-    if(!PMP::triangulate_faces(mesh))
+    // The triangles of a face inherit its orientation against the input.
+    struct Inheriting_visitor : PMP::Triangulate_faces::Default_visitor<Mesh>
+    {
+      decltype(is_reversed) map;
+      bool parent = false;
+      void before_subface_creations(Mesh::Face_index f) { parent = get(map, f); }
+      void after_subface_created(Mesh::Face_index f) { put(map, f, parent); }
+    };
+    Inheriting_visitor inherit;
+    inherit.map = is_reversed;
+    if(!PMP::triangulate_faces(mesh, CGAL::parameters::visitor(inherit)))
       throw Input_error(path + ": some faces could not be triangulated");
     note("triangulated " + std::to_string(non_triangles) + " faces that were not triangles");
   }
   if(!CGAL::is_valid_polygon_mesh(mesh))
     throw Input_error(path + ": not a valid polygon mesh after repair");
+  // Zero area everywhere leaves no normal to sample and nothing to sample
+  // the distance on.
+  if(!(PMP::area(mesh) > 0))
+    throw Input_error(path + ": every face has zero area (collinear or coincident vertices): no surface to approximate");
+
+  orient_components(mesh, is_reversed);
+  std::size_t reoriented = 0;
+  for(auto f : faces(mesh))
+    reoriented += get(is_reversed, f);
+  mesh.remove_property_map(is_reversed);
+  if(reoriented > 0)
+    note("reoriented " + std::to_string(reoriented) + " of " + std::to_string(num_faces(mesh)) +
+         " faces to orient the surface consistently, closed components outward");
   return mesh;
 }
 
-// Refuses an output that would overwrite the input, or land in a missing or
-// unwritable folder, before any work is done.
-inline void check_output_path(const std::string& output, const std::vector<std::string>& inputs)
+inline void check_output_folder(const std::string& path)
 {
-  check_mesh_extension(output, "output");
   std::error_code ec;
-  for(const std::string& input : inputs) {
-    if(fs::weakly_canonical(output, ec) == fs::weakly_canonical(input, ec) ||
-       (fs::exists(output, ec) && fs::equivalent(output, input, ec)))
-      throw Usage_error("output '" + output + "' is the input file: refusing to overwrite it");
-  }
-  fs::path folder = fs::path(output).parent_path();
+  fs::path folder = fs::path(path).parent_path();
   if(folder.empty())
     folder = ".";
   if(!fs::is_directory(folder, ec))
-    throw Output_error(output + ": folder '" + folder.string() + "' does not exist");
+    throw Output_error(path + ": folder '" + folder.string() + "' does not exist");
 }
 
-// Writes through a temporary file in the same folder, renamed at the end:
-// either the whole output appears, or none.
-template <typename Write>
-void write_atomically(const std::string& path, const Write& write)
+// Refuses an output that would overwrite another file of the command (the
+// input, or another output), or land in a missing folder, before any work
+// is done. `others` pairs each such file with the words that name it.
+inline void check_output_path(const std::string& role, const std::string& output,
+                              const std::vector<std::pair<std::string, std::string>>& others)
 {
-  const fs::path target(path);
-  // Same folder (so that the rename is atomic), same extension (CGAL picks the
-  // format by it).
-  const fs::path temporary = target.parent_path() /
-    ("." + target.stem().string() + ".gsa-partial" + target.extension().string());
+  check_mesh_extension(output, role.c_str());
   std::error_code ec;
-  bool ok = false;
-  try {
-    ok = write(temporary.string());
-  } catch(const std::exception&) {
-    ok = false;
+  for(const auto& other : others) {
+    if(fs::weakly_canonical(output, ec) == fs::weakly_canonical(other.first, ec) ||
+       (fs::exists(output, ec) && fs::equivalent(output, other.first, ec)))
+      throw Usage_error(role + " '" + output + "' is " + other.second + ": refusing to overwrite it");
   }
-  if(ok) {
-    fs::rename(temporary, target, ec);
-    ok = !ec;
-  }
-  if(!ok) {
-    fs::remove(temporary, ec);
-    throw Output_error(path + ": cannot write the output file");
-  }
+  check_output_folder(output);
 }
 
-inline void write_text(const std::string& path, const std::string& text)
+// The output files of one command. Each is first written to a temporary file
+// in its folder (same folder so that the rename is atomic, same extension as
+// CGAL picks the format by it); commit() renames them all. Either every
+// output appears or none: a failing --stats must not leave a mesh that looks
+// like a finished run.
+class Outputs
 {
-  write_atomically(path, [&](const std::string& temporary) {
-    std::ofstream f(temporary);
-    f << text;
-    return bool(f.flush());
-  });
-}
+public:
+  Outputs() = default;
+  Outputs(const Outputs&) = delete;
+  Outputs& operator=(const Outputs&) = delete;
+  ~Outputs()
+  {
+    std::error_code ec;
+    for(const Staged& s : staged)
+      fs::remove(s.temporary, ec);
+  }
 
-// Exact coordinates: 17 significant digits in text formats, binary PLY and STL.
-inline void write_mesh(const std::string& path, const Mesh& mesh)
-{
-  const std::string e = extension_of(path);
-  const bool binary = (e == ".ply" || e == ".stl");
-  write_atomically(path, [&](const std::string& temporary) {
-    return CGAL::IO::write_polygon_mesh(temporary, mesh,
-                                        CGAL::parameters::stream_precision(17).use_binary_mode(binary));
-  });
-}
+  template <typename Write>
+  void stage(const std::string& path, const Write& write)
+  {
+    const fs::path target(path);
+    const fs::path temporary =
+      target.parent_path() / ("." + target.stem().string() + ".gsa-partial" + target.extension().string());
+    {
+      // Opened here first, so that the reason of a failure is ours to tell.
+      std::ofstream probe(temporary);
+      if(!probe)
+        throw Output_error(path + ": cannot write the output file (cannot create a file in folder '" +
+                           (target.parent_path().empty() ? std::string(".") : target.parent_path().string()) +
+                           "': " + std::strerror(errno) + ")");
+    }
+    staged.push_back({temporary, target});
+    bool ok = false;
+    try {
+      ok = write(temporary.string());
+    } catch(const std::exception&) {
+      ok = false;
+    }
+    if(!ok)
+      throw Output_error(path + ": cannot write the output file");
+  }
+
+  void text(const std::string& path, const std::string& text)
+  {
+    stage(path, [&](const std::string& temporary) {
+      std::ofstream f(temporary);
+      f << text;
+      return bool(f.flush());
+    });
+  }
+
+  // Exact coordinates: 17 significant digits in text formats, binary PLY and STL.
+  void mesh(const std::string& path, const Mesh& mesh)
+  {
+    const std::string e = extension_of(path);
+    const bool binary = (e == ".ply" || e == ".stl");
+    stage(path, [&](const std::string& temporary) {
+      return CGAL::IO::write_polygon_mesh(temporary, mesh,
+                                          CGAL::parameters::stream_precision(17).use_binary_mode(binary));
+    });
+  }
+
+  void commit()
+  {
+    for(const Staged& s : staged) {
+      std::error_code ec;
+      fs::rename(s.temporary, s.target, ec);
+      if(ec)
+        throw Output_error(s.target.string() + ": cannot write the output file (" + ec.message() + ")");
+    }
+    staged.clear();
+  }
+
+private:
+  struct Staged
+  {
+    fs::path temporary, target;
+  };
+  std::vector<Staged> staged;
+};
 
 } // namespace gsa
 

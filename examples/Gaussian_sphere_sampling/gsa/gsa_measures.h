@@ -12,6 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <array>
 #include <cmath>
@@ -33,9 +34,16 @@ inline double mean_distance(const Mesh& a, const Mesh& b)
   typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
   std::vector<Point_3> samples;
-  PMP::sample_triangle_mesh(a, std::back_inserter(samples),
-                            CGAL::parameters::number_of_points_on_faces((std::max)(std::size_t(20000), std::size_t(num_faces(a))))
-                              .do_sample_vertices(false).do_sample_edges(false));
+  // Area-weighted sampling never ends on a surface of zero area: its
+  // vertices stand for it.
+  if(!(PMP::area(a) > 0))
+    for(auto v : vertices(a))
+      samples.push_back(a.point(v));
+  else
+    PMP::sample_triangle_mesh(
+      a, std::back_inserter(samples),
+      CGAL::parameters::number_of_points_on_faces((std::max)(std::size_t(20000), std::size_t(num_faces(a))))
+        .do_sample_vertices(false).do_sample_edges(false));
   Tree tree(faces(b).first, faces(b).second, b);
   tree.accelerate_distance_queries();
   double sum = 0;

@@ -38,7 +38,7 @@ cp "$data/fandisk.off" in.off
 sum_before=$(md5sum in.off | cut -d' ' -f1)
 
 # --- the subcommands on a real mesh, in every format
-ok "$gsa" approximate in.off out.off --quiet --stats stats.json --patches patches.ply
+ok "$gsa" approximate in.off out.off --quiet --measure --stats stats.json --patches patches.ply
 ok grep -q '"hausdorff_percent_of_diagonal"' stats.json
 ok grep -q 'element face' patches.ply
 for ext in obj ply stl off; do
@@ -51,9 +51,96 @@ ok "$gsa" persistence in.off persistence.ply --rotations 10
 ok grep -qa 'property double persistence' persistence.ply
 ok "$gsa" distance in.off out.off
 ok "$gsa" --help
+# the version of the project, from the build
+if [[ "$("$gsa" --version)" =~ ^gsa\ [0-9]+\.[0-9]+\.[0-9]+$ ]]; then pass; else fail "gsa --version -> '$("$gsa" --version 2>&1)'"; fi
 for c in approximate features persistence distance; do ok "$gsa" "$c" --help; done
 # progress: one line per iteration on stderr
 if [ "$("$gsa" approximate in.off prog.off 2>&1 >/dev/null | grep -c '^iteration ')" -ge 1 ]; then pass; else fail "no progress lines"; fi
+
+# progress while reading, unless --quiet
+err=$("$gsa" approximate in.off prog.off 2>&1 >/dev/null)
+if grep -q '^reading in.off' <<<"$err" && grep -qE '^read 6475 vertices, 12946 faces in [0-9.]+ s' <<<"$err"; then pass
+else fail "no reading progress: '$err'"; fi
+err=$("$gsa" approximate in.off prog.off --quiet 2>&1 >/dev/null)
+[ -z "$err" ] && pass || fail "--quiet still says '$err'"
+
+# measuring is opt-in; the times of --stats add up
+out=$("$gsa" approximate in.off m.off --quiet --stats plain.json)
+if grep -q 'Hausdorff' <<<"$out" || grep -q 'hausdorff\|measure_seconds' plain.json; then fail "measured without --measure"; else pass; fi
+out=$("$gsa" approximate in.off m.off --quiet --measure --stats measured.json)
+grep -qE '^Hausdorff: +[0-9.e-]+ % ' <<<"$out" && pass || fail "--measure prints no distance: '$out'"
+# seconds NAME FILE: the value of "NAME_seconds" in FILE
+seconds() { sed -n "s/.*\"$1_seconds\": \([0-9.e+-]*\).*/\1/p" "$2"; }
+for f in plain.json measured.json; do
+  r=$(seconds read $f); a=$(seconds algorithm $f); w=$(seconds write $f); t=$(seconds total $f)
+  m=$(seconds measure $f); [ -z "$m" ] && m=0
+  if [ -n "$r" ] && [ -n "$a" ] && [ -n "$w" ] && [ -n "$t" ] &&
+     awk -v r="$r" -v a="$a" -v w="$w" -v m="$m" -v t="$t" \
+       'BEGIN { s = r + a + w + m; exit !(r > 0 && a > 0 && s <= t * 1.0001 + 1e-6 && t - s <= 0.05 * t + 0.01) }'; then pass
+  else fail "$f: read $r + algorithm $a + write $w + measure $m do not add up to total $t"; fi
+done
+[ -n "$(seconds measure measured.json)" ] && pass || fail "no measure_seconds with --measure"
+
+# without --iterations, the library's default cap: the same iterations as the
+# library's own example (fandisk at level 4 needs more than 32)
+example="$(dirname "$gsa")/approximate_surface_mesh"
+lib=$("$example" "$data/fandisk.off" 4 0 | sed -n 's/^iterations: \([0-9]*\).*/\1/p')
+ours=$("$gsa" approximate in.off it.off --level 4 --quiet | sed -n 's/^iterations: \([0-9]*\)$/\1/p')
+[ -n "$lib" ] && [ "$lib" = "$ours" ] && pass || fail "gsa did $ours iterations, the library $lib"
+
+# --- orientation: one reversed face does not turn the output inside out
+# volume FILE: signed volume of an OFF triangle mesh
+volume() {
+  awk '/^[ \t]*#/ || NF == 0 { next }
+       s == 0 { s = 1; if ($1 ~ /OFF$/ && NF > 1) { n = $2; m = $3; s = 2 }; next }
+       s == 1 { n = $1; m = $2; s = 2; next }
+       s == 2 && i < n { x[i] = $1; y[i] = $2; z[i] = $3; i++; next }
+       s == 2 && j < m { a = $2; b = $3; c = $4; j++
+         v += x[a] * (y[b] * z[c] - z[b] * y[c]) - y[a] * (x[b] * z[c] - z[b] * x[c]) + z[a] * (x[b] * y[c] - y[b] * x[c]) }
+       END { printf "%.9g\n", v / 6 }' "$1"
+}
+# reverse_first FILE: FILE (an OFF file) with its first face reversed
+reverse_first() {
+  awk '/^[ \t]*#/ || NF == 0 { print; next }
+       s == 0 { print; s = 1; if ($1 ~ /OFF$/ && NF > 1) { n = $2; s = 2 }; next }
+       s == 1 { print; n = $1; s = 2; next }
+       s == 2 && i < n { print; i++; next }
+       s == 2 && !done { print $1, $4, $3, $2; done = 1; next }
+       { print }' "$1"
+}
+reverse_first in.off > reversed.off
+err=$("$gsa" approximate reversed.off reversed_out.off --quiet 2>&1 >/dev/null)
+v=$(volume reversed_out.off)
+awk -v v="$v" 'BEGIN { exit !(v > 0) }' && pass || fail "one reversed face: output volume $v, not positive"
+grep -qE 'reoriented 1 of 12946 faces' <<<"$err" && pass || fail "one reversed face: no notice ('$err')"
+err=$("$gsa" approximate in.off consistent.off --quiet 2>&1 >/dev/null)
+grep -q 'reoriented' <<<"$err" && fail "a consistent input said '$err'" || pass
+# every face reversed: a closed surface is turned outward
+awk '/^[ \t]*#/ || NF == 0 { next } { k++ } k > 2 + n && NF >= 4 { print $1, $4, $3, $2; next } k == 2 { n = $1 } { print }' \
+  in.off > inside_out.off
+err=$("$gsa" approximate inside_out.off inside_out_out.off --quiet 2>&1 >/dev/null)
+v=$(volume inside_out_out.off)
+awk -v v="$v" 'BEGIN { exit !(v > 0) }' && grep -q 'reoriented 12946 of 12946' <<<"$err" && pass ||
+  fail "inside-out input: volume $v, '$err'"
+# a cavity stays inward: a tetrahedron inside another, the inner one reversed
+printf 'OFF\n8 8 0\n0 0 0\n9 0 0\n0 9 0\n0 0 9\n1 1 1\n2 1 1\n1 2 1\n1 1 2\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 4 5 6\n3 4 7 5\n3 4 6 7\n3 5 7 6\n' > cavity.off
+err=$("$gsa" approximate cavity.off cavity_out.off --level 1 --quiet 2>&1 >/dev/null)
+v=$(volume cavity_out.off)
+awk -v v="$v" 'BEGIN { exit !(v > 121 && v < 121.5) }' && ! grep -q 'reoriented' <<<"$err" && pass ||
+  fail "cavity: volume $v (expected 243/2 - 1/6), '$err'"
+# an open surface: a flat 10 x 10 grid whose first face is reversed follows its other faces
+awk 'BEGIN { n = 10; print "OFF"; print (n + 1) * (n + 1), 2 * n * n, 0
+             for (j = 0; j <= n; j++) for (i = 0; i <= n; i++) print i, j, 0
+             for (j = 0; j < n; j++) for (i = 0; i < n; i++) { a = j * (n + 1) + i; b = a + 1; c = a + n + 1; d = c + 1
+               print 3, a, b, d; print 3, a, d, c } }' > grid.off
+reverse_first grid.off > grid_reversed.off
+err=$("$gsa" approximate grid_reversed.off grid_out.off --quiet 2>&1 >/dev/null)
+# the grid's z = 0 plane has no volume: the sign of the xy area tells the orientation
+area=$(awk 'NF == 0 { next } { k++ } k == 2 { n = $1; next } k > 2 && k <= n + 2 { x[k - 3] = $1; y[k - 3] = $2; next }
+            k > n + 2 { s += (x[$3] - x[$2]) * (y[$4] - y[$2]) - (x[$4] - x[$2]) * (y[$3] - y[$2]) }
+            END { print s / 2 }' grid_out.off)
+awk -v a="$area" 'BEGIN { exit !(a > 99.9 && a < 100.1) }' && grep -q 'reoriented 1 of 200' <<<"$err" && pass ||
+  fail "flat grid: signed area $area, '$err'"
 
 # every output vertex is an input vertex with identical coordinates (awk
 # parses both texts into doubles)
@@ -73,7 +160,7 @@ expect 2 "empty file" o.off -- "$gsa" approximate empty.off o.off
 head -c 4096 /dev/urandom > random.off
 expect 2 "cannot parse|no faces|not a valid" o.off -- "$gsa" approximate random.off o.off
 head -c 2000 in.off > truncated.off
-expect 2 "cannot parse|not a valid" o.off -- "$gsa" approximate truncated.off o.off
+expect 2 "cannot parse|not a valid|declares" o.off -- "$gsa" approximate truncated.off o.off
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n' > out_of_range.off
 expect 2 "cannot parse|uses vertex" o.off -- "$gsa" approximate out_of_range.off o.off
 printf 'OFF\n4 2 0\n0 0 0\n1 0 0\nnan 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n' > nan.off
@@ -84,11 +171,58 @@ printf 'OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n' > points.off
 expect 2 "no faces" o.off -- "$gsa" approximate points.off o.off
 printf 'OFF\n4 4 0\n1e300 0 0\n0 1e300 0\n0 0 1e300\n0 0 0\n3 0 1 2\n3 0 3 1\n3 1 3 2\n3 2 3 0\n' > huge.off
 expect 2 "1e150" o.off -- "$gsa" approximate huge.off o.off
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -5\n' > negative.ply
+expect 2 "vertex -5," o.off -- "$gsa" approximate negative.ply o.off
+# NaN and infinity in the binary formats, whose readers take them
+ply_header='ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n'
+one='\000\000\200\077'; zero='\000\000\000\000'; nan='\000\000\300\177'; inf='\000\000\200\177'
+face() { printf '\003'; for i in "$@"; do printf "\\$(printf %03o "$i")\\000\\000\\000"; done; }
+{ printf "$ply_header$zero$zero$zero$one$zero$zero$nan$one$zero$zero$zero$one"; face 0 1 2; face 0 2 3; } > nan.ply
+expect 2 "vertex 2 has x = NaN" o.off -- "$gsa" approximate nan.ply o.off
+# binary STL: 80 bytes of header, 2 triangles (normal, 3 corners, 2 bytes)
+{ head -c 80 /dev/zero; printf '\002\000\000\000'
+  printf "$zero$zero$one$zero$zero$zero$one$zero$zero$inf$one$zero\000\000"
+  printf "$zero$zero$one$zero$zero$zero$inf$one$zero$zero$zero$one\000\000"; } > inf.stl
+expect 2 "vertex [0-9]+ has x = infinity" o.off -- "$gsa" approximate inf.stl o.off
+# binary OFF (big-endian): a tetrahedron reads, a NaN in it is refused
+ONE='\077\200\000\000'; NAN='\177\300\000\000'
+off_face() { printf '\000\000\000\003'; for i in "$@"; do printf "\\000\\000\\000\\$(printf %03o "$i")"; done; printf '\000\000\000\000'; }
+binary_off() {  # the fourth vertex's x
+  printf 'OFF BINARY\n\000\000\000\004\000\000\000\004\000\000\000\000'
+  printf "$zero$zero$zero$ONE$zero$zero$zero$ONE$zero$1$zero$ONE"
+  off_face 0 2 1; off_face 0 1 3; off_face 0 3 2; off_face 1 2 3
+}
+binary_off "$zero" > binary.off
+ok "$gsa" approximate binary.off binary_out.off --level 1 --quiet
+binary_off "$NAN" > binary_nan.off
+expect 2 "vertex 3 has x = NaN" o.off -- "$gsa" approximate binary_nan.off o.off
+# a header declaring 10^9 vertices and faces in a few bytes: refused at once,
+# without allocating them (ASCII and binary OFF)
+printf 'OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > huge_header.off
+printf 'OFF BINARY\n\073\232\312\000\073\232\312\000\000\000\000\000' > huge_header_binary.off
+head -c 60 /dev/zero >> huge_header_binary.off
+for f in huge_header.off huge_header_binary.off; do
+  expect 2 "declares 1000000000 vertices" o.off -- bash -c 'ulimit -v 2000000 && exec timeout 10 "$0" approximate "$1" o.off' "$gsa" "$f"
+done
+# zero area everywhere: refused, not a hang (approximate wrote its output
+# and then sampled the surface forever, as did distance)
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n' > collinear.off
+expect 2 "zero area" o.off -- timeout 20 "$gsa" approximate collinear.off o.off
+expect 2 "zero area" - -- timeout 20 "$gsa" distance collinear.off collinear.off
+expect 2 "zero area" - -- timeout 20 "$gsa" distance in.off collinear.off
 expect 1 "input file" - -- "$gsa" approximate in.off in.off
 expect 1 "input file" - -- "$gsa" approximate in.off ./in.off
 expect 3 "does not exist" nowhere/o.off -- "$gsa" approximate in.off nowhere/o.off
 # a folder nobody may write to, root included
 expect 3 "cannot write" /proc/gsa-o.off -- "$gsa" approximate in.off /proc/gsa-o.off
+# gsa's message on a line of its own
+expect 3 "^gsa: error: /proc/gsa-o.off" /proc/gsa-o.off -- "$gsa" approximate in.off /proc/gsa-o.off
+expect 1 "same file as OUTPUT" o.ply -- "$gsa" approximate in.off o.ply --patches o.ply
+# all outputs or none
+expect 3 "cannot write" o.off -- "$gsa" approximate in.off o.off --quiet --stats /proc/gsa-s.json
+expect 3 "does not exist" o.off -- "$gsa" approximate in.off o.off --quiet --stats nowhere/s.json
+expect 3 "cannot write" o.off -- "$gsa" approximate in.off o.off --quiet --patches /proc/gsa-p.ply
+
 expect 1 "extension" o.xyz -- "$gsa" approximate in.off o.xyz
 expect 1 "extension" o.off -- "$gsa" approximate in.xyz o.off
 expect 1 "--level" o.off -- "$gsa" approximate in.off o.off --level -1
