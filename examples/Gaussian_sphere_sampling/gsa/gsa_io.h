@@ -288,7 +288,8 @@ inline Mesh read_mesh(const std::string& path, const std::function<void(const st
   // Zero area everywhere leaves no normal to sample and nothing to sample
   // the distance on.
   if(!(PMP::area(mesh) > 0))
-    throw Input_error(path + ": every face has zero area (collinear or coincident vertices): no surface to approximate");
+    throw Input_error(path + ": every face has zero area (collinear or coincident vertices): " +
+                      "no surface to approximate");
 
   orient_components(mesh, is_reversed);
   std::size_t reoriented = 0;
@@ -319,8 +320,11 @@ inline void check_output_path(const std::string& role, const std::string& output
 {
   check_mesh_extension(output, role.c_str());
   std::error_code ec;
+  // Absolute first: weakly_canonical() leaves a relative path relative when
+  // nothing of it exists yet ("o.ply" and "./o.ply" would differ).
+  const auto resolved = [&ec](const std::string& p) { return fs::weakly_canonical(fs::absolute(p, ec), ec); };
   for(const auto& other : others) {
-    if(fs::weakly_canonical(output, ec) == fs::weakly_canonical(other.first, ec) ||
+    if(resolved(output) == resolved(other.first) ||
        (fs::exists(output, ec) && fs::equivalent(output, other.first, ec)))
       throw Usage_error(role + " '" + output + "' is " + other.second + ": refusing to overwrite it");
   }
@@ -349,8 +353,9 @@ public:
   void stage(const std::string& path, const Write& write)
   {
     const fs::path target(path);
-    const fs::path temporary =
-      target.parent_path() / ("." + target.stem().string() + ".gsa-partial" + target.extension().string());
+    // Numbered, so that two outputs never share a temporary file.
+    const fs::path temporary = target.parent_path() / ("." + target.stem().string() + ".gsa-partial" +
+                                                       std::to_string(staged.size()) + target.extension().string());
     {
       // Opened here first, so that the reason of a failure is ours to tell.
       std::ofstream probe(temporary);

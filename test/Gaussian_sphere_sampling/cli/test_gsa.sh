@@ -218,6 +218,8 @@ expect 3 "cannot write" /proc/gsa-o.off -- "$gsa" approximate in.off /proc/gsa-o
 # gsa's message on a line of its own
 expect 3 "^gsa: error: /proc/gsa-o.off" /proc/gsa-o.off -- "$gsa" approximate in.off /proc/gsa-o.off
 expect 1 "same file as OUTPUT" o.ply -- "$gsa" approximate in.off o.ply --patches o.ply
+expect 1 "same file as OUTPUT" o.ply -- "$gsa" approximate in.off o.ply --patches ./o.ply
+expect 1 "same file as OUTPUT" o.ply -- "$gsa" approximate in.off o.ply --patches folder/../o.ply
 # all outputs or none
 expect 3 "cannot write" o.off -- "$gsa" approximate in.off o.off --quiet --stats /proc/gsa-s.json
 expect 3 "does not exist" o.off -- "$gsa" approximate in.off o.off --quiet --stats nowhere/s.json
