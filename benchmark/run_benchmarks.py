@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Regenerates the benchmark report of the Gaussian sphere sampling approximation.
 
-    python3 benchmark/run_benchmarks.py --mode quick   # under 5 minutes on 2 cores
+    python3 benchmark/run_benchmarks.py --mode quick   # under 10 minutes on 2 cores
     python3 benchmark/run_benchmarks.py --mode full    # everything, into benchmark/
     python3 benchmark/run_benchmarks.py --mode smoke   # the harness on one small mesh (ctest)
 
@@ -15,11 +15,20 @@ output folder (benchmark/ in full mode, build/benchmark_<mode>/ otherwise):
                       the paper's Figures 8, 9 and 10 (gnuplot)
     pictures/*.png    a few approximations beside their input (f3d, full mode)
 
+RESULTS.md opens with the ratios the project's targets are stated in, all
+measured in the same run: folds, inverted faces and validity of every
+method's outputs; our call and first iteration against meshopt_simplify and
+Garland-Heckbert; time per face from 0.3M to 4.8M faces and peak memory over
+the input mesh alone; Parallel_tag against Sequential_tag; the error-driven
+mode (when approximation_quality is built with GSS_BENCH_ERROR_DRIVEN) against
+meshopt_simplify and Garland-Heckbert; the paper's Figure 8 over five seeds.
+
 Exit codes: 0 done, 1 usage or a failed check of the harness, 2 a program or
 an input is missing. Benchmarks are not tests: nothing here judges a time.
 """
 
 import argparse
+import collections
 import csv
 import datetime
 import math
@@ -56,28 +65,53 @@ ALL_MESHES = ["fandisk", "triceratops", "bunny00", "armadillo", "lion", "elephan
               "ChineseDragon-10kv", "knot1", "mech-holes-shark", "elephant-with-holes"]
 
 
+# A Loop-subdivided input: the methods beside ours and their levels; ours
+# alone at ours_levels (the scaling series), with Parallel_tag at
+# parallel_levels, and in the error-driven mode at targets against
+# target_methods.
+Scaled = collections.namedtuple("Scaled", "mesh steps methods levels ours_levels parallel_levels targets target_methods")
+
+# The error-driven mode, when the programs are built with it: ours by
+# target_number_of_vertices at our paper-mode counts (L1 ...) and at
+# percentages of the input's vertices, by max_error (percent of the
+# diagonal), and in paper mode without flip_edges.
+Error_driven = collections.namedtuple("Error_driven", "targets max_errors no_flip_levels methods")
+ERROR_DRIVEN = Error_driven(["L1", "L2", "L3", "L4", "1%", "3%", "10%"], ["0.3", "1"], [1, 2, 3, 4], "gh,meshopt")
+
+
 class Mode:
     def __init__(self, meshes, levels, paper_meshes, deviations, vsa_tries, scaled, process_meshes,
-                 programs, pictures):
+                 programs, pictures, seeds, error_driven):
         self.meshes = meshes                  # CGAL's meshes, every method at every level
         self.levels = levels
-        self.paper_meshes = paper_meshes      # Figures 9 and 10 on these
+        self.paper_meshes = paper_meshes      # Figures 8 (over the seeds), 9 and 10 on these
         self.deviations = deviations          # ours by max_normal_deviation
         self.vsa_tries = vsa_tries
-        self.scaled = scaled                  # (mesh, Loop steps, methods, levels)
-        self.process_meshes = process_meshes  # whole-process runs at level 2
+        self.scaled = scaled                  # Scaled inputs
+        self.process_meshes = process_meshes  # whole-process runs at level 2, and a process that only reads
         self.programs = programs              # the classification and scaling programs too
         self.pictures = pictures
+        self.seeds = seeds                    # further random seeds of ours on the paper meshes (Figure 8)
+        self.error_driven = error_driven      # on self.meshes, when the build has the mode
 
+
+# The 1.2 million face bunny of the time summary and the parallel run.
+BIG = "bunny00_x2"
+# The scaling series: bunny00 Loop-subdivided 1, 2 and 3 times (0.3, 1.2, 4.8 million faces).
+SCALING = ["bunny00_x1", "bunny00_x2", "bunny00_x3"]
+FIGURE_8_LEVELS = [1, 2, 3]
 
 MODES = {
-    "smoke": Mode(["fandisk"], [2], [], [], 3, [], ["fandisk"], False, False),
-    "quick": Mode(["fandisk", "triceratops"], [1, 2, 3, 4], ["fandisk", "triceratops"], [10],
-                  4, [("bunny00", 1, "gh,lt,meshopt,openmesh", "2")], ["fandisk", "triceratops"], False, False),
+    "smoke": Mode(["fandisk"], [2], [], [], 3, [], ["fandisk"], False, False, [],
+                  Error_driven(["L2", "1%"], ["1"], [2], "gh,meshopt")),
+    "quick": Mode(["fandisk", "triceratops"], [1, 2, 3, 4], ["fandisk", "triceratops"], [10], 4,
+                  [Scaled("bunny00", 2, "meshopt", "2,3", "", "3", "1%", "meshopt")],
+                  ["fandisk", "triceratops"], False, False, [1, 2, 3, 4], ERROR_DRIVEN),
     "full": Mode(ALL_MESHES, [1, 2, 3, 4], ["fandisk", "triceratops"], [5, 10, 20, 30], 10,
-                 [("bunny00", 1, "vsa,gh,lt,meshopt,openmesh", "2,3"), ("bunny00", 2, "gh,lt,meshopt,openmesh", "2,3"),
-                  ("bunny00", 3, "gh,lt,meshopt,openmesh", "2")],
-                 ALL_MESHES + ["bunny00_x1", "bunny00_x2", "bunny00_x3"], True, True),
+                 [Scaled("bunny00", 1, "vsa,gh,lt,meshopt,openmesh", "2,3", "", "", "", ""),
+                  Scaled("bunny00", 2, "gh,lt,meshopt,openmesh", "2,3", "", "3", "1%", "meshopt"),
+                  Scaled("bunny00", 3, "gh,lt,meshopt,openmesh", "2", "3", "", "", "")],
+                 ALL_MESHES + SCALING, True, True, [1, 2, 3, 4], ERROR_DRIVEN),
 }
 
 
@@ -113,7 +147,17 @@ def gauss_triangles(level):
 
 # --------------------------------------------------------------------- runs
 
-def measure_meshes(args, mode, out, work):
+def capabilities(args):
+    """What the build measures: {"error_driven": bool, "tbb": bool}."""
+    done = subprocess.run([os.path.join(args.bin, "approximation_quality"), "capabilities"], stdout=subprocess.PIPE,
+                          text=True)
+    fields = dict(item.split("=", 1) for item in done.stdout.split() if "=" in item)
+    if done.returncode != 0 or set(fields) != {"error_driven", "tbb"}:
+        fail("approximation_quality does not say what it measures (`capabilities`): an older build?", 2)
+    return {key: value == "1" for key, value in fields.items()}
+
+
+def measure_meshes(args, mode, can, out, work):
     """approximation_quality measure on every mesh; the rows of all of them."""
     quality = os.path.join(args.bin, "approximation_quality")
     inputs = []  # (name, path, extra options)
@@ -121,14 +165,28 @@ def measure_meshes(args, mode, out, work):
         extra = []
         if name in mode.paper_meshes:
             extra += ["--ours-levels", "0,5,6", "--iteration-series", "2,3"]
+            if mode.seeds:
+                extra += ["--seeds", ",".join(str(s) for s in mode.seeds),
+                          "--seed-levels", ",".join(str(l) for l in FIGURE_8_LEVELS)]
         if mode.deviations:
             extra += ["--deviations", ",".join(str(d) for d in mode.deviations)]
+        if can["error_driven"]:
+            e = mode.error_driven
+            extra += ["--targets", ",".join(e.targets), "--max-errors", ",".join(e.max_errors),
+                      "--no-flip-levels", ",".join(str(l) for l in e.no_flip_levels), "--target-methods", e.methods]
         inputs.append((name, os.path.join(args.data, name + ".off"), extra))
-    for name, steps, methods, levels in mode.scaled:
-        path = os.path.join(work, f"{name}_x{steps}.off")
-        run([quality, "subdivide", "--input", os.path.join(args.data, name + ".off"), "--steps", str(steps),
+    for sc in mode.scaled:
+        path = os.path.join(work, f"{sc.mesh}_x{sc.steps}.off")
+        run([quality, "subdivide", "--input", os.path.join(args.data, sc.mesh + ".off"), "--steps", str(sc.steps),
              "--output", path])
-        inputs.append((f"{name}_x{steps}", path, ["--methods", methods, "--levels", levels]))
+        extra = ["--methods", sc.methods, "--levels", sc.levels]
+        if sc.ours_levels:
+            extra += ["--ours-levels", sc.ours_levels]
+        if sc.parallel_levels and can["tbb"]:
+            extra += ["--parallel-levels", sc.parallel_levels]
+        if sc.targets and can["error_driven"]:
+            extra += ["--targets", sc.targets, "--target-methods", sc.target_methods]
+        inputs.append((f"{sc.mesh}_x{sc.steps}", path, extra))
     for name, path, _ in inputs:
         if not os.path.isfile(path):
             fail(f"missing input mesh {path}", 2)
@@ -181,7 +239,22 @@ def process_runs(args, mode, rows, paths, work):
                            "exit_code": done.returncode, "vertices": fields.get("vertices", ""),
                            "algorithm_seconds": fields.get("seconds", ""),
                            "algorithm_cpu_seconds": fields.get("cpu_seconds", ""),
-                           "process_seconds": f"{seconds:.4f}", "peak_mib": fields.get("peak_mib", "")})
+                           "process_seconds": f"{seconds:.4f}", "peak_mib": fields.get("peak_mib", ""),
+                           "mesh_mib": ""})
+        # The input mesh alone: a process that only reads it.
+        command = [quality, "read", "--input", paths[name]]
+        print("+ " + " ".join(command), file=sys.stderr, flush=True)
+        start = time.perf_counter()
+        done = subprocess.run(command, stdout=subprocess.PIPE, text=True)
+        seconds = time.perf_counter() - start
+        fields = dict(item.split("=", 1) for item in done.stdout.split() if "=" in item)
+        mesh_mib = ""
+        if "rss_after_mib" in fields:
+            mesh_mib = f"{float(fields['rss_after_mib']) - float(fields['rss_before_mib']):.1f}"
+        result.append({"mesh": name, "input_faces": fields.get("faces", ""), "method": "read", "level": "",
+                       "exit_code": done.returncode, "vertices": fields.get("vertices", ""), "algorithm_seconds": "",
+                       "algorithm_cpu_seconds": "", "process_seconds": f"{seconds:.4f}",
+                       "peak_mib": fields.get("peak_mib", ""), "mesh_mib": mesh_mib})
     return result
 
 
@@ -428,40 +501,60 @@ def comparable(ours_row, peer_row):
     return number(peer_row, "hausdorff_pct") > 0 and a > 0 and abs(b - a) <= 0.03 * a
 
 
-def summary_table(rows):
-    """Per peer, over the mesh/level pairs where both are measured at the same size: ratios of ours to the peer."""
-    body = []
+def pairs(rows, study, keep=lambda r: True):
+    """The measured rows of a study by (mesh, setting), then by method."""
     by_pair = {}
-    for r in level_rows(rows):
-        by_pair.setdefault((r["mesh"], r["setting"]), {})[r["method"]] = r
-    for peer in PEERS:
-        error_ratios, mean_ratios, time_ratios, cpu_ratios = [], [], [], []
-        wins = ties = left_out = 0
+    for r in rows:
+        if r["study"] == study and number(r, "hausdorff_pct") >= 0 and keep(r):
+            by_pair.setdefault((r["mesh"], r["setting"]), {})[r["method"]] = r
+    return by_pair
+
+
+class Comparison:
+    """Ours against one peer over the pairs where both are measured at the same size."""
+
+    def __init__(self, by_pair, peer):
+        self.hausdorff, self.mean, self.seconds, self.cpu = [], [], [], []
+        self.wins = self.ties = self.left_out = 0
         for pair in by_pair.values():
             if "ours" not in pair or peer not in pair:
                 continue
             a, b = pair["ours"], pair[peer]
             if not comparable(a, b):
-                left_out += 1
+                self.left_out += 1
                 continue
             ha, hb = number(a, "hausdorff_pct"), number(b, "hausdorff_pct")
-            error_ratios.append(ha / hb)
+            self.hausdorff.append(ha / hb)
             if abs(ha - hb) <= HAUSDORFF_ACCURACY_PCT:
-                ties += 1
+                self.ties += 1
             elif ha < hb:
-                wins += 1
+                self.wins += 1
             if number(b, "mean_pct") > 0:
-                mean_ratios.append(number(a, "mean_pct") / number(b, "mean_pct"))
+                self.mean.append(number(a, "mean_pct") / number(b, "mean_pct"))
             if number(b, "seconds") > 0:
-                time_ratios.append(number(a, "seconds") / number(b, "seconds"))
+                self.seconds.append(number(a, "seconds") / number(b, "seconds"))
             if number(b, "cpu_seconds") > 0:
-                cpu_ratios.append(number(a, "cpu_seconds") / number(b, "cpu_seconds"))
-        median = lambda x: fixed(statistics.median(x), 2) if x else "-"
-        if error_ratios:
-            body.append([METHOD_NAMES[peer], len(error_ratios), left_out, wins, ties,
-                         len(error_ratios) - wins - ties, median(error_ratios),
-                         f"{min(error_ratios):.2f} to {max(error_ratios):.2f}", median(mean_ratios),
-                         median(time_ratios), median(cpu_ratios)])
+                self.cpu.append(number(a, "cpu_seconds") / number(b, "cpu_seconds"))
+
+    @property
+    def losses(self):
+        return len(self.hausdorff) - self.wins - self.ties
+
+
+def median(values, digits=2):
+    return fixed(statistics.median(values), digits) if values else "-"
+
+
+def summary_table(rows):
+    """Per peer, over the mesh/level pairs where both are measured at the same size: ratios of ours to the peer."""
+    body = []
+    by_pair = pairs(rows, "levels")
+    for peer in PEERS:
+        c = Comparison(by_pair, peer)
+        if c.hausdorff:
+            body.append([METHOD_NAMES[peer], len(c.hausdorff), c.left_out, c.wins, c.ties, c.losses,
+                         median(c.hausdorff), f"{min(c.hausdorff):.2f} to {max(c.hausdorff):.2f}", median(c.mean),
+                         median(c.seconds), median(c.cpu)])
     return table(["peer", "pairs compared", "left out", "ours lower", "tie", "peer lower",
                   "Hausdorff ours / peer: median", "range", "mean distance ours / peer: median",
                   "seconds ours / peer: median", "CPU seconds: median"],
@@ -482,14 +575,18 @@ def quality_tables(rows):
             if r["output"] != "mesh":
                 note = (note + "; " if note else "") + r["output"]
             if r["method"] in ("ours", "vsa") and r["valid"] == "0":
-                note = (note + "; " if note else "") + "not a valid 2-manifold"
+                note = (note + "; " if note else "") + "the function returned false"
             body.append([r["setting"], r["method"], r["vertices"], fixed(number(r, "hausdorff_pct"), 3),
                          fixed(number(r, "mean_pct"), 4), fixed(number(r, "max_normal_angle_deg"), 1),
                          fixed(number(r, "p95_normal_angle_deg"), 1), fixed(number(r, "mean_normal_angle_deg"), 2),
-                         fixed(number(r, "seconds"), 3), fixed(number(r, "cpu_seconds"), 3), note])
+                         fixed(number(r, "max_fold_deg"), 1), count(r, "folds"), count(r, "inverted_faces"),
+                         validity(r), fixed(number(r, "seconds"), 3), fixed(number(r, "cpu_seconds"), 3), note])
+        out.append(f"Largest fold of the input: {fixed(number(first, 'input_max_fold_deg'), 1)} degrees.\n")
         out.append(table(["level", "method", "vertices", "Hausdorff %", "mean %", "normals: max deg", "p95 deg",
-                          "mean deg", "seconds", "CPU s", "notes"],
-                         ["---:", ":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", ":---"],
+                          "mean deg", "fold: max deg", "folds", "inverted faces", "validity", "seconds", "CPU s",
+                          "notes"],
+                         ["---:", ":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:",
+                          ":---", "---:", "---:", ":---"],
                          body) + "\n")
     return "\n".join(out)
 
@@ -501,11 +598,11 @@ def stage_table(rows):
             setting = ("L" if r["study"] == "levels" else "deviation ") + r["setting"]
             body.append([r["mesh"], setting, r["vertices"], r["iterations"], "yes" if r["converged"] == "1" else "no",
                          fixed(number(r, "seconds_classification"), 3), fixed(number(r, "seconds_cleanup"), 3),
-                         fixed(number(r, "seconds_triangulation"), 3), fixed(number(r, "seconds"), 3),
-                         fixed(number(r, "hausdorff_pct"), 3)])
+                         fixed(number(r, "seconds_triangulation"), 3), fixed(number(r, "seconds_first_iteration"), 3),
+                         fixed(number(r, "seconds"), 3), fixed(number(r, "hausdorff_pct"), 3)])
     return table(["mesh", "setting", "vertices", "iterations", "converged", "classification s", "cleanup s",
-                  "wiring and triangulation s", "whole call s", "Hausdorff %"],
-                 [":---", ":---", "---:", "---:", ":---", "---:", "---:", "---:", "---:", "---:"], body)
+                  "wiring and triangulation s", "first iteration s", "whole call s", "Hausdorff %"],
+                 [":---", ":---", "---:", "---:", ":---", "---:", "---:", "---:", "---:", "---:", "---:"], body)
 
 
 EPSILON = [90.0, 60.0, 33.557, 17.341, 8.746, 4.383, 2.192, 1.096, 0.548]  # degrees, by level
@@ -528,22 +625,39 @@ def deviation_table(rows):
                  [":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:"], body)
 
 
+def seed_runs(rows, mesh, level):
+    """Ours at a level with every seed measured: seed 0 from the levels study, the others from the seeds study."""
+    found = [r for r in ours(rows, mesh, "levels") if r["setting"] == str(level)]
+    found += [r for r in ours(rows, mesh, "seeds") if r["setting"] == str(level)]
+    return sorted(found, key=lambda r: int(number(r, "seed")))
+
+
+def figure_8_table(rows, meshes):
+    body = []
+    seeds = sorted({int(number(r, "seed")) for m in meshes for l in FIGURE_8_LEVELS for r in seed_runs(rows, m, l)})
+    for mesh in meshes:
+        for level in reversed(FIGURE_8_LEVELS):
+            runs = {int(number(r, "seed")): r for r in seed_runs(rows, mesh, level)}
+            if not runs:
+                continue
+            counts = [number(r, "vertices") for r in runs.values()]
+            paper = PAPER_FIGURE_8[mesh][level]
+            body.append([mesh, level, paper] + [runs[s]["vertices"] if s in runs else "-" for s in seeds] +
+                        [fixed(statistics.median(counts), 0), fixed(statistics.median(counts) / paper, 2),
+                         fixed(statistics.median(number(r, "hausdorff_pct") for r in runs.values()), 3)])
+    return ("**Figure 8** (vertex count against level, over the random seeds " +
+            ", ".join(str(s) for s in seeds) + "):\n\n" + table(
+                ["mesh", "level", "paper: vertices"] + [f"seed {s}" for s in seeds] +
+                ["ours: median", "median / paper", "ours: median Hausdorff %"],
+                [":---", "---:", "---:"] + ["---:"] * len(seeds) + ["---:", "---:", "---:"], body))
+
+
 def paper_tables(rows, mode):
     out = []
     meshes = [m for m in ("triceratops", "fandisk") if m in mode.paper_meshes]
     if not meshes:
         return "Not run in this mode."
-    body = []
-    for mesh in meshes:
-        for level in (3, 2, 1):
-            r = [x for x in ours(rows, mesh, "levels") if x["setting"] == str(level)]
-            if r:
-                body.append([mesh, level, PAPER_FIGURE_8[mesh][level], r[0]["vertices"],
-                             fixed(number(r[0], "vertices") / PAPER_FIGURE_8[mesh][level], 2),
-                             fixed(number(r[0], "hausdorff_pct"), 3)])
-    out.append("**Figure 8** (vertex count against level):\n\n" + table(
-        ["mesh", "level", "paper: vertices", "ours: vertices", "ours / paper", "ours: Hausdorff %"],
-        [":---", "---:", "---:", "---:", "---:", "---:"], body))
+    out.append(figure_8_table(rows, meshes))
     body = []
     for mesh in meshes:
         for r in sorted(ours(rows, mesh, "levels"), key=lambda r: int(r["setting"])):
@@ -569,12 +683,329 @@ def process_table(processes):
     for p in processes:
         ok = p["exit_code"] == 0 and p["algorithm_seconds"]
         overhead = fixed(float(p["process_seconds"]) - float(p["algorithm_seconds"]), 3) if ok else "-"
-        body.append([p["mesh"], p["input_faces"], p["method"], p["level"], p["exit_code"], p["vertices"] or "-",
-                     fixed(float(p["algorithm_seconds"] or -1), 3), fixed(float(p["algorithm_cpu_seconds"] or -1), 3),
-                     fixed(float(p["process_seconds"]), 3), overhead, fixed(float(p["peak_mib"] or -1), 0)])
+        body.append([p["mesh"], p["input_faces"], p["method"], p["level"] or "-", p["exit_code"],
+                     p["vertices"] or "-", fixed(float(p["algorithm_seconds"] or -1), 3),
+                     fixed(float(p["algorithm_cpu_seconds"] or -1), 3), fixed(float(p["process_seconds"]), 3),
+                     overhead, fixed(float(p["peak_mib"] or -1), 0), fixed(float(p.get("mesh_mib") or -1), 1)])
     return table(["mesh", "input faces", "method", "level", "exit", "vertices", "algorithm s", "algorithm CPU s",
-                  "whole process s", "reading, conversions, writing s", "peak MiB"],
-                 [":---", "---:", ":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:"], body)
+                  "whole process s", "reading, conversions, writing s", "peak MiB", "mesh alone MiB"],
+                 [":---", "---:", ":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:"],
+                 body)
+
+
+# ------------------------------------------------- folds, validity, targets
+
+FOLD_THRESHOLD_DEG = 150  # as fold_threshold_deg of approximation_quality
+
+
+def count(row, key):
+    x = number(row, key)
+    return "-" if x < 0 else str(int(x))
+
+
+def shape_measured(r):
+    return number(r, "max_fold_deg") >= 0 and number(r, "manifold") >= 0
+
+
+def validity_failures(r):
+    """What fails of an output's validity: not a valid 2-manifold, topology, self-intersection, new vertices."""
+    failed = []
+    if r["manifold"] == "0":
+        failed.append("not a 2-manifold")
+    if r["topology_kept"] == "0":
+        failed.append(f"topology changed ({r['components']} components, Euler {r['euler_characteristic']}, "
+                      f"{r['boundary_cycles']} boundary cycles)")
+    if r["self_intersecting"] == "1":
+        failed.append("self-intersecting")
+    if number(r, "foreign_vertices") > 0:
+        failed.append(f"{count(r, 'foreign_vertices')} vertices not the input's")
+    return failed
+
+
+def validity(r):
+    return "; ".join(validity_failures(r)) or "ok" if shape_measured(r) else "-"
+
+
+def has_fold_or_inversion(r):
+    return number(r, "folds") > 0 or number(r, "inverted_faces") > 0
+
+
+def shape_section(rows):
+    """Folds, inverted faces and validity of every method's outputs; the headline lines."""
+    measured = [r for r in rows if shape_measured(r)]
+    if not measured:
+        return "Not measured (an older build of `approximation_quality`).", []
+    body, headline = [], []
+    groups = [(METHOD_NAMES[m], [r for r in measured if r["study"] == "levels" and r["method"] == m])
+              for m in METHODS]
+    groups.append(("ours, every study", [r for r in measured if r["method"] == "ours"]))
+    for name, mine in groups:
+        if not mine:
+            continue
+        folded = sum(1 for r in mine if number(r, "folds") > 0)
+        inverted = sum(1 for r in mine if number(r, "inverted_faces") > 0)
+        either = sum(1 for r in mine if has_fold_or_inversion(r))
+        failing = [validity_failures(r) for r in mine]
+        kind = lambda word: sum(1 for f in failing if any(word in x for x in f))
+        invalid = sum(1 for f in failing if f)
+        body.append([name, len(mine), folded, inverted, either,
+                     fixed(max(number(r, "max_fold_deg") for r in mine), 1),
+                     kind("not a 2-manifold"), kind("topology"), kind("self-intersecting"), kind("not the input's"),
+                     invalid])
+        headline.append(f"{name}: {either} of {len(mine)} outputs with a fold or an inverted face, {invalid} "
+                        "failing validity")
+    md = [table(["method", "outputs", "with a fold", "with an inverted face", "with either", "largest fold deg",
+                 "not a 2-manifold", "topology changed", "self-intersecting", "vertices not the input's",
+                 "any validity failure"],
+                [":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:"], body)]
+    # The largest fold per mesh and method, over the levels.
+    body = []
+    for mesh in dict.fromkeys(r["mesh"] for r in measured):
+        mine = [r for r in measured if r["mesh"] == mesh and r["study"] == "levels"]
+        if not mine:
+            continue
+        line = [mesh, fixed(number(mine[0], "input_max_fold_deg"), 1)]
+        for method in METHODS:
+            folds = [number(r, "max_fold_deg") for r in mine if r["method"] == method]
+            line.append(fixed(max(folds), 1) if folds else "-")
+        body.append(line)
+    md.append("Largest fold per mesh, over the levels (degrees):\n\n" + table(
+        ["mesh", "input"] + METHODS, [":---"] + ["---:"] * (len(METHODS) + 1), body))
+    return "\n\n".join(md), headline
+
+
+def ratio(a, b, digits=2):
+    return fixed(a / b, digits) if a >= 0 and b > 0 else "-"
+
+
+def level_row(rows, mesh, method, level, study="levels"):
+    found = [r for r in rows if r["mesh"] == mesh and r["method"] == method and r["study"] == study
+             and r["setting"] == str(level) and number(r, "vertices") > 0]
+    return found[0] if found else None
+
+
+def time_section(rows):
+    """Our library call and first iteration against meshopt_simplify and GH, in the same run."""
+    md, headline = [], []
+    body = []
+    for level in (2, 3):
+        a = level_row(rows, BIG, "ours", level)
+        if not a:
+            continue
+        m, g = level_row(rows, BIG, "meshopt", level), level_row(rows, BIG, "gh", level)
+        ms = number(m, "seconds") if m else -1
+        gs = number(g, "seconds") if g else -1
+        whole, first = number(a, "seconds"), number(a, "seconds_first_iteration")
+        cpu = ratio(number(a, "cpu_seconds"), number(m, "cpu_seconds") if m else -1)
+        body.append([level, a["vertices"], fixed(whole, 3), fixed(first, 3), fixed(ms, 3), fixed(gs, 3),
+                     ratio(whole, ms), cpu, ratio(first, ms), ratio(whole, gs), ratio(first, gs)])
+        headline.append(f"{BIG} ({a['input_faces']} faces), level {level}: whole call / meshopt {ratio(whole, ms)} "
+                        f"(CPU {cpu}), first iteration / meshopt {ratio(first, ms)}, whole call / GH {ratio(whole, gs)}")
+    md.append(f"**{BIG}** (bunny00 Loop-subdivided twice; the visitor gives the first iteration's wall clock "
+              "only):\n\n" + (table(
+                  ["level", "vertices", "ours: whole call s", "ours: first iteration s", "meshopt s", "GH s",
+                   "whole / meshopt", "CPU: whole / meshopt", "first iteration / meshopt", "whole / GH",
+                   "first iteration / GH"], ["---:"] * 11, body) if body else "Not run in this mode."))
+    cgal = pairs(rows, "levels", lambda r: r["mesh"] in ALL_MESHES and r["setting"] in ("1", "2", "3", "4"))
+    body = []
+    for peer in ("gh", "meshopt"):
+        c = Comparison(cgal, peer)
+        first = [number(p["ours"], "seconds_first_iteration") / number(p[peer], "seconds") for p in cgal.values()
+                 if "ours" in p and peer in p and comparable(p["ours"], p[peer]) and number(p[peer], "seconds") > 0
+                 and number(p["ours"], "seconds_first_iteration") >= 0]
+        if c.seconds:
+            body.append([METHOD_NAMES[peer], len(c.seconds), median(c.seconds), median(c.cpu), median(first)])
+            headline.append(f"CGAL's meshes, levels 1-4 ({len(c.seconds)} pairs): median time ours / {peer} "
+                            f"{median(c.seconds)} (CPU {median(c.cpu)}), first iteration / {peer} {median(first)}")
+    meshes = sorted({m for m, _ in cgal})
+    md.append(f"**CGAL's meshes** ({len(meshes)}: {', '.join(meshes)}), levels 1-4, the pairs at the same size:\n\n"
+              + table(["peer", "pairs", "whole call / peer: median", "CPU: median", "first iteration / peer: median"],
+                      [":---", "---:", "---:", "---:", "---:"], body))
+    return "\n\n".join(md), headline
+
+
+def scaling_section(rows, processes):
+    """Time per input face at 0.3M, 1.2M and 4.8M faces, as ratios to 0.3M; peak memory over the mesh alone."""
+    md, headline = [], []
+    body = []
+    for level in (2, 3):
+        for key, what in (("seconds_first_iteration", "first iteration"), ("seconds", "whole call")):
+            per_face = {}
+            for mesh in SCALING:
+                r = level_row(rows, mesh, "ours", level)
+                if r and number(r, key) >= 0:
+                    per_face[mesh] = 1e6 * number(r, key) / number(r, "input_faces")
+            if not per_face:
+                continue
+            base = per_face.get(SCALING[0], -1)
+            line = [level, what]
+            for mesh in SCALING:
+                line += [fixed(per_face.get(mesh, -1), 3), ratio(per_face.get(mesh, -1), base)]
+            body.append(line)
+            if base > 0 and len(per_face) > 1:
+                headline.append(f"level {level}, {what} per input face, ratio to 0.3M faces: " + ", ".join(
+                    f"{mesh} {ratio(per_face[mesh], base)}" for mesh in SCALING[1:] if mesh in per_face))
+    header = ["level", "measure"]
+    for mesh in SCALING:
+        header += [f"{mesh}: us/face", "/ 0.3M"]
+    md.append(table(header, ["---:", ":---"] + ["---:"] * (2 * len(SCALING)), body) if body
+              else "Not run in this mode (it needs the bunny subdivided 1, 2 and 3 times).")
+    body = []
+    for mesh in SCALING:
+        reader = [p for p in processes if p["mesh"] == mesh and p["method"] == "read" and p.get("mesh_mib")]
+        for p in processes:
+            if p["mesh"] == mesh and p["method"] == "ours" and p["exit_code"] == 0 and p["peak_mib"] and reader:
+                alone = float(reader[0]["mesh_mib"])
+                body.append([mesh, p["input_faces"], p["level"], fixed(float(p["peak_mib"]), 0), fixed(alone, 0),
+                             ratio(float(p["peak_mib"]), alone)])
+                if mesh == SCALING[-1]:
+                    headline.append(f"{mesh}, level {p['level']}: peak memory of our whole process / the input "
+                                    f"mesh alone {ratio(float(p['peak_mib']), alone)}")
+    md.append("Peak memory (`VmHWM`) of our whole process (reading, approximation, writing) over the resident "
+              "memory of the input `Surface_mesh` alone (a process that only reads it: `VmRSS` after the reading "
+              "less before):\n\n" + (table(["mesh", "faces", "level", "ours: peak MiB", "mesh alone MiB",
+                                             "peak / mesh"], [":---", "---:", "---:", "---:", "---:", "---:"], body)
+                                      if body else "Not run in this mode."))
+    return "\n\n".join(md), headline
+
+
+def parallel_section(rows):
+    body, headline = [], []
+    for r in rows:
+        if r["study"] != "parallel" or r["method"] != "ours":
+            continue
+        seq = level_row(rows, r["mesh"], "ours", r["setting"])
+        if not seq or number(r, "vertices") <= 0:
+            body.append([r["mesh"], r["setting"], "-", "-", "-", "-", "-", "-", r["note"] or "no sequential run"])
+            continue
+        first = ratio(number(seq, "seconds_first_iteration"), number(r, "seconds_first_iteration"))
+        whole = ratio(number(seq, "seconds"), number(r, "seconds"))
+        body.append([r["mesh"], r["setting"], f"{seq['vertices']} / {r['vertices']}",
+                     fixed(number(seq, "seconds_first_iteration"), 3), fixed(number(r, "seconds_first_iteration"), 3),
+                     first, fixed(number(seq, "seconds"), 3), fixed(number(r, "seconds"), 3), whole])
+        headline.append(f"{r['mesh']}, level {r['setting']}: Parallel_tag speed-up {first} (first iteration), "
+                        f"{whole} (whole call)")
+    if not body:
+        return "Not run in this mode (or built without TBB).", headline
+    return table(["mesh", "level", "vertices: sequential / parallel", "first iteration: Sequential_tag s",
+                  "Parallel_tag s", "speed-up", "whole call: Sequential_tag s", "Parallel_tag s", "speed-up"],
+                 [":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:"], body), headline
+
+
+def with_peers(rows, study):
+    """Each run of ours in a study, with the meshopt and GH rows at its setting (None where missing)."""
+    for r in rows:
+        if r["study"] == study and r["method"] == "ours":
+            yield (r, level_row(rows, r["mesh"], "meshopt", r["setting"], study),
+                   level_row(rows, r["mesh"], "gh", r["setting"], study))
+
+
+def cell(row, key, digits):
+    return fixed(number(row, key), digits) if row else "-"
+
+
+def error_driven_section(rows):
+    """The error-driven mode against meshopt and GH at the same counts; paper mode with and without flip_edges."""
+    studies = {"target", "max_error", "no_flip"}
+    if not any(r["study"] in studies for r in rows):
+        return ("Not measured: this build has no error-driven mode (configure with "
+                "`-DGSS_BENCH_ERROR_DRIVEN=ON` once `approximate_triangle_mesh()` has `target_number_of_vertices`, "
+                "`max_error` and `flip_edges`)."), []
+    md, headline = [], []
+    body = []
+    classes = [("paper-mode counts (L1-L4)", lambda r: r["setting"].startswith("L")),
+               ("1, 3, 10 % of the input's vertices", lambda r: r["setting"].endswith("%")),
+               ("all", lambda r: True)]
+    for name, keep in classes:
+        by_pair = pairs(rows, "target", lambda r: r["mesh"] in ALL_MESHES and keep(r))
+        for peer in ("meshopt", "gh"):
+            c = Comparison(by_pair, peer)
+            if not c.hausdorff:
+                continue
+            body.append([name, METHOD_NAMES[peer], len(c.hausdorff), c.left_out, median(c.hausdorff), median(c.mean),
+                         c.wins, c.ties, c.losses, median(c.seconds)])
+            if name == "all":
+                headline.append(f"error-driven, CGAL's meshes: median Hausdorff ours / {peer} {median(c.hausdorff)}, "
+                                f"mean distance ours / {peer} {median(c.mean)}, ours lower / tie / {peer} lower "
+                                f"{c.wins} / {c.ties} / {c.losses}")
+    md.append("`target_number_of_vertices` at our paper-mode counts of levels 1-4 and at 1, 3 and 10 % of the input's "
+              "vertices, on CGAL's meshes; each peer driven to the vertex count ours reached:\n\n" + table(
+                  ["targets", "peer", "pairs", "left out", "Hausdorff ours / peer: median",
+                   "mean distance ours / peer: median", "ours lower", "tie", "peer lower", "seconds ours / peer"],
+                  [":---", ":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:"], body))
+    body = []
+    for r, m, g in with_peers(rows, "target"):
+        body.append([r["mesh"], r["setting"], r["target_vertices"], r["vertices"],
+                     {"1": "yes", "0": "no"}.get(r["target_reached"], "-"), cell(r, "hausdorff_pct", 3),
+                     cell(m, "hausdorff_pct", 3), cell(g, "hausdorff_pct", 3), cell(r, "mean_pct", 4),
+                     cell(m, "mean_pct", 4), count(r, "folds"), count(r, "inverted_faces"),
+                     validity(r), cell(r, "seconds", 3), cell(m, "seconds", 3)])
+    md.append(table(["mesh", "target", "target vertices", "ours: vertices", "reached", "ours: Hausdorff %",
+                     "meshopt", "GH", "ours: mean %", "meshopt", "ours: folds", "inverted", "validity", "ours s",
+                     "meshopt s"],
+                    [":---", ":---", "---:", "---:", ":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:",
+                     ":---", "---:", "---:"], body))
+    big = level_row(rows, BIG, "ours", "1%", "target")
+    if big:
+        m = level_row(rows, BIG, "meshopt", "1%", "target")
+        ms = number(m, "seconds") if m else -1
+        line = (f"{BIG} to 1 % of its vertices ({big['vertices']} vertices): time ours / meshopt "
+                f"{ratio(number(big, 'seconds'), ms)} (whole call), "
+                f"{ratio(number(big, 'seconds_first_iteration'), ms)} (first iteration)")
+        md.append(line + ".")
+        headline.append(line)
+    body = []
+    for r, m, g in with_peers(rows, "max_error"):
+        h = number(r, "hausdorff_pct")
+        within = "-" if h < 0 else "yes" if h <= float(r["setting"]) + HAUSDORFF_ACCURACY_PCT else "no"
+        body.append([r["mesh"], r["setting"], r["vertices"], fixed(h, 3), within, cell(m, "hausdorff_pct", 3),
+                     cell(g, "hausdorff_pct", 3), count(r, "folds"), validity(r)])
+    if body:
+        md.append("`max_error` (percent of the diagonal) and the Hausdorff distance reached; the peers at the vertex "
+                  "count of ours:\n\n" + table(
+                      ["mesh", "max_error %", "ours: vertices", "ours: Hausdorff %", "within the bound", "meshopt",
+                       "GH", "ours: folds", "validity"],
+                      [":---", "---:", "---:", "---:", ":---", "---:", "---:", "---:", ":---"], body))
+    body, with_flip, without = [], [], []
+    for r in rows:
+        if r["study"] != "no_flip" or r["method"] != "ours":
+            continue
+        f = level_row(rows, r["mesh"], "ours", r["setting"])
+        if f:
+            with_flip.append(f)
+            without.append(r)
+        body.append([r["mesh"], r["setting"], f["vertices"] if f else "-", r["vertices"],
+                     fixed(number(f, "hausdorff_pct"), 3) if f else "-", fixed(number(r, "hausdorff_pct"), 3),
+                     count(f, "folds") if f else "-", count(r, "folds"), count(f, "inverted_faces") if f else "-",
+                     count(r, "inverted_faces"), validity(f) if f else "-", validity(r)])
+    if body:
+        h = [number(a, "hausdorff_pct") / number(b, "hausdorff_pct") for a, b in zip(with_flip, without)
+             if number(a, "hausdorff_pct") >= 0 and number(b, "hausdorff_pct") > 0]
+        total = lambda rs, key: sum(max(0, int(number(r, key))) for r in rs)
+        line = (f"paper mode, flip_edges on / off: median Hausdorff ratio {median(h)}; outputs with a fold or an "
+                f"inverted face {sum(map(has_fold_or_inversion, with_flip))} / {sum(map(has_fold_or_inversion, without))}"
+                f"; folds {total(with_flip, 'folds')} / {total(without, 'folds')}")
+        headline.append(line)
+        md.append("Paper mode with `flip_edges` (the default) and without; " + line + ":\n\n" + table(
+            ["mesh", "level", "vertices: flip", "no flip", "Hausdorff %: flip", "no flip", "folds: flip", "no flip",
+             "inverted: flip", "no flip", "validity: flip", "no flip"],
+            [":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", ":---", ":---"], body))
+    return "\n\n".join(md), headline
+
+
+def figure_8_headline(rows, mode):
+    lines = []
+    for mesh in [m for m in ("fandisk", "triceratops") if m in mode.paper_meshes]:
+        parts = []
+        for level in FIGURE_8_LEVELS:
+            counts = [number(r, "vertices") for r in seed_runs(rows, mesh, level)]
+            if counts:
+                paper = PAPER_FIGURE_8[mesh][level]
+                parts.append(f"L{level} {statistics.median(counts):.0f} vs {paper} "
+                             f"({statistics.median(counts) / paper:.2f})")
+        if parts:
+            lines.append(f"Figure 8, {mesh}, median over {len(seed_runs(rows, mesh, 1))} seeds: " + ", ".join(parts))
+    return lines
 
 
 def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports, header, problems):
@@ -613,6 +1044,14 @@ def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports
            "Whole-process runs start one program per method that reads the OFF file, runs, writes the output "
            "OFF file and reports its peak resident memory (`VmHWM`).",
            ""]
+    shape_md, shape_lines = shape_section(rows)
+    time_md, time_lines = time_section(rows)
+    scaling_md, scaling_lines = scaling_section(rows, processes)
+    parallel_md, parallel_lines = parallel_section(rows)
+    error_md, error_lines = error_driven_section(rows)
+    headline = shape_lines + time_lines + scaling_lines + parallel_lines + error_lines + figure_8_headline(rows, mode)
+    md += ["## Targets", "", "The ratios of this run that the project's targets are stated in (the sections below "
+           "give their parts):", ""] + [f"- {line}" for line in headline] + [""]
     md += ["## Summary", "", summary_table(rows), "",
            "Over the mesh/level pairs where the peer's output was measured and has our vertex count within 3 % "
            "(the others are left out: VSA at its largest proxy count, an edge collapse that ran out of "
@@ -621,6 +1060,27 @@ def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports
            "CGAL's bounded Hausdorff distance.", ""]
     if plots:
         md += ["## Plots", ""] + [f"![{os.path.basename(p)}]({rel(p)})" for p in plots] + [""]
+    md += ["## Folds, inverted faces and validity", "",
+           "Of every method's outputs at our levels (and, last row, of every run of ours). A **fold**: two adjacent "
+           "output faces whose normals make more than "
+           f"{FOLD_THRESHOLD_DEG} degrees and more than the input's own largest fold (given per mesh), a fold that "
+           "the input does not have. An **inverted face**: an output face whose normal points against that of the "
+           "input face nearest to its centroid (dot product below 0). **Validity**: a valid 2-manifold as the "
+           "method returned it (no orientation or repair by the harness, no non-manifold vertex); each connected "
+           "component's Euler characteristic and number of boundary cycles the same as the input's (the sorted "
+           "lists compared; a lone vertex is a component); no self-intersection (`PMP::does_self_intersect`, "
+           "which counts a degenerate face as one); every output vertex an input vertex with bit-identical "
+           "coordinates (the edge collapses place new vertices, so they fail this one by design; meshoptimizer's "
+           "indices are mapped back to the input's double coordinates).", "", shape_md, ""]
+    md += ["## Our time against meshoptimizer and Garland-Heckbert", "",
+           "Ours: the `approximate_triangle_mesh()` call alone (no reading, writing or measuring) and its first "
+           "iteration (the visitor's seconds); the peers as above, to the same vertex count, in the same run.", "",
+           time_md, ""]
+    md += ["## Scaling", "", "Ours, sequential, on bunny00 Loop-subdivided 1, 2 and 3 times: microseconds per input "
+           "face and their ratio to the 0.3M-face value.", "", scaling_md, ""]
+    md += ["## Parallel", "", "Ours with `CGAL::Parallel_tag` against `Sequential_tag`, in the same run "
+           f"({os.cpu_count()} hardware threads, shared).", "", parallel_md, ""]
+    md += ["## Error-driven mode", "", error_md, ""]
     md += ["## Error, normal deviation and time at equal vertex count", "", quality_tables(rows), ""]
     md += ["## Ours: iterations and stages", "", stage_table(rows), ""]
     md += ["## Ours by `max_normal_deviation`", "", deviation_table(rows), ""]
@@ -644,24 +1104,54 @@ def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports
 
 # -------------------------------------------------------------------- check
 
-def expected_runs(mode):
-    """(mesh, level, methods) that the mode measures."""
-    runs = [(mesh, level, METHODS) for mesh in mode.meshes for level in mode.levels]
-    for name, steps, methods, levels in mode.scaled:
-        runs += [(f"{name}_x{steps}", int(level), ["ours"] + methods.split(",")) for level in levels.split(",")]
+def expected_runs(mode, can):
+    """(mesh, study, setting, methods, seed) that the mode measures with what the build can."""
+    runs = [(mesh, "levels", str(level), METHODS, 0) for mesh in mode.meshes for level in mode.levels]
+    runs += [(mesh, "seeds", str(level), ["ours"], seed) for mesh in mode.paper_meshes for seed in mode.seeds
+             for level in FIGURE_8_LEVELS]
+    for sc in mode.scaled:
+        name = f"{sc.mesh}_x{sc.steps}"
+        peers = [m for m in sc.methods.split(",") if m]
+        runs += [(name, "levels", level, ["ours"] + peers, 0) for level in sc.levels.split(",")]
+        runs += [(name, "levels", level, ["ours"], 0) for level in sc.ours_levels.split(",") if level]
+        if can["tbb"]:
+            runs += [(name, "parallel", level, ["ours"], 0) for level in sc.parallel_levels.split(",") if level]
+        if can["error_driven"]:
+            runs += [(name, "target", t, ["ours"] + sc.target_methods.split(","), 0)
+                     for t in sc.targets.split(",") if t]
+    if can["error_driven"]:
+        e = mode.error_driven
+        for mesh in mode.meshes:
+            runs += [(mesh, "target", t, ["ours"] + e.methods.split(","), 0) for t in e.targets]
+            runs += [(mesh, "max_error", d, ["ours"] + e.methods.split(","), 0) for d in e.max_errors]
+            runs += [(mesh, "no_flip", str(level), ["ours"], 0) for level in e.no_flip_levels]
     return runs
 
 
-def check(rows, processes, plots, pictures, mode):
+# The columns of the folds and the validity, measured for every output.
+SHAPE_COLUMNS = ["input_max_fold_deg", "max_fold_deg", "folds", "inverted_faces", "manifold", "components",
+                 "topology_kept", "self_intersecting", "foreign_vertices"]
+
+
+def check(rows, processes, plots, pictures, mode, can):
     """What the harness promises, whatever the timings: a failed check is an error of the harness."""
     problems = []
-    for mesh, level, methods in expected_runs(mode):
+    if mode.error_driven and mode is MODES["full"] and not can["error_driven"]:
+        problems.append("the error-driven mode was not measured: configure with -DGSS_BENCH_ERROR_DRIVEN=ON")
+    for mesh, study, setting, methods, seed in expected_runs(mode, can):
         for method in methods:
-            r = [x for x in rows if x["mesh"] == mesh and x["study"] == "levels" and x["setting"] == str(level)
-                 and x["method"] == method]
+            what = f"{mesh} {study} {setting}{f' seed {seed}' if seed else ''} {method}"
+            r = [x for x in rows if x["mesh"] == mesh and x["study"] == study and x["setting"] == setting
+                 and x["method"] == method and (method != "ours" or int(number(x, "seed")) == seed)]
             if not r or number(r[0], "vertices") <= 0 or number(r[0], "hausdorff_pct") < 0 \
                     or number(r[0], "max_normal_angle_deg") < 0:
-                problems.append(f"{mesh} level {level} {method}: no measured output")
+                problems.append(f"{what}: no measured output")
+                continue
+            missing = [c for c in SHAPE_COLUMNS if number(r[0], c) < 0]
+            if method == "ours" and number(r[0], "seconds_first_iteration") < 0:
+                missing.append("seconds_first_iteration")
+            if missing:
+                problems.append(f"{what}: no {', '.join(missing)}")
     for mesh in mode.paper_meshes:
         for level in range(0, 7):
             if not [x for x in ours(rows, mesh, "levels") if x["setting"] == str(level)]:
@@ -677,6 +1167,8 @@ def check(rows, processes, plots, pictures, mode):
             if p["exit_code"] != 0 or not p["peak_mib"]:
                 problems.append(f"{mesh} {p['method']} level {p['level']}: whole-process run ended with "
                                 f"{describe_exit(p['exit_code'])}")
+        if not [p for p in runs if p["method"] == "read" and p.get("mesh_mib")]:
+            problems.append(f"{mesh}: no memory of the mesh alone (the `read` process)")
     for p in plots:
         if not os.path.isfile(p) or os.path.getsize(p) == 0:
             problems.append(f"{os.path.basename(p)} was not written")
@@ -704,6 +1196,7 @@ def report_only(out):
         if os.path.isfile(os.path.join(results, "processes.csv")) else []
     for p in processes:
         p["exit_code"] = int(p["exit_code"])
+        p.setdefault("mesh_mib", "")
     reports = [(program, os.path.join(results, program + ".md"))
                for program in ("classification_throughput", "approximation_scaling")
                if os.path.isfile(os.path.join(results, program + ".md"))]
@@ -713,7 +1206,10 @@ def report_only(out):
     with tempfile.TemporaryDirectory(prefix="gss_benchmark_") as work:
         plots = make_plots(rows, processes, mode, os.path.join(out, "plots"), work)
     report = os.path.join(out, "RESULTS.md")
-    problems = check(rows, processes, plots, pictures, mode)
+    # What the build could measure, as far as the rows tell.
+    can = {"error_driven": any(r["study"] in ("target", "max_error", "no_flip") for r in rows),
+           "tbb": any(r["study"] == "parallel" and number(r, "vertices") > 0 for r in rows)}
+    problems = check(rows, processes, plots, pictures, mode, can)
     write_report(out, mode_name, mode, rows, processes, plots, pictures, reports, header, problems)
     return finish(report, problems)
 
@@ -753,7 +1249,8 @@ def main():
         fail("gnuplot not found (Debian package gnuplot-nox)", 2)
     if args.report_only:
         return report_only(out)
-    for program in ("approximation_quality", "classification_throughput", "approximation_scaling"):
+    needed = ["approximation_quality"] + (["classification_throughput", "approximation_scaling"] if mode.programs else [])
+    for program in needed:
         if not os.access(os.path.join(args.bin, program), os.X_OK):
             fail(f"{program} not found in {args.bin}: build the project first (scripts/setup.sh)", 2)
     os.makedirs(os.path.join(out, "results"), exist_ok=True)
@@ -766,7 +1263,8 @@ def main():
         load_before = " / ".join(f.read().split()[:3])
     clock = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="gss_benchmark_") as work:
-        rows, paths, failures = measure_meshes(args, mode, out, work)
+        can = capabilities(args)
+        rows, paths, failures = measure_meshes(args, mode, can, out, work)
         write_csv(os.path.join(out, "results", "quality.csv"), rows)
         processes = process_runs(args, mode, rows, paths, work)
         write_csv(os.path.join(out, "results", "processes.csv"), processes)
@@ -775,7 +1273,7 @@ def main():
         pictures = render_pictures(rows, paths, out, work) if mode.pictures else []
         minutes = (time.perf_counter() - clock) / 60
         report = os.path.join(out, "RESULTS.md")
-        problems = failures + check(rows, processes, plots, pictures, mode)
+        problems = failures + check(rows, processes, plots, pictures, mode, can)
         write_report(out, args.mode, mode, rows, processes, plots, pictures, reports,
                      machine_lines(args.mode, started, minutes, load_before, commit), problems)
     return finish(report, problems)

@@ -16,6 +16,13 @@ add_executable(approximation_quality approximation_quality.cpp)
 gss_program(approximation_quality)
 target_include_directories(approximation_quality PRIVATE ${MESHOPT_INCLUDE})
 target_link_libraries(approximation_quality PRIVATE CGAL::Eigen3_support OpenMeshCore OpenMeshTools ${MESHOPT_LIB})
+# The error-driven mode of approximate_triangle_mesh() (target_number_of_vertices,
+# max_error, flip_edges): measured only in a build that has it, so that the
+# harness builds with a library that has not.
+option(GSS_BENCH_ERROR_DRIVEN "Measure the error-driven mode of approximate_triangle_mesh()" OFF)
+if(GSS_BENCH_ERROR_DRIVEN)
+  target_compile_definitions(approximation_quality PRIVATE GSS_BENCH_ERROR_DRIVEN)
+endif()
 
 add_executable(approximation_scaling approximation_scaling.cpp)
 gss_program(approximation_scaling)

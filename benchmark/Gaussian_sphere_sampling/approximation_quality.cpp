@@ -14,8 +14,17 @@
 // percent of the input's bounding-box diagonal), and the normal deviation: for
 // each input face, the angle between its normal and that of the output face
 // nearest to its centroid, the face that replaces it; the largest and the
-// area-weighted mean over the input. For ours also the iterations and the
-// seconds per stage.
+// area-weighted mean over the input. For ours also the iterations, the
+// seconds of the first iteration and the seconds per stage.
+//
+// Shape and validity of every output: the largest fold (the angle between the
+// normals of two adjacent faces; the input's own largest fold is measured
+// too), the folds sharper than 150 degrees and than anything in the input,
+// the inverted faces (normal against that of the input face nearest to the
+// face's centroid), whether it is a valid 2-manifold as returned, whether each
+// connected component keeps its Euler characteristic and boundary cycles,
+// whether it self-intersects, and how many of its vertices are not, with
+// bit-identical coordinates, vertices of the input.
 //
 // Usage:
 //   approximation_quality measure --input MESH --csv FILE [--name NAME]
@@ -23,16 +32,30 @@
 //       [--ours-levels 0,5,6]    further levels of ours alone (the paper's Figure 9)
 //       [--deviations 10,20]     ours by max_normal_deviation, in degrees
 //       [--iteration-series 2,3] ours capped at 1, 2, 3, ... iterations (Figure 10)
+//       [--seeds 1,2,3,4] [--seed-levels 1,2,3]  ours with other random seeds (Figure 8)
+//       [--parallel-levels 3]    ours with CGAL::Parallel_tag (needs TBB)
 //       [--methods vsa,gh,lt,meshopt,openmesh] [--vsa-tries N] [--outputs DIR]
+//     Only when built with GSS_BENCH_ERROR_DRIVEN (the error-driven mode):
+//       [--targets L1,L4,1%,10%] ours by target_number_of_vertices: our count
+//                                at a level, or a percentage of the input's vertices
+//       [--max-errors 0.3,1]     ours by max_error, in percent of the diagonal
+//       [--target-methods gh,meshopt]  the peers of these two studies
+//       [--no-flip-levels 1,2]   ours at a level with flip_edges(false)
 //   approximation_quality run METHOD --input MESH --output MESH
 //       [--level L] [--target VERTICES] [--parameter P]
 //     One method on one mesh in a process of its own, for the whole-process
 //     time and peak memory: reads, runs, writes, then prints one line of
 //     key=value (P: VSA's proxy count, meshoptimizer's target index count).
+//   approximation_quality read --input MESH
+//     Only reads the mesh and prints the resident memory before and after
+//     and the peak (key=value): the memory of the input mesh alone.
 //   approximation_quality subdivide --input MESH --steps S --output MESH
 //     Loop subdivision (CGAL's Subdivision_method_3), for the large inputs.
-// Exit codes: 0 done, 1 usage, 2 unreadable input, 3 unwritable output, 4 a
-// failure (an assertion) inside a method.
+//   approximation_quality capabilities
+//     Prints error_driven=0|1 tbb=0|1: what this build can measure.
+// Exit codes: 0 done, 1 usage (an option of the error-driven mode in a build
+// without it included), 2 unreadable input, 3 unwritable output, 4 a failure
+// (an assertion) inside a method.
 
 #include "benchmark_machine.h"
 #include "meshopt_peer.h"
@@ -42,11 +65,14 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_approximation/approximate_triangle_mesh.h>
@@ -82,7 +108,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -92,7 +120,12 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <unordered_set>
 #include <vector>
+
+#ifdef __GLIBC__
+#  include <malloc.h>
+#endif
 
 namespace GSS = CGAL::Gaussian_sphere_sampling;
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -178,6 +211,48 @@ Vector_3 unit_normal(const Mesh& m, Mesh::Face_index f)
   return length > 0 ? n / length : Vector_3(0, 0, 0);
 }
 
+std::vector<Vector_3> face_normals(const Mesh& m)
+{
+  std::vector<Vector_3> normals(m.num_faces());
+  for(Mesh::Face_index f : faces(m))
+    normals[f.idx()] = unit_normal(m, f);
+  return normals;
+}
+
+Point_3 face_centroid(const Mesh& m, Mesh::Face_index f)
+{
+  const Mesh::Halfedge_index h = m.halfedge(f);
+  return CGAL::centroid(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h))));
+}
+
+// The bits of a point's coordinates: the output vertices that are input
+// vertices are those with bit-identical coordinates.
+struct Point_bits
+{
+  std::array<std::uint64_t, 3> bits;
+  explicit Point_bits(const Point_3& p)
+  {
+    const double xyz[3] = {p.x(), p.y(), p.z()};
+    std::memcpy(bits.data(), xyz, sizeof(xyz));
+  }
+  bool operator==(const Point_bits& other) const { return bits == other.bits; }
+};
+
+struct Point_bits_hash
+{
+  std::size_t operator()(const Point_bits& p) const
+  {
+    std::uint64_t h = 0;
+    for(std::uint64_t b : p.bits)
+      h = (h ^ b) * 0x100000001b3ull;
+    return std::size_t(h ^ (h >> 29));
+  }
+};
+
+// A connected component's Euler characteristic and number of boundary
+// cycles; a mesh's topology is the sorted list of those of its components.
+typedef std::vector<std::pair<long, long>> Topology;
+
 // What is measured once per input mesh and reused for every output.
 struct Input
 {
@@ -186,6 +261,10 @@ struct Input
   double diagonal = 0;
   std::vector<Point_3> samples;
   Tree tree;
+  std::vector<Vector_3> normals;  // by face index
+  double max_fold = 0;            // degrees
+  Topology topology;
+  std::unordered_set<Point_bits, Point_bits_hash> points;
 };
 
 struct Errors
@@ -203,19 +282,14 @@ struct Errors
 // its centroid. Degenerate faces, which have no normal, are left out.
 void measure_normal_deviation(const Input& in, const Mesh& out, const Tree& out_tree, Errors& e)
 {
-  std::vector<Vector_3> out_normals(out.num_faces());
-  for(Mesh::Face_index f : faces(out))
-    out_normals[f.idx()] = unit_normal(out, f);
+  const std::vector<Vector_3> out_normals = face_normals(out);
   double largest = 0, weighted = 0, area = 0;
   std::vector<std::pair<double, double>> angle_area;
   for(Mesh::Face_index f : faces(in.mesh)) {
-    const Vector_3 n = unit_normal(in.mesh, f);
+    const Vector_3& n = in.normals[f.idx()];
     if(n == CGAL::NULL_VECTOR)
       continue;
-    const Mesh::Halfedge_index h = in.mesh.halfedge(f);
-    const Point_3 c = CGAL::centroid(in.mesh.point(in.mesh.source(h)), in.mesh.point(in.mesh.target(h)),
-                                     in.mesh.point(in.mesh.target(in.mesh.next(h))));
-    const Vector_3& m = out_normals[out_tree.closest_point_and_primitive(c).second.idx()];
+    const Vector_3& m = out_normals[out_tree.closest_point_and_primitive(face_centroid(in.mesh, f)).second.idx()];
     if(m == CGAL::NULL_VECTOR)
       continue;
     const double angle = std::acos((std::max)(-1.0, (std::min)(1.0, n * m))) * 180.0 / CGAL_PI;
@@ -235,6 +309,133 @@ void measure_normal_deviation(const Input& in, const Mesh& out, const Tree& out_
     }
   e.max_angle = largest;
   e.mean_angle = area > 0 ? weighted / area : 0;
+}
+
+// The folds of a mesh: at each edge between two faces, the angle between
+// their normals, 180 degrees for two faces folded onto each other. Edges at a
+// degenerate face, which has no normal, are left out.
+struct Folds
+{
+  double largest = 0;       // degrees
+  std::size_t sharper = 0;  // edges with a fold beyond the threshold
+};
+
+Folds measure_folds(const Mesh& m, const std::vector<Vector_3>& normals, double threshold)
+{
+  Folds folds;
+  for(Mesh::Edge_index e : edges(m)) {
+    if(m.is_border(e))
+      continue;
+    const Mesh::Halfedge_index h = m.halfedge(e);
+    const Vector_3& a = normals[m.face(h).idx()];
+    const Vector_3& b = normals[m.face(m.opposite(h)).idx()];
+    if(a == CGAL::NULL_VECTOR || b == CGAL::NULL_VECTOR)
+      continue;
+    const double angle = std::acos((std::max)(-1.0, (std::min)(1.0, a * b))) * 180.0 / CGAL_PI;
+    folds.largest = (std::max)(folds.largest, angle);
+    if(angle > threshold)
+      ++folds.sharper;
+  }
+  return folds;
+}
+
+// A fold of the output counts when it is sharper than this and than every
+// fold of the input: a fold the input does not have.
+const double fold_threshold_deg = 150;
+
+Topology topology(const Mesh& m)
+{
+  std::vector<std::size_t> component_of_face(m.num_faces(), 0);
+  auto component_map = CGAL::make_property_map(component_of_face);
+  const std::size_t faced = PMP::connected_components(m, component_map);
+  std::vector<long> chi(faced, 0), cycles(faced, 0);
+  for(Mesh::Face_index f : faces(m))
+    ++chi[component_of_face[f.idx()]];
+  auto component_of_halfedge = [&](Mesh::Halfedge_index h) {
+    return component_of_face[(m.is_border(h) ? m.face(m.opposite(h)) : m.face(h)).idx()];
+  };
+  for(Mesh::Edge_index e : edges(m))
+    --chi[component_of_halfedge(m.halfedge(e))];
+  std::size_t isolated = 0;
+  for(Mesh::Vertex_index v : vertices(m)) {
+    if(m.is_isolated(v))
+      ++isolated;
+    else
+      ++chi[component_of_halfedge(m.halfedge(v))];
+  }
+  std::vector<bool> on_cycle(m.num_halfedges(), false);
+  for(Mesh::Halfedge_index h : halfedges(m))
+    if(m.is_border(h) && !on_cycle[h.idx()]) {
+      ++cycles[component_of_halfedge(h)];
+      for(Mesh::Halfedge_index g = h; !on_cycle[g.idx()]; g = m.next(g))
+        on_cycle[g.idx()] = true;
+    }
+  Topology t;
+  for(std::size_t c = 0; c < faced; ++c)
+    t.emplace_back(chi[c], cycles[c]);
+  t.insert(t.end(), isolated, std::make_pair(1L, 0L));  // a lone vertex: a component of its own
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+// The shape and the validity of an output; -1: not measured.
+struct Shape
+{
+  double max_fold = -1;         // degrees
+  long folds = -1;              // edges folded sharper than the input and than fold_threshold_deg
+  long inverted = -1;           // faces against the input face nearest to their centroid
+  int manifold = -1;            // a valid 2-manifold as the method returned it
+  long components = -1, euler = 0, boundary_cycles = 0;
+  int topology_kept = -1;       // each component's Euler characteristic and boundary cycles as the input's
+  int self_intersecting = -1;
+  long foreign_vertices = -1;   // output vertices that are not input vertices
+};
+
+void prepare_shape_measures(Input& in)
+{
+  in.normals = face_normals(in.mesh);
+  in.max_fold = measure_folds(in.mesh, in.normals, 180).largest;
+  in.topology = topology(in.mesh);
+  for(Mesh::Vertex_index v : vertices(in.mesh))
+    in.points.insert(Point_bits(in.mesh.point(v)));
+}
+
+// as_returned: whether the method's output was a polygon mesh as it came,
+// without the orientation or the repair of to_mesh().
+Shape measure_shape(const Input& in, const Mesh& out, bool as_returned)
+{
+  Shape s;
+  const std::vector<Vector_3> normals = face_normals(out);
+  const Folds folds = measure_folds(out, normals, (std::max)(fold_threshold_deg, in.max_fold));
+  s.max_fold = folds.largest;
+  s.folds = long(folds.sharper);
+  s.inverted = 0;
+  for(Mesh::Face_index f : faces(out)) {
+    const Vector_3& n = normals[f.idx()];
+    if(n == CGAL::NULL_VECTOR)
+      continue;
+    const Vector_3& m = in.normals[in.tree.closest_point_and_primitive(face_centroid(out, f)).second.idx()];
+    if(n * m < 0)
+      ++s.inverted;
+  }
+  bool manifold = as_returned && CGAL::is_valid_polygon_mesh(out);
+  for(Mesh::Vertex_index v : vertices(out))
+    manifold = manifold && !PMP::is_non_manifold_vertex(v, out);
+  s.manifold = manifold ? 1 : 0;
+  const Topology t = topology(out);
+  s.components = long(t.size());
+  for(const auto& c : t) {
+    s.euler += c.first;
+    s.boundary_cycles += c.second;
+  }
+  s.topology_kept = t == in.topology ? 1 : 0;
+  // CGAL reports a degenerate face as intersecting itself.
+  s.self_intersecting = PMP::does_self_intersect(out) ? 1 : 0;
+  s.foreign_vertices = 0;
+  for(Mesh::Vertex_index v : vertices(out))
+    if(!in.points.count(Point_bits(out.point(v))))
+      ++s.foreign_vertices;
+  return s;
 }
 
 Errors measure(const Input& in, const Mesh& out)
@@ -292,8 +493,8 @@ Mesh to_mesh(std::vector<Point_3> points, std::vector<Triangle> triangles, Soup_
 struct Result
 {
   std::string method;     // ours, vsa, gh, lt, meshopt, openmesh
-  std::string study;      // levels, deviation, iterations
-  std::string setting;    // the level, the deviation or the iteration cap
+  std::string study;      // levels, deviation, iterations, seeds, parallel, target, max_error, no_flip
+  std::string setting;    // the level, the deviation, the iteration cap, the target or the bound
   std::size_t level = 0;  // of ours, which the peer is driven to
   std::size_t target = 0; // the vertex count a peer is driven to
   std::size_t vertices = 0, faces = 0, iterations = 0;
@@ -303,9 +504,13 @@ struct Result
   double seconds = 0;      // wall clock of the algorithm alone
   double cpu_seconds = 0;  // its processor time, less disturbed by the other processes of a shared machine
   double seconds_classification = 0, seconds_cleanup = 0, seconds_triangulation = 0;
+  double seconds_first_iteration = -1;  // ours: the visitor's seconds of iteration 1
+  std::size_t seed = 0;                 // ours: random_seed
+  int target_reached = -1;              // ours in the error-driven mode: what the visitor says
   std::string parameter;  // VSA's proxies, meshoptimizer's target index count
   std::string note;
   Errors errors;
+  Shape shape;
   Mesh output;
   bool output_written = true;
 };
@@ -324,35 +529,81 @@ void set_output(Result& r, Mesh m)
   r.faces = num_faces(r.output);
 }
 
-// Ours at a level, or by max_normal_deviation when degrees > 0.
-Result run_ours(const Mesh& mesh, std::size_t level, double degrees, std::size_t max_iterations)
+// What ours is asked for: a level, or max_normal_deviation when degrees > 0,
+// or in the error-driven mode a target vertex count or an error bound.
+struct Ours_settings
+{
+  std::size_t level = 0;
+  double degrees = 0;
+  std::size_t max_iterations = ours_iteration_cap;
+  std::size_t seed = 0;
+  std::size_t target = 0;  // target_number_of_vertices
+  double max_error = 0;    // mesh units
+  int flip_edges = -1;     // -1: the library's default
+};
+
+// The call alone is timed.
+template <typename ConcurrencyTag, typename NamedParameters>
+bool call_ours(const Mesh& mesh, const NamedParameters& np, const Ours_settings& s, Result& r)
+{
+#ifdef GSS_BENCH_ERROR_DRIVEN
+  if(s.flip_edges >= 0) {
+    const auto flipping = np.flip_edges(s.flip_edges == 1);
+    const Stopwatch stopwatch;
+    const bool valid = GSS::approximate_triangle_mesh<ConcurrencyTag>(mesh, flipping);
+    set_times(r, stopwatch);
+    return valid;
+  }
+#else
+  (void)s;
+#endif
+  const Stopwatch stopwatch;
+  const bool valid = GSS::approximate_triangle_mesh<ConcurrencyTag>(mesh, np);
+  set_times(r, stopwatch);
+  return valid;
+}
+
+template <typename ConcurrencyTag>
+Result run_ours(const Mesh& mesh, const Ours_settings& s)
 {
   Result r;
   r.method = "ours";
-  r.level = level;
+  r.level = s.level;
+  r.seed = s.seed;
   std::vector<Point_3> anchors;
   std::vector<Triangle> triangles;
   std::vector<GSS::Approximation_iteration> iterations;
   auto visitor = [&](const GSS::Approximation_iteration& it) { iterations.push_back(it); };
-  const Stopwatch stopwatch;
+  auto common = [&](const auto& np) {
+    return np.random_seed(unsigned(s.seed)).number_of_iterations(s.max_iterations)
+             .anchors(std::back_inserter(anchors)).triangles(std::back_inserter(triangles)).visitor(visitor);
+  };
   try {
-    if(degrees > 0)
-      r.valid = GSS::approximate_triangle_mesh(
-        mesh, CGAL::parameters::max_normal_deviation(degrees).random_seed(0).number_of_iterations(max_iterations)
-                .anchors(std::back_inserter(anchors)).triangles(std::back_inserter(triangles)).visitor(visitor));
+    if(s.degrees > 0)
+      r.valid = call_ours<ConcurrencyTag>(mesh, common(CGAL::parameters::max_normal_deviation(s.degrees)), s, r);
+#ifdef GSS_BENCH_ERROR_DRIVEN
+    else if(s.target > 0)
+      r.valid = call_ours<ConcurrencyTag>(mesh, common(CGAL::parameters::target_number_of_vertices(s.target)), s, r);
+    else if(s.max_error > 0)
+      r.valid = call_ours<ConcurrencyTag>(mesh, common(CGAL::parameters::max_error(s.max_error)), s, r);
+#endif
     else
-      r.valid = GSS::approximate_triangle_mesh(
-        mesh, CGAL::parameters::gauss_sphere_level(level).random_seed(0).number_of_iterations(max_iterations)
-                .anchors(std::back_inserter(anchors)).triangles(std::back_inserter(triangles)).visitor(visitor));
+      r.valid = call_ours<ConcurrencyTag>(mesh, common(CGAL::parameters::gauss_sphere_level(s.level)), s, r);
   } catch(const std::exception& e) {
     r.note = std::string("failed: ") + e.what();
     r.valid = false;
     return r;
   }
-  set_times(r, stopwatch);
   r.iterations = iterations.size();
-  r.converged = r.iterations < max_iterations ||
+#ifdef GSS_BENCH_ERROR_DRIVEN
+  r.converged = !iterations.empty() && iterations.back().converged;
+  r.target_reached = !iterations.empty() && iterations.back().target_reached ? 1 : 0;
+#else
+  r.converged = r.iterations < s.max_iterations ||
                 (r.iterations >= 2 && iterations[r.iterations - 1].vertices == iterations[r.iterations - 2].vertices);
+#endif
+  if(!iterations.empty())
+    r.seconds_first_iteration = iterations.front().seconds;
   for(const auto& it : iterations) {
     r.seconds_classification += it.seconds_classification;
     r.seconds_cleanup += it.seconds_cleanup;
@@ -534,6 +785,12 @@ Result run_meshopt(const Mesh& input, std::size_t target, std::size_t target_ind
   if(std::abs(double(run.vertices) - double(target)) > 0.01 * double(target))
     r.note = "stopped at " + std::to_string(run.vertices) + " vertices";
   r.parameter = std::to_string(run.target_index_count);
+  // meshopt_simplify() keeps a subset of its input's vertices, of which it
+  // returns the indices: the output's points are the input's, in double
+  // precision, not the float copies that it computed with.
+  std::vector<Point_3> input_points;
+  for(Mesh::Vertex_index v : vertices(input))
+    input_points.push_back(input.point(v));
   std::vector<Point_3> points;
   std::vector<std::size_t> index(soup.vertex_count(), std::size_t(-1));
   std::vector<Triangle> triangles;
@@ -543,7 +800,7 @@ Result run_meshopt(const Mesh& input, std::size_t target, std::size_t target_ind
       const unsigned int v = run.indices[i + std::size_t(k)];
       if(index[v] == std::size_t(-1)) {
         index[v] = points.size();
-        points.emplace_back(soup.positions[3 * v], soup.positions[3 * v + 1], soup.positions[3 * v + 2]);
+        points.push_back(input_points[v]);
       }
       t[std::size_t(k)] = index[v];
     }
@@ -678,7 +935,9 @@ const char* const csv_header =
   "mesh,input_vertices,input_faces,bbox_diagonal,study,setting,method,level,target_vertices,vertices,faces,"
   "iterations,converged,valid,output,seconds,cpu_seconds,seconds_classification,seconds_cleanup,seconds_triangulation,"
   "hausdorff_pct,mean_pct,mean_input_to_output_pct,mean_output_to_input_pct,max_normal_angle_deg,"
-  "p95_normal_angle_deg,mean_normal_angle_deg,parameter,note\n";
+  "p95_normal_angle_deg,mean_normal_angle_deg,seconds_first_iteration,seed,target_reached,input_max_fold_deg,"
+  "max_fold_deg,folds,inverted_faces,manifold,components,euler_characteristic,boundary_cycles,topology_kept,"
+  "self_intersecting,foreign_vertices,parameter,note\n";
 
 // A CSV field, with its quotes doubled.
 std::string quoted(const std::string& text)
@@ -698,7 +957,12 @@ std::string csv_line(const Input& in, const Result& r)
     << (r.valid ? 1 : 0) << ',' << to_string(r.status) << ',' << r.seconds << ',' << r.cpu_seconds << ',' << r.seconds_classification
     << ',' << r.seconds_cleanup << ',' << r.seconds_triangulation << ',' << r.errors.hausdorff << ','
     << r.errors.mean() << ',' << r.errors.mean_in_out << ',' << r.errors.mean_out_in << ','
-    << r.errors.max_angle << ',' << r.errors.p95_angle << ',' << r.errors.mean_angle << ',' << quoted(r.parameter) << ',' << quoted(r.note) << "\n";
+    << r.errors.max_angle << ',' << r.errors.p95_angle << ',' << r.errors.mean_angle << ','
+    << r.seconds_first_iteration << ',' << r.seed << ',' << r.target_reached << ',' << in.max_fold << ','
+    << r.shape.max_fold << ',' << r.shape.folds << ',' << r.shape.inverted << ',' << r.shape.manifold << ','
+    << r.shape.components << ',' << r.shape.euler << ',' << r.shape.boundary_cycles << ','
+    << r.shape.topology_kept << ',' << r.shape.self_intersecting << ',' << r.shape.foreign_vertices << ','
+    << quoted(r.parameter) << ',' << quoted(r.note) << "\n";
   return s.str();
 }
 
@@ -716,10 +980,25 @@ std::string file_stem(const std::string& path)
   return name.substr(0, name.find_last_of('.'));
 }
 
+std::size_t percent_of(std::size_t n, double percent)
+{
+  return (std::max)(std::size_t(4), std::size_t(std::llround(double(n) * percent / 100)));
+}
+
 // Measures every study on one input and writes the rows as they come, so that
 // an interrupted run keeps what it measured.
 int measure_command(const Options& o)
 {
+  const std::vector<std::string> targets = split(o.get("--targets"));
+  const std::vector<std::string> max_errors = split(o.get("--max-errors"));
+  const std::vector<std::size_t> no_flip_levels = split_numbers(o.get("--no-flip-levels"));
+#ifndef GSS_BENCH_ERROR_DRIVEN
+  if(!targets.empty() || !max_errors.empty() || !no_flip_levels.empty() || o.has("--target-methods")) {
+    std::cerr << "error: --targets, --max-errors, --target-methods and --no-flip-levels measure the error-driven "
+                 "mode: build with -DGSS_BENCH_ERROR_DRIVEN=ON\n";
+    return EXIT_USAGE;
+  }
+#endif
   Input in;
   if(!read_mesh(o.get("--input"), in.mesh))
     return EXIT_INPUT;
@@ -728,15 +1007,25 @@ int measure_command(const Options& o)
   in.samples = sample(in.mesh);
   in.tree.insert(faces(in.mesh).first, faces(in.mesh).second, in.mesh);
   in.tree.accelerate_distance_queries();
+  prepare_shape_measures(in);
   const std::vector<std::size_t> levels = split_numbers(o.get("--levels", "1,2,3,4"));
   const std::vector<std::size_t> ours_levels = split_numbers(o.get("--ours-levels"));
   const std::vector<std::size_t> series = split_numbers(o.get("--iteration-series"));
   const std::vector<std::string> deviations = split(o.get("--deviations"));
-  const std::vector<std::string> methods_list = split(o.get("--methods", "vsa,gh,lt,meshopt,openmesh"));
-  const std::set<std::string> methods(methods_list.begin(), methods_list.end());
-  for(const std::string& m : methods)
-    if(m != "vsa" && m != "gh" && m != "lt" && m != "meshopt" && m != "openmesh")
-      throw std::invalid_argument("--methods " + m);
+  const std::vector<std::size_t> seeds = split_numbers(o.get("--seeds"));
+  const std::vector<std::size_t> seed_levels = split_numbers(o.get("--seed-levels", "1,2,3"));
+  const std::vector<std::size_t> parallel_levels = split_numbers(o.get("--parallel-levels"));
+  auto method_set = [](const std::string& list) {
+    std::set<std::string> methods;
+    for(const std::string& m : split(list)) {
+      if(m != "vsa" && m != "gh" && m != "lt" && m != "meshopt" && m != "openmesh")
+        throw std::invalid_argument("method " + m);
+      methods.insert(m);
+    }
+    return methods;
+  };
+  const std::set<std::string> methods = method_set(o.get("--methods", "vsa,gh,lt,meshopt,openmesh"));
+  const std::set<std::string> target_methods = method_set(o.get("--target-methods", "gh,meshopt"));
   const std::size_t vsa_tries = (std::max)(std::size_t(1), std::size_t(std::stoul(o.get("--vsa-tries", "10"))));
   const std::string outputs = o.get("--outputs");
 
@@ -745,7 +1034,8 @@ int measure_command(const Options& o)
     std::cerr << "error: cannot write " << o.get("--csv") << "\n";
     return EXIT_OUTPUT;
   }
-  std::cerr << in.name << ": " << num_vertices(in.mesh) << " vertices, " << num_faces(in.mesh) << " faces\n";
+  std::cerr << in.name << ": " << num_vertices(in.mesh) << " vertices, " << num_faces(in.mesh) << " faces, largest fold "
+            << in.max_fold << " deg\n";
   auto record = [&](Result& r, const std::string& study, const std::string& setting) {
     r.study = study;
     r.setting = setting;
@@ -758,10 +1048,11 @@ int measure_command(const Options& o)
         r.errors = measure(in, r.output);
         r.note += std::string(r.note.empty() ? "" : "; ") + "orientation reversed";
       }
+      r.shape = measure_shape(in, r.output, r.status == AS_IS);
     }
     std::cerr << "  " << study << " " << setting << " " << r.method << ": " << r.vertices << " vertices, "
               << r.seconds << " s, Hausdorff " << r.errors.hausdorff << " %, normals " << r.errors.max_angle
-              << " deg" << (r.note.empty() ? "" : " (" + r.note + ")") << "\n";
+              << " deg, fold " << r.shape.max_fold << " deg" << (r.note.empty() ? "" : " (" + r.note + ")") << "\n";
     r.output_written = outputs.empty() || r.vertices == 0 || study != "levels" ||
                        write_mesh(outputs + "/" + in.name + "_" + r.method + "_L" + setting + ".off", r.output);
     if(!r.output_written)
@@ -769,51 +1060,118 @@ int measure_command(const Options& o)
     csv << csv_line(in, r) << std::flush;
     r.output.clear();
   };
-  for(std::size_t level : levels) {
-    Result ours = run_ours(in.mesh, level, 0, ours_iteration_cap);
+  // The peers driven to the vertex count of ours, recorded beside it.
+  auto record_peers = [&](const Result& ours, const std::set<std::string>& peers, const std::string& study,
+                          const std::string& setting) {
     const std::size_t target = ours.vertices;
-    record(ours, "levels", std::to_string(level));
     if(target == 0)
-      continue;
-    std::vector<Result> peers;
-    if(methods.count("vsa")) {
+      return;
+    std::vector<Result> results;
+    if(peers.count("vsa")) {
       std::size_t tries = 0;
       const std::size_t max_proxies = vsa_max_proxies(in.mesh);
-      peers.push_back(vsa_result(search_vsa(in.mesh, target, vsa_tries, tries), target, max_proxies));
-      if(std::abs(double(peers.back().vertices) - double(target)) > vertex_count_tolerance * double(target))
-        peers.back().note += std::string(peers.back().note.empty() ? "" : "; ") + "off by more than 3 % after " +
-                             std::to_string(tries) + " runs";
+      results.push_back(vsa_result(search_vsa(in.mesh, target, vsa_tries, tries), target, max_proxies));
+      if(std::abs(double(results.back().vertices) - double(target)) > vertex_count_tolerance * double(target))
+        results.back().note += std::string(results.back().note.empty() ? "" : "; ") + "off by more than 3 % after " +
+                               std::to_string(tries) + " runs";
     }
-    if(methods.count("gh"))
-      peers.push_back(run_edge_collapse(in.mesh, target, GARLAND_HECKBERT));
-    if(methods.count("lt"))
-      peers.push_back(run_edge_collapse(in.mesh, target, LINDSTROM_TURK));
-    if(methods.count("meshopt"))
-      peers.push_back(run_meshopt(in.mesh, target, 0));
-    if(methods.count("openmesh"))
-      peers.push_back(run_openmesh(in.mesh, target));
-    for(Result& r : peers) {
-      r.level = level;
-      record(r, "levels", std::to_string(level));
+    if(peers.count("gh"))
+      results.push_back(run_edge_collapse(in.mesh, target, GARLAND_HECKBERT));
+    if(peers.count("lt"))
+      results.push_back(run_edge_collapse(in.mesh, target, LINDSTROM_TURK));
+    if(peers.count("meshopt"))
+      results.push_back(run_meshopt(in.mesh, target, 0));
+    if(peers.count("openmesh"))
+      results.push_back(run_openmesh(in.mesh, target));
+    for(Result& r : results) {
+      r.level = ours.level;
+      record(r, study, setting);
     }
+  };
+  auto at_level = [](std::size_t level) {
+    Ours_settings s;
+    s.level = level;
+    return s;
+  };
+  std::map<std::size_t, std::size_t> count_at_level;  // of ours in paper mode
+  for(std::size_t level : levels) {
+    Result ours = run_ours<CGAL::Sequential_tag>(in.mesh, at_level(level));
+    count_at_level[level] = ours.vertices;
+    record(ours, "levels", std::to_string(level));
+    record_peers(ours, methods, "levels", std::to_string(level));
   }
   for(std::size_t level : ours_levels) {
-    Result ours = run_ours(in.mesh, level, 0, ours_iteration_cap);
+    Result ours = run_ours<CGAL::Sequential_tag>(in.mesh, at_level(level));
+    count_at_level[level] = ours.vertices;
     record(ours, "levels", std::to_string(level));
   }
   for(const std::string& degrees : deviations) {
-    Result ours = run_ours(in.mesh, 0, std::stod(degrees), ours_iteration_cap);
+    Ours_settings s;
+    s.degrees = std::stod(degrees);
+    Result ours = run_ours<CGAL::Sequential_tag>(in.mesh, s);
     record(ours, "deviation", degrees);
   }
   for(std::size_t level : series)
     for(std::size_t cap : iteration_caps) {
-      Result ours = run_ours(in.mesh, level, 0, cap);
+      Ours_settings s = at_level(level);
+      s.max_iterations = cap;
+      Result ours = run_ours<CGAL::Sequential_tag>(in.mesh, s);
       const bool converged = ours.converged;
       ours.note = "level " + std::to_string(level);
       record(ours, "iterations", std::to_string(cap));
       if(converged)
         break;  // the later caps give the same mesh
     }
+  for(std::size_t seed : seeds)
+    for(std::size_t level : seed_levels) {
+      Ours_settings s = at_level(level);
+      s.seed = seed;
+      Result ours = run_ours<CGAL::Sequential_tag>(in.mesh, s);
+      record(ours, "seeds", std::to_string(level));
+    }
+  for(std::size_t level : parallel_levels) {
+#ifdef CGAL_LINKED_WITH_TBB
+    Result ours = run_ours<CGAL::Parallel_tag>(in.mesh, at_level(level));
+#else
+    Result ours;
+    ours.method = "ours";
+    ours.level = level;
+    ours.note = "not run: built without TBB";
+#endif
+    record(ours, "parallel", std::to_string(level));
+  }
+  for(const std::string& target : targets) {
+    Ours_settings s;
+    if(target.back() == '%') {
+      s.target = percent_of(num_vertices(in.mesh), std::stod(target.substr(0, target.size() - 1)));
+    } else if(target.front() == 'L' || target.front() == 'l') {
+      const std::size_t level = std::size_t(std::stoul(target.substr(1)));
+      if(!count_at_level.count(level))
+        count_at_level[level] = run_ours<CGAL::Sequential_tag>(in.mesh, at_level(level)).vertices;
+      s.target = count_at_level[level];
+    } else {
+      throw std::invalid_argument("--targets " + target);
+    }
+    if(s.target == 0)
+      continue;  // the paper mode gave no output at that level: its row says so
+    Result ours = run_ours<CGAL::Sequential_tag>(in.mesh, s);
+    ours.target = s.target;
+    record(ours, "target", target);
+    record_peers(ours, target_methods, "target", target);
+  }
+  for(const std::string& percent : max_errors) {
+    Ours_settings s;
+    s.max_error = std::stod(percent) / 100 * in.diagonal;
+    Result ours = run_ours<CGAL::Sequential_tag>(in.mesh, s);
+    record(ours, "max_error", percent);
+    record_peers(ours, target_methods, "max_error", percent);
+  }
+  for(std::size_t level : no_flip_levels) {
+    Ours_settings s = at_level(level);
+    s.flip_edges = 0;
+    Result ours = run_ours<CGAL::Sequential_tag>(in.mesh, s);
+    record(ours, "no_flip", std::to_string(level));
+  }
   return csv ? EXIT_DONE : EXIT_OUTPUT;
 }
 
@@ -829,7 +1187,11 @@ int run_command(const std::string& method, const Options& o)
   const std::size_t parameter = std::size_t(std::stoul(o.get("--parameter", "0")));
   Result r;
   if(method == "ours")
-    r = run_ours(mesh, std::size_t(std::stoul(o.get("--level", "2"))), 0, ours_iteration_cap);
+  {
+    Ours_settings s;
+    s.level = std::size_t(std::stoul(o.get("--level", "2")));
+    r = run_ours<CGAL::Sequential_tag>(mesh, s);
+  }
   else if(method == "vsa")
     r = vsa_result(run_vsa(mesh, parameter), target, vsa_max_proxies(mesh));
   else if(method == "gh" || method == "lt")
@@ -851,6 +1213,29 @@ int run_command(const std::string& method, const Options& o)
   return EXIT_DONE;
 }
 
+double resident_mib(const char* key)
+{
+  return std::atof(gss_benchmark::first_value("/proc/self/status", key).c_str()) / 1024.0;
+}
+
+// The resident memory of the input mesh alone: a process that only reads it.
+// The heap that the reading freed is given back first, so that what remains
+// is the mesh.
+int read_command(const Options& o)
+{
+  const double before = resident_mib("VmRSS");
+  Mesh mesh;
+  if(!read_mesh(o.get("--input"), mesh))
+    return EXIT_INPUT;
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+  std::cout << "vertices=" << num_vertices(mesh) << " faces=" << num_faces(mesh) << " rss_before_mib=" << before
+            << " rss_after_mib=" << resident_mib("VmRSS") << " peak_mib=" << gss_benchmark::peak_resident_mib()
+            << "\n";
+  return EXIT_DONE;
+}
+
 int subdivide_command(const Options& o)
 {
   Mesh mesh;
@@ -869,7 +1254,9 @@ int main(int argc, char** argv)
   try {
     if(command == "measure") {
       const Options o(argc, argv, 2, {"--input", "--csv", "--name", "--levels", "--ours-levels", "--deviations",
-                                      "--iteration-series", "--methods", "--vsa-tries", "--outputs"});
+                                      "--iteration-series", "--methods", "--vsa-tries", "--outputs", "--seeds",
+                                      "--seed-levels", "--parallel-levels", "--targets", "--max-errors",
+                                      "--target-methods", "--no-flip-levels"});
       if(!o.has("--input") || !o.has("--csv"))
         throw std::invalid_argument("--input and --csv are needed");
       return measure_command(o);
@@ -879,6 +1266,25 @@ int main(int argc, char** argv)
       if(!o.has("--input") || !o.has("--output"))
         throw std::invalid_argument("--input and --output are needed");
       return run_command(argv[2], o);
+    }
+    if(command == "read") {
+      const Options o(argc, argv, 2, {"--input"});
+      if(!o.has("--input"))
+        throw std::invalid_argument("--input is needed");
+      return read_command(o);
+    }
+    if(command == "capabilities" && argc == 2) {
+#ifdef GSS_BENCH_ERROR_DRIVEN
+      std::cout << "error_driven=1";
+#else
+      std::cout << "error_driven=0";
+#endif
+#ifdef CGAL_LINKED_WITH_TBB
+      std::cout << " tbb=1\n";
+#else
+      std::cout << " tbb=0\n";
+#endif
+      return EXIT_DONE;
     }
     if(command == "subdivide") {
       const Options o(argc, argv, 2, {"--input", "--steps", "--output"});
@@ -893,7 +1299,8 @@ int main(int argc, char** argv)
   } catch(const std::logic_error& e) {  // invalid_argument, and out_of_range from std::stoul
     std::cerr << "error: bad argument " << e.what() << "\nusage: " << argv[0]
               << " measure --input MESH --csv FILE [options] | run METHOD --input MESH --output MESH [options]"
-                 " | subdivide --input MESH --steps S --output MESH\n(see the comment at the top of the source)\n";
+                 " | read --input MESH | subdivide --input MESH --steps S --output MESH | capabilities\n"
+                 "(see the comment at the top of the source)\n";
     return EXIT_USAGE;
   }
 }
