@@ -961,8 +961,8 @@ def error_driven_section(rows):
         body.append([r["mesh"], r["setting"], r["vertices"], fixed(h, 3), within, cell(m, "hausdorff_pct", 3),
                      cell(g, "hausdorff_pct", 3), count(r, "folds"), validity(r)])
     if body:
-        md.append("`max_error` (percent of the diagonal) and the Hausdorff distance reached; the peers at the vertex "
-                  "count of ours:\n\n" + table(
+        md.append("`max_error` (percent of the diagonal) and the symmetric Hausdorff distance reached (within: at "
+                  f"most the bound, to {HAUSDORFF_ACCURACY_PCT} %); the peers at the vertex count of ours:\n\n" + table(
                       ["mesh", "max_error %", "ours: vertices", "ours: Hausdorff %", "within the bound", "meshopt",
                        "GH", "ours: folds", "validity"],
                       [":---", "---:", "---:", "---:", ":---", "---:", "---:", "---:", ":---"], body))
@@ -986,7 +986,7 @@ def error_driven_section(rows):
                 f"inverted face {sum(map(has_fold_or_inversion, with_flip))} / {sum(map(has_fold_or_inversion, without))}"
                 f"; folds {total(with_flip, 'folds')} / {total(without, 'folds')}")
         headline.append(line)
-        md.append("Paper mode with `flip_edges` (the default) and without; " + line + ":\n\n" + table(
+        md.append("Paper mode with `flip_edges` (the default: the levels study) and without (" + line + "):\n\n" + table(
             ["mesh", "level", "vertices: flip", "no flip", "Hausdorff %: flip", "no flip", "folds: flip", "no flip",
              "inverted: flip", "no flip", "validity: flip", "no flip"],
             [":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", ":---", ":---"], body))
