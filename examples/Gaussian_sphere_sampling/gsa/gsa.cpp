@@ -33,7 +33,8 @@ const char* usage_text =
   "\n"
   "usage:\n"
   "  gsa approximate INPUT OUTPUT [--level L | --max-angle DEG] [--iterations N] [--seed S]\n"
-  "                  [--threads T] [--measure] [--stats FILE.json] [--patches FILE.ply] [--quiet]\n"
+  "                  [--min-removed F] [--merge-single-faces] [--threads T] [--measure]\n"
+  "                  [--stats FILE.json] [--patches FILE.ply] [--quiet]\n"
   "  gsa features INPUT OUTPUT.ply [--level L] [--seed S] [--quiet]\n"
   "  gsa persistence INPUT OUTPUT.ply [--level L] [--rotations N] [--seed S] [--quiet]\n"
   "  gsa distance A B [--quiet]\n"
@@ -55,8 +56,13 @@ const char* approximate_help =
   "  Approximates INPUT (paper, Algorithm 1); the output's vertices are input vertices.\n"
   "  --level L        Gauss sphere subdivision level, 0..8 (default 2)\n"
   "  --max-angle DEG  instead of --level: the coarsest level whose epsilon is at most DEG (0 < DEG <= 90)\n"
-  "  --iterations N   at most N iterations, 1..1000 (default: the library's cap; it stops earlier\n"
-  "                   when the vertex set converges)\n"
+  "  --iterations N   at most N iterations, 1..1000 (default: the library's cap, 100; it stops\n"
+  "                   earlier when the vertex set converges, and says so when the cap stops it)\n"
+  "  --min-removed F  the vertex set has converged after an iteration that removes fewer than\n"
+  "                   this fraction of the vertices, 0 <= F < 1 (default 0.001; 0: until an\n"
+  "                   iteration removes no vertex, as the paper)\n"
+  "  --merge-single-faces  merges one-face partitions into their closest neighbour (a rule the\n"
+  "                   paper does not have; brings the counts of its Figure 8 within 1.3 times)\n"
   "  --seed S         seed of the random orientations (default 0)\n"
   "  --threads T      threads for the classification (default 1)\n"
   "  --measure        measures the symmetric Hausdorff distance and the mean distance between\n"
@@ -135,6 +141,10 @@ int approximate(const Arguments& args)
   // Checked here, before any work; used only when given (see below).
   const std::size_t iterations = std::size_t(args.integer("--iterations", 0, 1, 1000));
   const unsigned seed = seed_option(args);
+  const double min_removed = args.has("--min-removed") ? args.number("--min-removed", -1, 1)
+                                                       : GSS::internal::default_min_removed_fraction;
+  if(!(min_removed >= 0 && min_removed < 1))
+    throw Usage_error("--min-removed takes a fraction from 0 to below 1, not '" + args.text("--min-removed") + "'");
   const long threads = args.integer("--threads", 1, 1, 256);
   const bool quiet = args.has("--quiet"), measure = args.has("--measure");
   const std::string stats_path = args.text("--stats"), patches_path = args.text("--patches");
@@ -162,7 +172,9 @@ int approximate(const Arguments& args)
   const std::size_t used_level = max_angle > 0 ? GSS::internal::approximation_level<K>(
                                                    CGAL::parameters::max_normal_deviation(max_angle))
                                                : level;
-  const auto np = CGAL::parameters::gauss_sphere_level(used_level).random_seed(seed).visitor(visitor);
+  const auto np = CGAL::parameters::gauss_sphere_level(used_level).random_seed(seed).visitor(visitor)
+                    .min_removed_fraction(min_removed)
+                    .merge_single_face_partitions(args.has("--merge-single-faces"));
   Mesh out;
   bool valid = false;
   CGAL::Real_timer algorithm;
@@ -185,6 +197,13 @@ int approximate(const Arguments& args)
     run(np);
   if(!valid)
     throw std::runtime_error("the approximation is not a valid 2-manifold surface");
+  const bool converged = !reports.empty() && reports.back().converged;
+  if(!reports.empty() && !converged) {
+    const std::size_t before = reports.size() > 1 ? reports[reports.size() - 2].vertices : num_vertices(mesh);
+    std::cerr << "gsa: notice: stopped at the iteration cap (" << reports.size()
+              << ") before the vertex set converged: the last iteration removed " << before - reports.back().vertices
+              << " of " << before << " vertices; raise --iterations or --min-removed\n";
+  }
 
   CGAL::Real_timer writing;
   writing.start();
@@ -213,22 +232,24 @@ int approximate(const Arguments& args)
   const double epsilon = GSS::Gauss_sphere<K>::epsilon(used_level);
   if(!stats_path.empty()) {
     std::ostringstream json;
-    double classification = 0, cleanup = 0, triangulation = 0;
+    double classification = 0, cleanup = 0, triangulation = 0, repair = 0;
     json << "{\n  \"input\": {\"vertices\": " << num_vertices(mesh) << ", \"faces\": " << num_faces(mesh) << "},\n"
          << "  \"output\": {\"vertices\": " << num_vertices(out) << ", \"faces\": " << num_faces(out) << "},\n"
          << "  \"level\": " << used_level << ",\n  \"epsilon_degrees\": " << std::setprecision(17) << epsilon << ",\n"
-         << "  \"seed\": " << seed << ",\n  \"iterations\": [";
+         << "  \"seed\": " << seed << ",\n  \"converged\": " << (converged ? "true" : "false")
+         << ",\n  \"iterations\": [";
     for(std::size_t i = 0; i < reports.size(); ++i) {
       const auto& r = reports[i];
       classification += r.seconds_classification;
       cleanup += r.seconds_cleanup;
       triangulation += r.seconds_triangulation;
+      repair += r.seconds_repair;
       json << (i ? ", " : "") << "{\"vertices\": " << r.vertices << ", \"faces\": " << r.faces
            << ", \"seconds\": " << r.seconds << "}";
     }
     // The stats file itself is written after these times are taken.
     json << "],\n  \"seconds\": {\"classification\": " << classification << ", \"cleanup\": " << cleanup
-         << ", \"triangulation\": " << triangulation << "},\n"
+         << ", \"triangulation\": " << triangulation << ", \"repair\": " << repair << "},\n"
          << "  \"read_seconds\": " << read_seconds << ",\n  \"algorithm_seconds\": " << algorithm.time()
          << ",\n  \"write_seconds\": " << writing.time() << ",\n";
     if(measure)
@@ -352,8 +373,9 @@ int main(int argc, char** argv)
   }
   try {
     if(command == "approximate") {
-      const Arguments args(argc, argv, 2, {"--quiet", "--measure"},
-                           {"--level", "--max-angle", "--iterations", "--seed", "--threads", "--stats", "--patches"});
+      const Arguments args(argc, argv, 2, {"--quiet", "--measure", "--merge-single-faces"},
+                           {"--level", "--max-angle", "--iterations", "--min-removed", "--seed", "--threads", "--stats",
+                            "--patches"});
       if(args.help) { std::cout << approximate_help; return success; }
       return approximate(args);
     }

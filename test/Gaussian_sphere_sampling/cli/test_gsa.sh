@@ -252,6 +252,21 @@ printf 'OFF\n8 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 0 0\n6 0 0\n5 1 0\n5 0 1\n3 0 
 ok "$gsa" approximate two.off two_out.off --quiet
 ok grep -q '^8 8' two_out.off
 
+# --- convergence: a notice when the cap stops the iterations, the state in --stats
+"$gsa" approximate "$data/triceratops.off" cap.off --level 2 --iterations 2 --stats cap.json 2> cap.err
+grep -q "stopped at the iteration cap (2)" cap.err && pass || fail "no notice when the cap stops the iterations"
+grep -q '"converged": false' cap.json && pass || fail "--stats does not say the iterations did not converge"
+"$gsa" approximate "$data/fandisk.off" conv.off --level 1 --stats conv.json 2> conv.err
+grep -q "iteration cap" conv.err && fail "a notice although the vertex set converged" || pass
+grep -q '"converged": true' conv.json && pass || fail "--stats does not say the vertex set converged"
+expect 1 "--min-removed" o.off -- "$gsa" approximate in.off o.off --min-removed 1
+expect 1 "--min-removed" o.off -- "$gsa" approximate in.off o.off --min-removed -0.5
+ok "$gsa" approximate in.off min0.off --level 2 --min-removed 0 --quiet
+ok "$gsa" approximate "$data/triceratops.off" merged.off --level 1 --merge-single-faces --quiet
+ok "$gsa" approximate "$data/triceratops.off" plain.off --level 1 --quiet
+counts() { grep -v '^#' "$1" | sed -n 2p | cut -d' ' -f1; }
+[ "$(counts merged.off)" -lt "$(counts plain.off)" ] && pass || fail "--merge-single-faces did not lower the count"
+
 # the input is never modified
 [ "$(md5sum in.off | cut -d' ' -f1)" = "$sum_before" ] && pass || fail "the input was modified"
 
