@@ -5,12 +5,14 @@
 #include <CGAL/Gaussian_sphere_sampling.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
 #include <utility>
 
 using namespace gss_test;
@@ -267,4 +269,89 @@ TEST_CASE("Named parameters chain with CGAL's in any order", "[features][paramet
   CHECK(differ == 0);
   // A different seed orients the sphere differently.
   CHECK(GSS::detect_feature_edges(m, f4, params::random_seed(8).gauss_sphere_level(2)) != a);
+}
+
+TEST_CASE("A Surface_mesh with removed elements has the features of its garbage-collected copy", "[features][garbage]")
+{
+  auto compare = [](Surface_mesh& m) {
+    Surface_mesh collected = m;
+    collected.collect_garbage();
+    REQUIRE(!collected.has_garbage());
+    for(std::size_t level : {1, 3})
+      for(unsigned seed = 0; seed < 2; ++seed) {
+        INFO("level " << level << " seed " << seed);
+        const Detection a = detect(m, level, seed);
+        const Detection b = detect(collected, level, seed);
+        CHECK(a.count > 0);
+        CHECK(a.count == b.count);
+        CHECK(by_edge_points(m, a.feature) == by_edge_points(collected, b.feature));
+        CHECK(by_face_points(m, a.gauss_triangle) == by_face_points(collected, b.gauss_triangle));
+        CHECK(by_vertex_point(m, a.degree) == by_vertex_point(collected, b.degree));
+      }
+  };
+  SECTION("after keep_largest_connected_components()")
+  {
+    Surface_mesh m = with_removed_component("fandisk.off");
+    compare(m);
+  }
+  SECTION("after remove_face()")
+  {
+    Surface_mesh m = read_data_mesh<Surface_mesh>("fandisk.off");
+    CGAL::Euler::remove_face(halfedge(*faces(m).begin(), m), m);
+    REQUIRE(m.has_garbage());
+    compare(m);
+  }
+}
+
+TEST_CASE("User index maps in any numbering give the same features", "[features][generic]")
+{
+  Surface_mesh m = read_data_mesh<Surface_mesh>("fandisk.off");
+  const Detection d = detect(m, 3, 2);
+  // Reversed numbering, so that it differs from the native one everywhere.
+  auto vim = m.add_property_map<SM_vertex, std::size_t>("v:reversed", 0).first;
+  auto fim = m.add_property_map<SM_face, std::size_t>("f:reversed", 0).first;
+  std::size_t i = num_vertices(m);
+  for(SM_vertex v : vertices(m))
+    put(vim, v, --i);
+  i = num_faces(m);
+  for(SM_face f : faces(m))
+    put(fim, f, --i);
+  auto feature = m.add_property_map<SM_edge, bool>("e:user", false).first;
+  auto degree = m.add_property_map<SM_vertex, std::size_t>("v:user", 0).first;
+  const std::size_t count = GSS::detect_feature_edges(
+    m, feature,
+    params::vertex_index_map(vim).face_index_map(fim).gauss_sphere_level(3).random_seed(2)
+      .vertex_feature_degree_map(degree));
+  CHECK(count == d.count);
+  std::size_t differ = 0;
+  for(SM_edge e : edges(m))
+    differ += (get(feature, e) != get(d.feature, e));
+  for(SM_vertex v : vertices(m))
+    differ += (get(degree, v) != get(d.degree, v));
+  CHECK(differ == 0);
+}
+
+TEST_CASE("detect_feature_edges() rejects non-finite coordinates with std::invalid_argument", "[features][input]")
+{
+  const std::string message = "detect_feature_edges: the input has a non-finite coordinate";
+  for(double x : non_finite_values()) {
+    INFO("coordinate " << x);
+    Surface_mesh m = cube_with_coordinate(x);
+    auto feature = m.add_property_map<SM_edge, bool>("e:feature", false).first;
+    CHECK_THROWS_MATCHES(GSS::detect_feature_edges(m, feature), std::invalid_argument,
+                         Catch::Matchers::Message(message));
+    CHECK_THROWS_MATCHES(GSS::detect_feature_edges<CGAL::Parallel_tag>(m, feature), std::invalid_argument,
+                         Catch::Matchers::Message(message));
+
+    // The points checked are those of the vertex point map, not the mesh's own.
+    Surface_mesh finite = to_mesh<Surface_mesh>(subdivided_cube(2));
+    auto points = finite.add_property_map<SM_vertex, Point_3>("v:points").first;
+    for(SM_vertex v : vertices(finite))
+      put(points, v, finite.point(v));
+    auto finite_feature = finite.add_property_map<SM_edge, bool>("e:feature", false).first;
+    CHECK(GSS::detect_feature_edges(finite, finite_feature, params::vertex_point_map(points)) == 12 * 2);
+    put(points, *vertices(finite).begin(), Point_3(0, x, 0));
+    CHECK_THROWS_MATCHES(GSS::detect_feature_edges(finite, finite_feature, params::vertex_point_map(points)),
+                         std::invalid_argument, Catch::Matchers::Message(message));
+  }
 }

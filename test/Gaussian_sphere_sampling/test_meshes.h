@@ -6,6 +6,7 @@
 #include <CGAL/Gaussian_sphere_sampling.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -13,9 +14,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
+#include <iterator>
+#include <limits>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace GSS = CGAL::Gaussian_sphere_sampling;
@@ -118,6 +123,99 @@ Mesh read_data_mesh(const std::string& name)
   REQUIRE(CGAL::IO::read_polygon_mesh(path, m));
   REQUIRE(num_faces(m) > 0);
   return m;
+}
+
+// The number of elements of a range; on a Surface_mesh with removed elements,
+// num_faces() and the like count the removed ones too.
+template <typename Range>
+std::size_t size_of(const Range& range)
+{
+  return std::size_t(std::distance(range.begin(), range.end()));
+}
+
+// `name` after a smaller component, added before it, was removed by
+// keep_largest_connected_components(): a Surface_mesh keeps removed elements as
+// garbage, so that the native indices of the n live faces run from k to k + n - 1.
+inline Surface_mesh with_removed_component(const std::string& name)
+{
+  Surface_mesh m = to_mesh<Surface_mesh>(subdivided_cube(2));
+  const Surface_mesh big = read_data_mesh<Surface_mesh>(name);
+  m += big;
+  REQUIRE(PMP::keep_largest_connected_components(m, 1) == 1);
+  REQUIRE(m.has_garbage());
+  REQUIRE(size_of(faces(m)) == size_of(faces(big)));
+  REQUIRE(size_of(vertices(m)) == size_of(vertices(big)));
+  std::size_t past_the_count = 0;
+  for(SM_face f : faces(m))
+    past_the_count += (std::size_t(f) >= size_of(faces(m)));
+  REQUIRE(past_the_count > 0);
+  return m;
+}
+
+// A Surface_mesh and its garbage-collected copy number their elements
+// differently: values are compared through the points of the elements' vertices.
+typedef std::pair<Point_3, Point_3> Edge_points;
+
+inline Edge_points edge_points(const Surface_mesh& m, SM_edge e)
+{
+  Point_3 p = m.point(source(halfedge(e, m), m)), q = m.point(target(halfedge(e, m), m));
+  if(q < p)
+    std::swap(p, q);
+  return {p, q};
+}
+
+template <typename EdgeMap>
+std::map<Edge_points, typename boost::property_traits<EdgeMap>::value_type>
+by_edge_points(const Surface_mesh& m, EdgeMap map)
+{
+  std::map<Edge_points, typename boost::property_traits<EdgeMap>::value_type> values;
+  for(SM_edge e : edges(m))
+    values.emplace(edge_points(m, e), get(map, e));
+  REQUIRE(values.size() == size_of(edges(m)));
+  return values;
+}
+
+template <typename VertexMap>
+std::map<Point_3, typename boost::property_traits<VertexMap>::value_type>
+by_vertex_point(const Surface_mesh& m, VertexMap map)
+{
+  std::map<Point_3, typename boost::property_traits<VertexMap>::value_type> values;
+  for(SM_vertex v : vertices(m))
+    values.emplace(m.point(v), get(map, v));
+  REQUIRE(values.size() == size_of(vertices(m)));
+  return values;
+}
+
+template <typename FaceMap>
+std::map<std::array<Point_3, 3>, typename boost::property_traits<FaceMap>::value_type>
+by_face_points(const Surface_mesh& m, FaceMap map)
+{
+  std::map<std::array<Point_3, 3>, typename boost::property_traits<FaceMap>::value_type> values;
+  for(SM_face f : faces(m)) {
+    std::array<Point_3, 3> points;
+    std::size_t i = 0;
+    for(SM_vertex v : vertices_around_face(halfedge(f, m), m))
+      points[i++] = m.point(v);
+    std::sort(points.begin(), points.end());
+    values.emplace(points, get(map, f));
+  }
+  REQUIRE(values.size() == size_of(faces(m)));
+  return values;
+}
+
+// A closed cube with one coordinate of one corner replaced by NaN or infinity.
+inline Surface_mesh cube_with_coordinate(double x)
+{
+  Surface_mesh m = to_mesh<Surface_mesh>(subdivided_cube(2));
+  const SM_vertex v = *vertices(m).begin();
+  m.point(v) = Point_3(x, m.point(v).y(), m.point(v).z());
+  return m;
+}
+
+inline std::vector<double> non_finite_values()
+{
+  return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+          -std::numeric_limits<double>::infinity()};
 }
 
 } // namespace gss_test

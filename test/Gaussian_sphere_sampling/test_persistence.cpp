@@ -107,3 +107,49 @@ TEST_CASE("fandisk: sharp creases persist and smooth regions do not", "[persiste
   CHECK(smooth_mean < 0.25);
   CHECK(crease_mean - smooth_mean > 0.75);
 }
+
+TEST_CASE("A Surface_mesh with removed elements has the persistence of its garbage-collected copy",
+          "[persistence][garbage]")
+{
+  Surface_mesh m = with_removed_component("fandisk.off");
+  Surface_mesh collected = m;
+  collected.collect_garbage();
+  REQUIRE(!collected.has_garbage());
+  auto ep = m.add_property_map<SM_edge, double>("e:p", -1).first;
+  auto vp = m.add_property_map<SM_vertex, double>("v:p", -1).first;
+  auto cep = collected.add_property_map<SM_edge, double>("e:p", -1).first;
+  auto cvp = collected.add_property_map<SM_vertex, double>("v:p", -1).first;
+  const auto np = params::gauss_sphere_level(3).random_seed(5).number_of_iterations(10);
+  GSS::compute_feature_persistence(m, ep, vp, np);
+  GSS::compute_feature_persistence(collected, cep, cvp, np);
+  const auto edge_persistence = by_edge_points(m, ep);
+  CHECK(edge_persistence == by_edge_points(collected, cep));
+  CHECK(by_vertex_point(m, vp) == by_vertex_point(collected, cvp));
+  std::size_t persistent = 0;
+  for(const auto& entry : edge_persistence)
+    persistent += (entry.second == 1.0);
+  CHECK(persistent > 100);  // fandisk's creases
+}
+
+TEST_CASE("compute_feature_persistence() rejects non-finite coordinates and zero iterations", "[persistence][input]")
+{
+  for(double x : non_finite_values()) {
+    INFO("coordinate " << x);
+    Surface_mesh m = cube_with_coordinate(x);
+    auto ep = m.add_property_map<SM_edge, double>("e:p", -1).first;
+    auto vp = m.add_property_map<SM_vertex, double>("v:p", -1).first;
+    CHECK_THROWS_MATCHES(GSS::compute_feature_persistence(m, ep, vp), std::invalid_argument,
+                         Catch::Matchers::Message("compute_feature_persistence: the input has a non-finite coordinate"));
+  }
+  Surface_mesh m = to_mesh<Surface_mesh>(subdivided_cube(2));
+  auto ep = m.add_property_map<SM_edge, double>("e:p", -1).first;
+  auto vp = m.add_property_map<SM_vertex, double>("v:p", -1).first;
+  CHECK_THROWS_MATCHES(
+    GSS::compute_feature_persistence(m, ep, vp, params::number_of_iterations(0)), std::invalid_argument,
+    Catch::Matchers::Message("compute_feature_persistence: number_of_iterations must be positive"));
+  // Rejected before anything is written.
+  std::size_t written = 0;
+  for(SM_edge e : edges(m))
+    written += (get(ep, e) != -1);
+  CHECK(written == 0);
+}

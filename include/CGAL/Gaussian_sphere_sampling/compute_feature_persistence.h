@@ -4,6 +4,7 @@
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_COMPUTE_FEATURE_PERSISTENCE_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_COMPUTE_FEATURE_PERSISTENCE_H
 
+#include <CGAL/Gaussian_sphere_sampling/internal/check_input.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/classify_faces.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/parameters.h>
 
@@ -13,6 +14,7 @@
 #include <CGAL/tags.h>
 
 #include <cstddef>
+#include <stdexcept>
 #include <vector>
 
 namespace CGAL {
@@ -35,6 +37,9 @@ feature edge in every orientation: its persistence is 1.
 The mesh is read once: face normals and adjacency are gathered before the first
 orientation, and each orientation costs one point location per face and one
 comparison per edge.
+
+A `Surface_mesh` with removed elements (before `collect_garbage()`) is
+accepted as it is, with the result of its garbage-collected copy.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (needs
 TBB): the point location of each orientation runs in parallel; the result is the same
@@ -92,9 +97,11 @@ among the ones listed below
   \cgalParamNEnd
 \cgalNamedParamsEnd
 
-\pre `CGAL::is_triangle_mesh(tm)` and `number_of_iterations > 0` (checked in debug builds)
+\pre `CGAL::is_triangle_mesh(tm)` (checked in debug builds)
 
-\throws std::invalid_argument if `gauss_sphere_level` exceeds 8
+\throws std::invalid_argument if `number_of_iterations` is 0, if
+`gauss_sphere_level` exceeds 8, or if a point of `vertex_point_map` has a NaN or
+infinite coordinate (in every build; nothing is written to the output maps then)
 
 \cgalHeading{Complexity}
 `O(number_of_iterations * (level * #faces + #edges))`, plus `O(#faces)` once.
@@ -118,7 +125,10 @@ void compute_feature_persistence(const TriangleMesh& tm,
 
   const std::size_t iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
                                                   internal::default_persistence_iterations);
-  CGAL_precondition(iterations > 0);
+  // A frequency over no orientation is 0/0.
+  if(iterations == 0)
+    throw std::invalid_argument("compute_feature_persistence: number_of_iterations must be positive");
+  internal::check_finite_points(tm, internal::point_map_from_parameters(tm, np), "compute_feature_persistence");
 
   const auto arrays = internal::mesh_arrays_from_parameters<ConcurrencyTag>(tm, np);
   CGAL::Random rng(internal::random_seed(np));

@@ -4,6 +4,7 @@
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_DETECT_FEATURE_EDGES_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_DETECT_FEATURE_EDGES_H
 
+#include <CGAL/Gaussian_sphere_sampling/internal/check_input.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/classify_faces.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/parameters.h>
 
@@ -39,6 +40,9 @@ The Gauss sphere is the one given by `gauss_sphere`, or one of level
 `gauss_sphere_level` in the random orientation drawn from `random_seed`: the
 orientation of the first iteration of `approximate_triangle_mesh()` and the first
 orientation of `compute_feature_persistence()` with the same seed and level.
+
+A `Surface_mesh` with removed elements (before `collect_garbage()`) is
+accepted as it is, with the result of its garbage-collected copy.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (needs
 TBB): the face normals and the point location run in parallel; the result is the
@@ -122,7 +126,9 @@ among the ones listed below
 
 \pre `CGAL::is_triangle_mesh(tm)` (checked in debug builds)
 
-\throws std::invalid_argument if `gauss_sphere_level` exceeds 8
+\throws std::invalid_argument if `gauss_sphere_level` exceeds 8, or if a point of
+`vertex_point_map` has a NaN or infinite coordinate (in every build; nothing is
+written to the output maps then)
 
 \cgalHeading{Complexity}
 Linear in the size of the mesh: `O(level)` per face, `O(1)` per edge, plus
@@ -140,34 +146,35 @@ std::size_t detect_feature_edges(const TriangleMesh& tm,
 {
   using parameters::get_parameter;
   using parameters::is_default_parameter;
+  typedef typename internal::Parameter_types<TriangleMesh, CGAL_NP_CLASS>::Geom_traits Geom_traits;
   CGAL_precondition(CGAL::is_triangle_mesh(tm));
+  const auto vpm = internal::point_map_from_parameters(tm, np);
+  internal::check_finite_points(tm, vpm, "detect_feature_edges");
 
-  // One orientation: the edges are read once, straight from the mesh, so the
-  // edge table that persistence reuses over many orientations is not built.
-  const auto arrays = internal::mesh_arrays_from_parameters<ConcurrencyTag>(tm, np, false);
-  const auto sphere = internal::sphere_from_parameters<TriangleMesh>(np);
+  // One orientation: each edge is classified as it is read. The edge table
+  // that persistence reuses over many orientations would make this a fifth
+  // slower on fandisk.
+  internal::Mesh_arrays<TriangleMesh, Geom_traits> arrays;
+  const internal::Mesh_numbering number(tm, CGAL::get_initialized_vertex_index_map(tm, np),
+                                        CGAL::get_initialized_face_index_map(tm, np), arrays);
+  internal::fill_face_arrays<ConcurrencyTag>(tm, vpm, number, internal::geom_traits_from_parameters<TriangleMesh>(np),
+                                             arrays);
   std::vector<std::size_t> pierced;
-  internal::classify_faces<ConcurrencyTag>(arrays, sphere, pierced);
+  internal::classify_faces<ConcurrencyTag>(arrays, internal::sphere_from_parameters<TriangleMesh>(np), pierced);
 
-  typedef boost::graph_traits<TriangleMesh> Graph_traits;
   constexpr bool wants_degree = !is_default_parameter<CGAL_NP_CLASS, internal_np::vertex_feature_degree_t>::value;
-  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   std::vector<std::size_t> degree(wants_degree ? arrays.vertices.size() : 0, 0);
   std::size_t count = 0;
+  internal::Edge_record record;
   for(auto e : edges(tm)) {
-    auto h = halfedge(e, tm);
-    if(is_border(h, tm))
-      h = opposite(h, tm);
-    const auto g = face(opposite(h, tm), tm);
-    const bool feature = internal::is_feature_edge(
-      get(fim, face(h, tm)), g == Graph_traits::null_face() ? internal::npos : std::size_t(get(fim, g)), pierced);
+    number.edge(tm, e, record);
+    const bool feature = internal::is_feature_edge(record, pierced);
     put(edge_is_feature_map, e, feature);
     count += feature;
     if constexpr(wants_degree) {
       if(feature) {
-        ++degree[get(vim, source(h, tm))];
-        ++degree[get(vim, target(h, tm))];
+        ++degree[record.vertex[0]];
+        ++degree[record.vertex[1]];
       }
     }
   }

@@ -10,6 +10,7 @@
 
 #include <CGAL/Gaussian_sphere_sampling/internal/parallel_for.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/number_utils.h>
@@ -28,6 +29,12 @@ namespace internal {
 
 constexpr std::size_t npos = (std::numeric_limits<std::size_t>::max)();
 
+struct Edge_record
+{
+  std::array<std::size_t, 2> face;    // face[1] is npos on the mesh boundary
+  std::array<std::size_t, 2> vertex;
+};
+
 template <typename TriangleMesh, typename GeomTraits>
 struct Mesh_arrays
 {
@@ -37,11 +44,7 @@ struct Mesh_arrays
   typedef typename GT::face_descriptor face_descriptor;
   typedef typename GeomTraits::Vector_3 Vector_3;
 
-  struct Edge
-  {
-    std::array<std::size_t, 2> face;    // face[1] is npos on the mesh boundary
-    std::array<std::size_t, 2> vertex;
-  };
+  typedef Edge_record Edge;
 
   // A face whose normal cannot be trusted, with its neighbours (npos across the
   // boundary) ordered by decreasing length of the shared edge.
@@ -75,25 +78,104 @@ inline bool is_degenerate_normal(const std::array<double, 3>& a, const std::arra
   return !(na > 1e-10 * max_abs(a) * max_abs(b));
 }
 
-// With `with_edge_table` false, `edges` and `edge_table` stay empty: a single
-// classification reads the edges once straight from the mesh instead.
-template <typename ConcurrencyTag, typename TriangleMesh, typename VertexPointMap,
-          typename VertexIndexMap, typename FaceIndexMap, typename GeomTraits>
-Mesh_arrays<TriangleMesh, GeomTraits>
-make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
-                 const GeomTraits& gt, bool with_edge_table = true)
+// The numbers 0 to n - 1 of the n elements of a range, and the elements by
+// number. They are the index map's numbers when it numbers the elements from 0
+// to n - 1, as CGAL's index maps do on a mesh without removed elements, so that
+// the common case costs one pass and no table. A Surface_mesh keeps removed
+// elements as garbage: the native indices of its live elements have gaps, and
+// num_vertices() and num_faces() count the removed elements too (CGAL's
+// documented choice). Its elements are then numbered anew in the order of the
+// range, which is the order of its garbage-collected copy.
+template <typename Descriptor, typename IndexMap>
+class Element_numbering
 {
-  typedef Mesh_arrays<TriangleMesh, GeomTraits> Arrays;
-  typedef typename Arrays::Vector_3 Vector_3;
-  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+public:
+  // `expected_size` sizes the table of elements by index; the index map's
+  // values may exceed it.
+  template <typename Range>
+  Element_numbering(const Range& range, std::size_t expected_size, IndexMap index_map,
+                    std::vector<Descriptor>& by_number)
+    : index_map_(index_map)
+  {
+    by_number.resize(expected_size);
+    std::size_t n = 0;
+    for(Descriptor d : range) {
+      const std::size_t i = get(index_map_, d);
+      if(i >= by_number.size())
+        by_number.resize(i + 1);
+      by_number[i] = d;
+      ++n;
+    }
+    if(n == by_number.size())
+      return;  // an index map is injective: n indices below n are all of 0 to n - 1
 
-  Arrays a;
-  a.vertices.resize(num_vertices(tm));
-  for(auto v : vertices(tm))
-    a.vertices[get(vim, v)] = v;
-  a.faces.resize(num_faces(tm));
-  for(auto f : faces(tm))
-    a.faces[get(fim, f)] = f;
+    number_of_index_.assign(by_number.size(), npos);
+    by_number.clear();
+    for(Descriptor d : range) {
+      number_of_index_[get(index_map_, d)] = by_number.size();
+      by_number.push_back(d);
+    }
+  }
+
+  std::size_t operator()(Descriptor d) const
+  {
+    const std::size_t i = get(index_map_, d);
+    if(number_of_index_.empty())
+      return i;
+    CGAL_assertion(number_of_index_[i] != npos);  // `d` is a live element of the range
+    return number_of_index_[i];
+  }
+
+private:
+  IndexMap index_map_;
+  std::vector<std::size_t> number_of_index_;  // empty when the index map gives the numbers
+};
+
+// The numbers of the vertices and faces of a mesh (see Element_numbering),
+// built once and shared by the arrays and by a caller that reads the edges
+// itself.
+template <typename TriangleMesh, typename VertexIndexMap, typename FaceIndexMap>
+class Mesh_numbering
+{
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  typedef typename Graph_traits::face_descriptor face_descriptor;
+
+public:
+  // Fills `a.vertices` and `a.faces`.
+  template <typename Arrays>
+  Mesh_numbering(const TriangleMesh& tm, VertexIndexMap vim, FaceIndexMap fim, Arrays& a)
+    : vertex_(vertices(tm), num_vertices(tm), vim, a.vertices), face_(faces(tm), num_faces(tm), fim, a.faces)
+  {}
+
+  std::size_t face_or_npos(face_descriptor f) const { return f == Graph_traits::null_face() ? npos : face_(f); }
+
+  // The faces of `e`, the one across the mesh boundary last, and its vertices
+  // along the halfedge of the first face. Written in place: a record returned
+  // and copied into the edge table costs a stalled load per edge.
+  void edge(const TriangleMesh& tm, typename Graph_traits::edge_descriptor e, Edge_record& record) const
+  {
+    typename Graph_traits::halfedge_descriptor h = halfedge(e, tm);
+    if(is_border(h, tm))
+      h = opposite(h, tm);
+    record.face = {{face_(face(h, tm)), face_or_npos(face(opposite(h, tm), tm))}};
+    record.vertex = {{vertex_(source(h, tm)), vertex_(target(h, tm))}};
+  }
+
+private:
+  Element_numbering<vertex_descriptor, VertexIndexMap> vertex_;
+  Element_numbering<face_descriptor, FaceIndexMap> face_;
+};
+
+// The face normals and degenerate faces of `a`, whose vertices and faces
+// `number` has filled: what classification reads.
+template <typename ConcurrencyTag, typename TriangleMesh, typename VertexPointMap, typename Numbering,
+          typename GeomTraits>
+void fill_face_arrays(const TriangleMesh& tm, VertexPointMap vpm, const Numbering& number, const GeomTraits& gt,
+                      Mesh_arrays<TriangleMesh, GeomTraits>& a)
+{
+  typedef typename Mesh_arrays<TriangleMesh, GeomTraits>::Vector_3 Vector_3;
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
 
   auto to_array = [](const Vector_3& v) {
     return std::array<double, 3>{{CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z())}};
@@ -117,21 +199,6 @@ make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim,
     }
   });
 
-  if(with_edge_table) {
-    a.edges.reserve(num_edges(tm));
-    a.edge_table.reserve(num_edges(tm));
-    for(auto e : edges(tm)) {
-      halfedge_descriptor h = halfedge(e, tm);
-      if(is_border(h, tm))
-        h = opposite(h, tm);
-      const auto g = face(opposite(h, tm), tm);
-      a.edges.push_back(e);
-      a.edge_table.push_back({{{get(fim, face(h, tm)),
-                                g == boost::graph_traits<TriangleMesh>::null_face() ? npos : std::size_t(get(fim, g))}},
-                              {{get(vim, source(h, tm)), get(vim, target(h, tm))}}});
-    }
-  }
-
   for(std::size_t i = 0; i < a.faces.size(); ++i) {
     if(!degenerate[i])
       continue;
@@ -143,16 +210,34 @@ make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim,
       const auto g = face(opposite(h, tm), tm);
       const double length = CGAL::to_double(gt.compute_squared_distance_3_object()(
                               get(vpm, source(h, tm)), get(vpm, target(h, tm))));
-      by_length[k++] = {std::isfinite(length) ? -length : 0.0,
-                        g == boost::graph_traits<TriangleMesh>::null_face() ? npos : std::size_t(get(fim, g))};
+      by_length[k++] = {std::isfinite(length) ? -length : 0.0, number.face_or_npos(g)};
     }
     // stable_sort: equal lengths keep the order around the face, deterministically.
     std::stable_sort(by_length.begin(), by_length.begin() + k,
                      [](const auto& x, const auto& y) { return x.first < y.first; });
-    typename Arrays::Degenerate_face d{i, {{npos, npos, npos}}};
+    typename Mesh_arrays<TriangleMesh, GeomTraits>::Degenerate_face d{i, {{npos, npos, npos}}};
     for(int j = 0; j < k; ++j)
       d.neighbor[j] = by_length[j].second;
     a.degenerate_faces.push_back(d);
+  }
+}
+
+// Works on any mesh the index maps index, including a Surface_mesh with
+// removed elements (see Element_numbering).
+template <typename ConcurrencyTag, typename TriangleMesh, typename VertexPointMap,
+          typename VertexIndexMap, typename FaceIndexMap, typename GeomTraits>
+Mesh_arrays<TriangleMesh, GeomTraits>
+make_mesh_arrays(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
+                 const GeomTraits& gt)
+{
+  Mesh_arrays<TriangleMesh, GeomTraits> a;
+  const Mesh_numbering<TriangleMesh, VertexIndexMap, FaceIndexMap> number(tm, vim, fim, a);
+  fill_face_arrays<ConcurrencyTag>(tm, vpm, number, gt, a);
+  a.edges.reserve(num_edges(tm));
+  a.edge_table.reserve(num_edges(tm));
+  for(auto e : edges(tm)) {
+    a.edges.push_back(e);
+    number.edge(tm, e, a.edge_table.emplace_back());
   }
   return a;
 }

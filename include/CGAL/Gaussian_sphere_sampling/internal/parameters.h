@@ -65,19 +65,32 @@ sphere_from_parameters(const NamedParameters& np)
   }
 }
 
-template <typename ConcurrencyTag, typename TriangleMesh, typename NamedParameters>
-Mesh_arrays<TriangleMesh, typename Parameter_types<TriangleMesh, NamedParameters>::Geom_traits>
-mesh_arrays_from_parameters(const TriangleMesh& tm, const NamedParameters& np, bool with_edge_table = true)
+template <typename TriangleMesh, typename NamedParameters>
+auto point_map_from_parameters(const TriangleMesh& tm, const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  return choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, tm));
+}
+
+template <typename TriangleMesh, typename NamedParameters>
+typename Parameter_types<TriangleMesh, NamedParameters>::Geom_traits
+geom_traits_from_parameters(const NamedParameters& np)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
   typedef typename Parameter_types<TriangleMesh, NamedParameters>::Geom_traits Geom_traits;
-  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, internal_np::geom_traits));
-  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  return make_mesh_arrays<ConcurrencyTag>(tm, vpm, vim, fim, gt, with_edge_table);
+  return choose_parameter<Geom_traits>(get_parameter(np, internal_np::geom_traits));
+}
+
+template <typename ConcurrencyTag, typename TriangleMesh, typename NamedParameters>
+Mesh_arrays<TriangleMesh, typename Parameter_types<TriangleMesh, NamedParameters>::Geom_traits>
+mesh_arrays_from_parameters(const TriangleMesh& tm, const NamedParameters& np)
+{
+  return make_mesh_arrays<ConcurrencyTag>(tm, point_map_from_parameters(tm, np),
+                                          CGAL::get_initialized_vertex_index_map(tm, np),
+                                          CGAL::get_initialized_face_index_map(tm, np),
+                                          geom_traits_from_parameters<TriangleMesh>(np));
 }
 
 } // namespace internal
