@@ -13,6 +13,7 @@
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_APPROXIMATE_TRIANGLE_MESH_H
 
 #include <CGAL/Gaussian_sphere_sampling/internal/approximation_iteration.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/check_input.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/parameters.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 
@@ -155,6 +156,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
 
   if(!CGAL::is_valid_polygon_mesh(tm))
     throw std::invalid_argument("approximate_triangle_mesh: the input is not a valid polygon mesh");
+  check_finite_points(tm, vpm, "approximate_triangle_mesh");
   Approximation<TriangleMesh, Geom_traits> result;
   make_working_mesh(tm, vpm, result.mesh, result.input_vertices);
   if(has_pinched_vertex(result.mesh))
@@ -373,7 +375,7 @@ with no non-manifold vertex; `false` otherwise (the outputs are written all the
 same).
 
 \throws std::invalid_argument if `tm` has no face, is not a triangle mesh, is
-not a valid polygon mesh or has a non-manifold vertex, if `gauss_sphere_level`
+not a valid polygon mesh, has a non-manifold vertex or a non-finite coordinate, if `gauss_sphere_level`
 exceeds 8, or if `max_normal_deviation` is not positive.
 
 \cgalHeading{Complexity}
