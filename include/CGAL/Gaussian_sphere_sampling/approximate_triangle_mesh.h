@@ -311,8 +311,8 @@ among the ones listed below
     \cgalParamExtra{on coarse inputs one-face partitions are most of what the
                     iterations keep (triceratops: 46 % of the output faces at
                     level 1); with the rule the counts of the paper's Figure 8
-                    are within 0.84 to 1.21 times the paper's (without it, up to
-                    2 times), at a larger
+                    are within 0.82 to 1.17 times the paper's (without it, up to
+                    1.92 times), at a larger
                     Hausdorff distance for the same level (about the same for
                     the same number of vertices), and the normals of one
                     output polygon are within \f$ 2\epsilon \f$ of its Gauss

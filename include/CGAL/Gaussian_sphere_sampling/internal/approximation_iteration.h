@@ -90,7 +90,7 @@ struct Iteration_options
   Collapse_bounds bounds;
   bool merge_single_face_partitions = false;  // the rule after Figure 7 (clean_feature_graph.h)
   // The angle of that rule, in epsilons: 3/4 brought the counts of the
-  // paper's Figure 8 within 0.84 to 1.21 times the paper's (median of seeds 0
+  // paper's Figure 8 within 0.82 to 1.17 times the paper's (median of seeds 0
   // to 4), where 1 left triceratops at 0.72 times at level 1 and 1/2 at 1.6.
   double merge_angle = 0.75;
 };
