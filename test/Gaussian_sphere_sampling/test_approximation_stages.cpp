@@ -2,6 +2,7 @@
 
 #include "test_meshes.h"
 
+#include <CGAL/Gaussian_sphere_sampling/internal/classify_working_mesh.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/partition_faces.h>
 
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -12,22 +13,26 @@ using namespace gss_test;
 
 namespace {
 
+// The working mesh of m classified against a sphere, with its partitions.
 struct Classified
 {
-  GSS::internal::Mesh_arrays<Surface_mesh, K> arrays;
-  std::vector<std::size_t> pierced, degree, partition;
-  std::vector<char> feature;
+  GSS::internal::Working_mesh<Point_3> mesh;
+  std::vector<SM_vertex> input;
+  std::vector<std::size_t> partition;
   std::size_t partitions;
+  std::vector<std::size_t> pierced;
 };
 
 Classified classify(const Surface_mesh& m, std::size_t level, unsigned seed)
 {
   Classified c;
-  c.arrays = GSS::internal::mesh_arrays_from_parameters<CGAL::Sequential_tag>(m, params::default_values());
+  GSS::internal::make_working_mesh(m, get(CGAL::vertex_point, m), c.mesh, c.input);
   CGAL::Random rng(seed);
-  GSS::internal::classify_faces<CGAL::Sequential_tag>(c.arrays, GSS::Gauss_sphere<K>(level, rng), c.pierced);
-  GSS::internal::mark_feature_edges(c.arrays, c.pierced, c.feature, c.degree);
-  c.partitions = GSS::internal::partition_faces(c.arrays, c.feature, c.partition);
+  const GSS::Gauss_sphere<K> sphere(level, rng);
+  GSS::internal::classify_working_mesh<CGAL::Sequential_tag>(c.mesh, sphere);
+  GSS::internal::classify_faces<CGAL::Sequential_tag>(
+    GSS::internal::working_face_normals<CGAL::Sequential_tag, K>(c.mesh), sphere, c.pierced);
+  c.partitions = GSS::internal::partition_faces(c.mesh, c.partition);
   return c;
 }
 
@@ -52,15 +57,15 @@ TEST_CASE("Partitions: the featureless regions of real meshes", "[stages][partit
     for(std::size_t level : {1, 2, 3}) {
       INFO(name << " level " << level);
       const Classified c = classify(m, level, 2);
+      const auto& w = c.mesh;
       std::size_t wrong = 0;
-      for(std::size_t e = 0; e < c.arrays.edge_table.size(); ++e) {
-        const auto& edge = c.arrays.edge_table[e];
-        if(edge.face[1] == GSS::internal::npos)
+      for(GSS::internal::Index k = 0; k < w.corner_vertex.size(); ++k) {
+        if(w.opposite[k] == GSS::internal::nil)
           continue;
-        const bool same = c.partition[edge.face[0]] == c.partition[edge.face[1]];
+        const bool same = c.partition[k / 3] == c.partition[w.opposite[k] / 3];
         // A partition is featureless: a non-feature edge joins, an interior
         // feature edge separates two partitions.
-        wrong += (same == bool(c.feature[e]));
+        wrong += (same == bool(w.feature[k]));
       }
       CHECK(wrong == 0);
       // Each partition pierces one Gauss triangle, and is connected: as many
@@ -73,9 +78,16 @@ TEST_CASE("Partitions: the featureless regions of real meshes", "[stages][partit
         wrong += (id != c.pierced[f]);
       }
       CHECK(wrong == 0);
+      // corner 3 f + k is the k-th halfedge of the f-th face from halfedge(f)
       auto is_cut = m.add_property_map<SM_edge, bool>("e:cut", false).first;
-      for(std::size_t e = 0; e < c.arrays.edges.size(); ++e)
-        put(is_cut, c.arrays.edges[e], c.feature[e] != 0);
+      std::size_t f = 0;
+      for(SM_face face : faces(m)) {
+        std::size_t k = 0;
+        for(auto h : halfedges_around_face(halfedge(face, m), m))
+          if(w.feature[3 * f + k++])
+            put(is_cut, edge(h, m), true);
+        ++f;
+      }
       auto component = m.add_property_map<SM_face, std::size_t>("f:cc", 0).first;
       const std::size_t components = PMP::connected_components(
         m, component, params::edge_is_constrained_map(is_cut));

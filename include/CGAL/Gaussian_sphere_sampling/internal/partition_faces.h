@@ -60,35 +60,11 @@ private:
   std::vector<std::size_t> parent_, size_;
 };
 
-// Fills partition[f] with the partition of face f: faces joined by a chain of
-// non-feature edges share a partition. Partitions are numbered 0, 1, ... in
-// the order of their first face, so that the numbering is deterministic.
-// Returns the number of partitions.
-template <typename TriangleMesh, typename GeomTraits>
-std::size_t partition_faces(const Mesh_arrays<TriangleMesh, GeomTraits>& a,
-                            const std::vector<char>& edge_is_feature,
-                            std::vector<std::size_t>& partition)
-{
-  const std::size_t n = a.faces.size();
-  Union_find sets(n);
-  for(std::size_t e = 0; e < a.edge_table.size(); ++e)
-    if(!edge_is_feature[e])
-      sets.unite(a.edge_table[e].face[0], a.edge_table[e].face[1]);
-
-  std::vector<std::size_t> number_of_root(n, npos);
-  partition.resize(n);
-  std::size_t count = 0;
-  for(std::size_t f = 0; f < n; ++f) {
-    std::size_t& number = number_of_root[sets.find(f)];
-    if(number == npos)
-      number = count++;
-    partition[f] = number;
-  }
-  return count;
-}
-
-// The same on the approximation's working mesh, whose feature flags are by
-// corner: the partitions of an iteration, after its cleanup.
+// Stage 2 of an iteration, after the cleanup: fills partition[f] with the
+// partition of face f of the working mesh, faces joined by a chain of
+// non-feature edges sharing one. Partitions are numbered 0, 1, ... in the order
+// of their first face, so that the numbering is deterministic. Returns the
+// number of partitions.
 template <typename Point>
 std::size_t partition_faces(const Working_mesh<Point>& m, std::vector<std::size_t>& partition)
 {
