@@ -4,6 +4,8 @@ foreach(example detect_features feature_persistence approximate_surface_mesh app
   add_executable(${example} ${example}.cpp)
   gss_program(${example})
 endforeach()
+add_executable(approximate_to_vertex_count approximate_to_vertex_count.cpp)
+gss_program(approximate_to_vertex_count)
 
 if(GSS_BUILD_TESTS)
   add_test(NAME example_detect_features
@@ -26,6 +28,10 @@ if(GSS_BUILD_TESTS)
            COMMAND feature_persistence ${GSS_DATA_DIR}/triceratops.off 3 50)
   set_tests_properties(example_feature_persistence PROPERTIES
     PASS_REGULAR_EXPRESSION "persistent edges: [1-9][0-9]*")
+  add_test(NAME example_approximate_to_vertex_count
+           COMMAND approximate_to_vertex_count ${GSS_DATA_DIR}/fandisk.off 200)
+  set_tests_properties(example_approximate_to_vertex_count PROPERTIES
+    PASS_REGULAR_EXPRESSION "output: 200 vertices, [1-9][0-9]* faces\nHausdorff distance: ")
 endif()
 
 # The command-line tool.

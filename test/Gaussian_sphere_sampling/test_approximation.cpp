@@ -3,6 +3,14 @@
 
 #include "test_meshes.h"
 
+#include <CGAL/Gaussian_sphere_sampling/internal/complete_by_quadrics.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -12,6 +20,7 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/generators.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -324,4 +333,184 @@ TEST_CASE("Meshes the algorithm cannot approximate are refused clearly", "[appro
   pinched.collect_garbage();
   REQUIRE(num_vertices(pinched) == 7);
   CHECK_THROWS_AS(GSS::approximate_triangle_mesh(pinched), std::invalid_argument);
+}
+
+// The error-driven mode (a target vertex count or an error bound) and the
+// edge flips after the triangulation.
+
+namespace {
+
+struct Run
+{
+  Output output;
+  bool target_reached = false;
+  std::size_t reports = 0;
+};
+
+template <typename NP>
+Run approximate_with(const Surface_mesh& m, const NP& np)
+{
+  Run r;
+  Output& o = r.output;
+  o.valid = GSS::approximate_triangle_mesh(
+    m, np.anchors(std::back_inserter(o.anchors)).triangles(std::back_inserter(o.triangles))
+         .anchor_vertices(std::back_inserter(o.anchor_vertices))
+         .visitor([&](const GSS::Approximation_iteration& it) {
+           o.vertices_per_iteration.push_back(it.vertices);
+           r.target_reached = it.target_reached;
+           ++r.reports;
+         }));
+  REQUIRE(PMP::is_polygon_soup_a_polygon_mesh(o.triangles));
+  PMP::polygon_soup_to_polygon_mesh(o.anchors, o.triangles, o.mesh);
+  return r;
+}
+
+double diagonal(const Surface_mesh& m)
+{
+  const CGAL::Bbox_3 b = PMP::bbox(m);
+  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                   CGAL::square(b.zmax() - b.zmin()));
+}
+
+double hausdorff(const Surface_mesh& input, const Surface_mesh& output)
+{
+  return PMP::bounded_error_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(input, output,
+                                                                             1e-4 * diagonal(input));
+}
+
+// The distances from the input vertices to the output: their mean and their
+// largest, what the flips lower.
+std::pair<double, double> vertex_distances(const Surface_mesh& input, const Surface_mesh& output)
+{
+  typedef CGAL::AABB_face_graph_triangle_primitive<Surface_mesh> Primitive;
+  CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(faces(output).first, faces(output).second, output);
+  tree.accelerate_distance_queries();
+  double sum = 0, largest = 0;
+  for(SM_vertex v : vertices(input)) {
+    const double d = std::sqrt(CGAL::to_double(tree.squared_distance(input.point(v))));
+    sum += d;
+    largest = (std::max)(largest, d);
+  }
+  return {sum / double(num_vertices(input)), largest};
+}
+
+// The anchors of the skeleton that the mode locks, as input vertex numbers.
+std::set<std::size_t> skeleton_anchors(const Surface_mesh& m, std::size_t target)
+{
+  typedef GSS::internal::Working_mesh<Point_3> W;
+  W w;
+  std::vector<SM_vertex> vertex_of_input;
+  GSS::internal::make_working_mesh(m, get(CGAL::vertex_point, m), w, vertex_of_input);
+  std::vector<char> is_anchor;
+  std::size_t level = 2;
+  GSS::internal::skeleton_for_target<CGAL::Sequential_tag, K>(w, 0, false, level, target, is_anchor);
+  std::set<std::size_t> s;
+  for(std::size_t v = 0; v < is_anchor.size(); ++v)
+    if(is_anchor[v])
+      s.insert(vertex_of_input[v].idx());
+  return s;
+}
+
+} // namespace
+
+TEST_CASE("The error-driven mode reaches the vertex count and keeps the surface", "[approximation][error_driven]")
+{
+  for(const char* name : {"fandisk.off", "triceratops.off", "elephant.off", "mech-holes-shark.off"}) {
+    const Surface_mesh input = read_data_mesh<Surface_mesh>(name);
+    const bool self_intersects = PMP::does_self_intersect(input);
+    for(double fraction : {0.01, 0.03, 0.10}) {
+      const std::size_t target = std::size_t(std::llround(fraction * double(num_vertices(input))));
+      const std::set<std::size_t> skeleton = skeleton_anchors(input, target);
+      INFO(name << " to " << target << " vertices, skeleton " << skeleton.size());
+      const Run r = approximate_with(input, params::target_number_of_vertices(target));
+      CHECK(r.reports == 1);
+      // Either the count is met exactly, or the skeleton and the validity of
+      // the surface do not allow that few vertices.
+      if(r.target_reached)
+        CHECK(r.output.anchors.size() == target);
+      else
+        CHECK(r.output.anchors.size() > target);
+      check_output(input, r.output, self_intersects);
+      std::set<std::size_t> present;
+      for(SM_vertex v : r.output.anchor_vertices)
+        present.insert(v.idx());
+      CHECK(std::includes(present.begin(), present.end(), skeleton.begin(), skeleton.end()));
+    }
+  }
+}
+
+TEST_CASE("The error-driven mode is closer to the input than the paper's at the same count",
+          "[approximation][error_driven]")
+{
+  for(const char* name : {"fandisk.off", "triceratops.off", "elephant.off", "mech-holes-shark.off"})
+    for(std::size_t level : {2, 3}) {
+      const Surface_mesh input = read_data_mesh<Surface_mesh>(name);
+      const Output paper = approximate(input, level, 0);
+      const Run ours = approximate_with(input, params::target_number_of_vertices(paper.anchors.size()));
+      const double h_paper = hausdorff(input, paper.mesh), h_ours = hausdorff(input, ours.output.mesh);
+      INFO(name << " level " << level << ": " << paper.anchors.size() << " vertices, Hausdorff paper " << h_paper
+                << ", error-driven " << h_ours);
+      CHECK(ours.target_reached);
+      CHECK(ours.output.anchors.size() == paper.anchors.size());
+      CHECK(h_ours < h_paper);
+    }
+}
+
+TEST_CASE("The flips lower the distance to the input vertices and raise no maximum", "[approximation][flips]")
+{
+  for(const char* name : {"fandisk.off", "triceratops.off", "elephant.off", "mech-holes-shark.off"}) {
+    const Surface_mesh input = read_data_mesh<Surface_mesh>(name);
+    const bool self_intersects = PMP::does_self_intersect(input);
+    const double tolerance = 1e-4 * diagonal(input);  // that of the bounded Hausdorff distance
+    for(double fraction : {0.01, 0.03, 0.10}) {
+      const std::size_t target = std::size_t(std::llround(fraction * double(num_vertices(input))));
+      const Run flipped = approximate_with(input, params::target_number_of_vertices(target));
+      const Run unflipped = approximate_with(input, params::target_number_of_vertices(target).flip_edges(false));
+      const auto [mean_flipped, max_flipped] = vertex_distances(input, flipped.output.mesh);
+      const auto [mean_unflipped, max_unflipped] = vertex_distances(input, unflipped.output.mesh);
+      const double h_flipped = hausdorff(input, flipped.output.mesh), h_unflipped = hausdorff(input, unflipped.output.mesh);
+      INFO(name << " at " << target << " vertices: mean " << mean_unflipped << " -> " << mean_flipped << ", max "
+                << max_unflipped << " -> " << max_flipped << ", Hausdorff " << h_unflipped << " -> " << h_flipped);
+      check_output(input, flipped.output, self_intersects);
+      CHECK(flipped.output.anchors == unflipped.output.anchors);
+      CHECK(flipped.output.triangles != unflipped.output.triangles);  // some flip was made
+      CHECK(mean_flipped < mean_unflipped);
+      CHECK(max_flipped <= max_unflipped);
+      CHECK(h_flipped <= h_unflipped + 2 * tolerance);
+    }
+    // In the paper's mode too: the same vertices, the triangles flipped.
+    const Output flipped = approximate(input, 2, 0);
+    Output unflipped;
+    REQUIRE(GSS::approximate_triangle_mesh(input, params::gauss_sphere_level(2).flip_edges(false)
+                                                    .anchors(std::back_inserter(unflipped.anchors))
+                                                    .triangles(std::back_inserter(unflipped.triangles))));
+    PMP::polygon_soup_to_polygon_mesh(unflipped.anchors, unflipped.triangles, unflipped.mesh);
+    CHECK(flipped.anchors == unflipped.anchors);
+    CHECK(flipped.triangles.size() == unflipped.triangles.size());
+    CHECK(vertex_distances(input, flipped.mesh).first <= vertex_distances(input, unflipped.mesh).first);
+  }
+}
+
+TEST_CASE("The error-driven mode: a target below the skeleton, an error bound, bad values",
+          "[approximation][error_driven]")
+{
+  const Surface_mesh input = read_data_mesh<Surface_mesh>("fandisk.off");
+  // The skeleton of level 0 alone has more than 4 vertices: the smallest valid
+  // result is given, and said to miss the target.
+  const Run few = approximate_with(input, params::target_number_of_vertices(4));
+  CHECK_FALSE(few.target_reached);
+  CHECK(few.output.anchors.size() > 4);
+  check_output(input, few.output, false);
+  // The error bound alone: a tighter one keeps more vertices.
+  const double d = diagonal(input);
+  const Run loose = approximate_with(input, params::max_error(0.01 * d));
+  const Run tight = approximate_with(input, params::max_error(0.001 * d));
+  INFO("vertices at 1 % and 0.1 % of the diagonal: " << loose.output.anchors.size() << ", "
+                                                      << tight.output.anchors.size());
+  CHECK(loose.target_reached);
+  CHECK(tight.target_reached);
+  CHECK(loose.output.anchors.size() < tight.output.anchors.size());
+  check_output(input, tight.output, false);
+  CHECK_THROWS_AS(GSS::approximate_triangle_mesh(input, params::target_number_of_vertices(0)), std::invalid_argument);
+  CHECK_THROWS_AS(GSS::approximate_triangle_mesh(input, params::max_error(-1.0)), std::invalid_argument);
 }

@@ -13,6 +13,8 @@
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_APPROXIMATE_TRIANGLE_MESH_H
 
 #include <CGAL/Gaussian_sphere_sampling/internal/approximation_iteration.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/complete_by_quadrics.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/flip_edges.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/parameters.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 
@@ -27,6 +29,7 @@
 #include <cstddef>
 #include <iostream>
 #include <iterator>
+#include <limits>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
@@ -56,7 +59,8 @@ struct Approximation_iteration
   double seconds_cleanup;         ///< of which partition cleanup and feature vertices
   double seconds_triangulation;   ///< of which wiring and triangulation (flooding and contraction)
   double seconds_repair;          ///< of which the self-intersection test and repair
-  std::size_t partitions;         ///< featureless regions after the cleanup of Figure 7
+  std::size_t partitions;         ///< featureless regions after the cleanup of Figure 7 (0 in the
+                                  ///< error-driven mode, which does not form them)
   bool last;                      ///< whether this is the last iteration
   bool converged;                 ///< on the last iteration: whether the vertex set converged (`false` when
                                   ///< `number_of_iterations` stopped the iterations first)
@@ -141,7 +145,20 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
   if(!CGAL::is_triangle_mesh(tm))
     throw std::invalid_argument("approximate_triangle_mesh: the input must be a triangle mesh");
 
+  using parameters::is_default_parameter;
   const std::size_t level = approximation_level<Geom_traits>(np);
+  const bool level_given = !is_default_parameter<NamedParameters, internal_np::gauss_sphere_level_t>::value ||
+                           !is_default_parameter<NamedParameters, internal_np::max_normal_deviation_t>::value;
+  const bool error_driven = !is_default_parameter<NamedParameters, internal_np::target_number_of_vertices_t>::value ||
+                            !is_default_parameter<NamedParameters, internal_np::max_error_t>::value;
+  const std::size_t target = choose_parameter(get_parameter(np, internal_np::target_number_of_vertices), std::size_t(0));
+  const double error_bound =
+    choose_parameter(get_parameter(np, internal_np::max_error), (std::numeric_limits<double>::infinity)());
+  if(error_driven && !is_default_parameter<NamedParameters, internal_np::target_number_of_vertices_t>::value &&
+     target == 0)
+    throw std::invalid_argument("approximate_triangle_mesh: target_number_of_vertices must be positive");
+  if(!(error_bound >= 0))
+    throw std::invalid_argument("approximate_triangle_mesh: max_error must be a nonnegative distance");
   const std::size_t max_iterations =
     choose_parameter(get_parameter(np, internal_np::number_of_iterations), default_max_iterations);
   const double min_removed =
@@ -160,6 +177,41 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
   if(has_pinched_vertex(result.mesh))
     throw std::invalid_argument("approximate_triangle_mesh: the input has non-manifold vertices");
 
+  const bool flip = choose_parameter(get_parameter(np, internal_np::flip_edges), true);
+  // The input, numbered by input number, against which the flips measure.
+  Working_mesh<typename Geom_traits::Point_3> input_mesh;
+  if(flip)
+    input_mesh = result.mesh;
+  auto flip_pass = [&]() {
+    if(flip)
+      flip_edges<ConcurrencyTag>(result.mesh, input_mesh);
+  };
+
+  if(error_driven) {
+    CGAL::Real_timer timer;
+    timer.start();
+    Completion_settings settings;
+    settings.target_vertices = target;
+    settings.max_error = error_bound;
+    std::vector<char> is_anchor;
+    std::size_t skeleton_level = level_given ? level : default_gauss_sphere_level;
+    const Skeleton_statistics skeleton = skeleton_for_target<ConcurrencyTag, Geom_traits>(
+      result.mesh, random_seed(np), level_given, skeleton_level, target, is_anchor);
+    const double seconds_cleanup = timer.time();
+    const Completion_statistics c = complete_by_quadrics<ConcurrencyTag>(result.mesh, std::move(is_anchor), settings);
+    flip_pass();
+    const Approximation_iteration report{1, result.mesh.number_of_vertices(), result.mesh.number_of_faces(),
+                                         skeleton.feature_edges, skeleton.anchors.feature_vertices,
+                                         skeleton.anchors.boundary_corners + skeleton.anchors.promoted, 0,
+                                         c.repair_rounds, timer.time(), 0, seconds_cleanup, c.seconds_collapses,
+                                         c.seconds_repair, 0, true, true, c.target_reached};
+    visitor(report);
+    if(verbose > 0)
+      std::cerr << "error-driven: " << report.vertices << " vertices, " << report.faces << " faces, "
+                << report.seconds << " s" << (c.target_reached ? "" : ", target not reached") << "\n";
+    return result;
+  }
+
   CGAL::Random rng(random_seed(np));
   Gauss_sphere<Geom_traits> sphere(level, rng);
   const Collapse_bounds bounds;
@@ -177,6 +229,9 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     const std::size_t removed = before - live_vertices;
     const bool converged = removed == 0 || double(removed) < min_removed * double(before);
     const bool last = converged || i == max_iterations;
+    // The flips belong to the last iteration's report (its time includes them).
+    if(last)
+      flip_pass();
     const Approximation_iteration report{i, live_vertices, result.mesh.number_of_faces(),
                                          s.feature_edges, s.anchors.feature_vertices,
                                          s.anchors.boundary_corners + s.anchors.promoted + s.contraction.unreached,
@@ -235,6 +290,25 @@ removal would break the link condition, or reverse or flatten a face, is kept;
 where the output of an iteration intersects itself, the vertices around the
 intersecting faces are kept and the iteration's triangulation is redone.
 
+<b>Two modes.</b> With `gauss_sphere_level` or `max_normal_deviation` alone
+(or no parameter), the function runs the paper's Algorithm 1 as described
+above: the level decides the number of vertices. With
+`target_number_of_vertices` or `max_error`, it runs the error-driven mode
+instead: one pass on the input, in which the Gauss sphere gives the skeleton
+(the feature vertices and boundary corners of the level after the cleanup,
+which are kept, and the feature chains between them, which stay polylines
+whose vertices are removed only along the chain) and the other vertices are
+removed by half-edge collapses in the order of Garland and Heckbert's plane
+quadrics, the surviving endpoint keeping its input point. The collapses stop
+at `target_number_of_vertices` vertices or when every collapse left would
+exceed `max_error` or break the surface. Besides the checks of the paper's mode, no face may
+turn by more than 45 degrees from the input face it descends from. The
+visitor is called once, with `Approximation_iteration::target_reached`
+telling whether the count was met: it is not when the skeleton and the
+validity of the surface leave more vertices. In both modes, the edges of the
+result are then flipped where this brings the surface closer to the input
+(`flip_edges`).
+
 The results are given through the output iterators of the named parameters
 `anchors`, `triangles` and `anchor_vertices`; `approximate_triangle_mesh_into()`
 writes them into a mesh instead.
@@ -273,6 +347,49 @@ among the ones listed below
     \cgalParamDefault{100}
     \cgalParamExtra{the iterations stop earlier, at the first one that removes
                     no vertex; with 0 the output is the input}
+  \cgalParamNEnd
+  \cgalParamNBegin{target_number_of_vertices}
+    \cgalParamDescription{switches on the error-driven mode and gives the
+                          number of output vertices}
+    \cgalParamType{`std::size_t`, positive}
+    \cgalParamDefault{unused: the paper's mode}
+    \cgalParamExtra{the skeleton's level is `gauss_sphere_level` or
+                    `max_normal_deviation` if one is given; otherwise the
+                    first level from 2 down to 0 whose skeleton has at most
+                    half of the target's vertices. When the skeleton, the
+                    boundaries and the validity checks leave more vertices,
+                    the smallest valid result is given and the visitor's
+                    `target_reached` is `false`.}
+  \cgalParamNEnd
+  \cgalParamNBegin{max_error}
+    \cgalParamDescription{switches on the error-driven mode, which then makes
+                          no collapse whose quadric error exceeds this
+                          distance (the collapses are still ordered by the
+                          quadric cost, the area-weighted sum of squared
+                          distances): the error of a collapse
+                          \f$ v \to u \f$ is the area-weighted root mean
+                          square of the distances from \f$ u \f$ to the planes
+                          of the input faces gathered into \f$ v \f$ (the
+                          planes through boundary and feature edges counted in
+                          the sum, not in the area)}
+    \cgalParamType{`double`, in the units of the mesh, nonnegative}
+    \cgalParamDefault{unbounded}
+    \cgalParamExtra{a mean over planes, not a bound of the Hausdorff
+                    distance: the distance of the output to the input may
+                    exceed it. With both parameters, the collapses stop at
+                    whichever comes first; `target_reached` is then `false`
+                    if the error bound stopped them above the target.}
+  \cgalParamNEnd
+  \cgalParamNBegin{flip_edges}
+    \cgalParamDescription{after the last iteration (or the error-driven
+                          pass), flips each edge that is not a feature or
+                          boundary edge when the input vertices covered by its
+                          two faces get closer to the surface in sum, none
+                          farther than the farthest was, and no face is
+                          reversed, folded or made to intersect another}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+    \cgalParamExtra{the output vertices are the same either way}
   \cgalParamNEnd
   \cgalParamNBegin{random_seed}
     \cgalParamDescription{the seed of the sequence of orientations of the Gauss
@@ -331,7 +448,8 @@ same).
 
 \throws std::invalid_argument if `tm` has no face, is not a triangle mesh, is
 not a valid polygon mesh or has a non-manifold vertex, if `gauss_sphere_level`
-exceeds 8, or if `max_normal_deviation` is not positive.
+exceeds 8, if `max_normal_deviation` is not positive, if
+`target_number_of_vertices` is 0 or if `max_error` is negative.
 
 \cgalHeading{Complexity}
 Each iteration is `O(n log n)` in the number `n` of vertices of its input for
@@ -381,7 +499,8 @@ its point type by `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()
 \param output the mesh that receives the approximation; it may not be `tm`
 \param np an optional sequence of the named parameters of
 `approximate_triangle_mesh()`: `gauss_sphere_level`, `max_normal_deviation`,
-`number_of_iterations`, `random_seed`, `visitor`, `verbose_level`,
+`number_of_iterations`, `target_number_of_vertices`, `max_error`, `flip_edges`,
+`random_seed`, `visitor`, `verbose_level`,
 `vertex_point_map` and `geom_traits`, with the same meanings and defaults
 (`anchors`, `triangles` and `anchor_vertices` are ignored)
 

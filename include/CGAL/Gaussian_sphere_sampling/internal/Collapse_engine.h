@@ -49,6 +49,13 @@ struct Collapse_bounds
   // Angle (degrees) between the normal of a face after and before the
   // collapse; 90 forbids reversal only.
   double max_normal_change_degrees = 90;
+  // Optionally, the normal of the input face each face descends from (the
+  // working mesh keeps face numbers until compact()), and the largest angle
+  // (degrees) a face may turn away from it over all the collapses: the bound
+  // of one collapse alone lets a face drift step by step. A null vector (a
+  // degenerate input face) imposes nothing.
+  const std::vector<std::array<double, 3>>* reference_normals = nullptr;
+  double max_reference_normal_degrees = 45;
 };
 
 template <typename Point>
@@ -65,6 +72,9 @@ public:
     fold_cosine_ = std::cos(bounds.max_fold_degrees * 3.14159265358979323846 / 180);
     change_cosine_ = std::cos(bounds.max_normal_change_degrees * 3.14159265358979323846 / 180);
     min_sine_ = bounds.min_sine;
+    reference_ = bounds.reference_normals;
+    reference_cosine_ = std::cos(bounds.max_reference_normal_degrees * 3.14159265358979323846 / 180);
+    CGAL_precondition(reference_ == nullptr || reference_->size() == m.number_of_faces());
   }
 
   Working_mesh<Point>& mesh() { return m_; }
@@ -162,6 +172,11 @@ public:
       const double nb = norm(r.old_normal), na = norm(r.new_normal);
       if(!(dot(r.old_normal, r.new_normal) > change_cosine_ * nb * na))
         return false;
+      if(reference_ != nullptr) {
+        const Vec& n = (*reference_)[f];
+        if(dot(n, n) > 0 && !(dot(n, r.new_normal) > reference_cosine_ * norm(n) * na))
+          return false;
+      }
       const Point& pa = m_.point[a];
       const Point& pb = m_.point[b];
       const double longest = (std::max)({sq(pu, pa), sq(pu, pb), sq(pa, pb)});
@@ -332,7 +347,8 @@ private:
   std::vector<char> changed_;
   std::vector<Around> around_;
   std::vector<Index> ring_, renamed_;
-  double fold_cosine_, change_cosine_, min_sine_;
+  double fold_cosine_, change_cosine_, min_sine_, reference_cosine_;
+  const std::vector<Vec>* reference_;
   bool folded_ = false;
   std::size_t collapses_ = 0;
 };

@@ -80,12 +80,11 @@ bool faces_intersect(const Working_mesh<Point>& w, Index f, Index g)
 }
 
 // The vertices of the faces that intersect, where at least one of the two
-// faces was changed by a collapse.
-template <typename ConcurrencyTag, typename Point>
-std::vector<Index> vertices_of_new_intersections(const Collapse_engine<Point>& engine)
+// faces is changed (changed(f), for a face f of w).
+template <typename ConcurrencyTag, typename Point, typename Changed>
+std::vector<Index> vertices_of_new_intersections(const Working_mesh<Point>& w, const Changed& changed_face)
 {
   typedef CGAL::Box_intersection_d::Box_with_info_d<double, 3, Index> Box;
-  const Working_mesh<Point>& w = engine.mesh();
   std::vector<Box> changed, all;
   for(Index f = 0; f < w.number_of_faces(); ++f) {
     if(w.face_removed[f])
@@ -93,14 +92,14 @@ std::vector<Index> vertices_of_new_intersections(const Collapse_engine<Point>& e
     const CGAL::Bbox_3 b = w.point[w.corner_vertex[3 * f]].bbox() + w.point[w.corner_vertex[3 * f + 1]].bbox() +
                            w.point[w.corner_vertex[3 * f + 2]].bbox();
     all.emplace_back(b, f);
-    if(engine.changed(f))
+    if(changed_face(f))
       changed.emplace_back(b, f);
   }
   std::vector<Index> result;
   auto report = [&](const Box& x, const Box& y) {
     const Index f = x.info(), g = y.info();
     // A pair of two changed faces comes twice: keep one.
-    if(f == g || (engine.changed(g) && g < f) || !faces_intersect(w, f, g))
+    if(f == g || (changed_face(g) && g < f) || !faces_intersect(w, f, g))
       return;
     for(Index k = 0; k < 3; ++k) {
       result.push_back(w.corner_vertex[3 * f + k]);
@@ -110,6 +109,13 @@ std::vector<Index> vertices_of_new_intersections(const Collapse_engine<Point>& e
   if(!changed.empty())
     CGAL::box_intersection_d(changed.begin(), changed.end(), all.begin(), all.end(), report);
   return result;
+}
+
+// The same, for the faces that the engine's collapses changed.
+template <typename ConcurrencyTag, typename Point>
+std::vector<Index> vertices_of_new_intersections(const Collapse_engine<Point>& engine)
+{
+  return vertices_of_new_intersections<ConcurrencyTag>(engine.mesh(), [&](Index f) { return engine.changed(f); });
 }
 
 // Marks as anchors every vertex of the cells of `corners` (the vertices that

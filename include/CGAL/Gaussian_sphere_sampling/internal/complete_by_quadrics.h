@@ -1,0 +1,371 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// All rights reserved.
+//
+// This file is part of the Gaussian_sphere_sampling package, proposed for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Gaussian_sphere_sampling authors
+//
+// The error-driven mode, the collapse engine's second ordering policy: the
+// Gauss sphere gives the skeleton (the feature vertices and the boundary
+// corners of one level, with the feature chains between them), and the other
+// vertices are removed by half-edge collapses in the order of Garland and
+// Heckbert's quadric error, down to a vertex count or up to an error bound.
+// Each collapse v -> u keeps u's point, so the output vertices are input
+// vertices, bit for bit, as in the paper's mode.
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COMPLETE_BY_QUADRICS_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COMPLETE_BY_QUADRICS_H
+
+#include <CGAL/Gaussian_sphere_sampling/Gauss_sphere.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Feature_graph.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/classify_working_mesh.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/clean_feature_graph.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/repair_self_intersections.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/select_anchors.h>
+
+#include <CGAL/Random.h>
+#include <CGAL/Real_timer.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Gaussian_sphere_sampling {
+namespace internal {
+
+// A plane quadric: the sum of weight * (signed distance to a plane)^2, as a
+// symmetric 4x4 form, and the area that its face planes carry.
+struct Quadric
+{
+  double xx = 0, xy = 0, xz = 0, xw = 0, yy = 0, yz = 0, yw = 0, zz = 0, zw = 0, ww = 0;
+  double area = 0;
+
+  // The plane n.p + d = 0, n a unit vector.
+  void add_plane(double nx, double ny, double nz, double d, double weight)
+  {
+    xx += weight * nx * nx; xy += weight * nx * ny; xz += weight * nx * nz; xw += weight * nx * d;
+    yy += weight * ny * ny; yz += weight * ny * nz; yw += weight * ny * d;
+    zz += weight * nz * nz; zw += weight * nz * d;
+    ww += weight * d * d;
+  }
+  Quadric& operator+=(const Quadric& q)
+  {
+    xx += q.xx; xy += q.xy; xz += q.xz; xw += q.xw; yy += q.yy; yz += q.yz; yw += q.yw;
+    zz += q.zz; zw += q.zw; ww += q.ww; area += q.area;
+    return *this;
+  }
+  double operator()(double x, double y, double z) const
+  {
+    const double e = xx * x * x + yy * y * y + zz * z * z + 2 * (xy * x * y + xz * x * z + yz * y * z) +
+                     2 * (xw * x + yw * y + zw * z) + ww;
+    return (std::max)(e, 0.0);  // rounding may take a sum of squares below zero
+  }
+};
+
+// The quadric of each vertex of m: the planes of its faces weighted by their
+// area, and through each boundary or feature edge a plane perpendicular to
+// the face, weighted by the edge's squared length, so that moving such an
+// edge away from its line costs as much as a face of its size.
+template <typename Point>
+std::vector<Quadric> vertex_quadrics(const Working_mesh<Point>& m)
+{
+  std::vector<Quadric> q(m.number_of_vertices());
+  auto P = [&](Index v) {
+    const Point& p = m.point[v];
+    return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  };
+  for(Index f = 0; f < m.number_of_faces(); ++f) {
+    if(m.face_removed[f])
+      continue;
+    const std::array<double, 3> a = P(m.corner_vertex[3 * f]), b = P(m.corner_vertex[3 * f + 1]),
+                                c = P(m.corner_vertex[3 * f + 2]);
+    const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
+    const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
+    double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    const double length = std::sqrt(nx * nx + ny * ny + nz * nz);
+    if(!(length > 0))
+      continue;  // a degenerate face has no plane
+    nx /= length;
+    ny /= length;
+    nz /= length;
+    Quadric face;
+    face.area = length / 2;
+    face.add_plane(nx, ny, nz, -(nx * a[0] + ny * a[1] + nz * a[2]), face.area);
+    for(Index k = 0; k < 3; ++k)
+      q[m.corner_vertex[3 * f + k]] += face;
+    for(Index k = 0; k < 3; ++k) {
+      const Index c0 = 3 * f + k;
+      if(!m.feature[c0] && !m.is_border(c0))
+        continue;
+      const std::array<double, 3> p = P(m.vertex(c0)), r = P(m.target(c0));
+      const double ex = r[0] - p[0], ey = r[1] - p[1], ez = r[2] - p[2];
+      double px = ey * nz - ez * ny, py = ez * nx - ex * nz, pz = ex * ny - ey * nx;
+      const double pl = std::sqrt(px * px + py * py + pz * pz);
+      if(!(pl > 0))
+        continue;
+      px /= pl;
+      py /= pl;
+      pz /= pl;
+      Quadric edge;
+      edge.add_plane(px, py, pz, -(px * p[0] + py * p[1] + pz * p[2]), ex * ex + ey * ey + ez * ez);
+      q[m.vertex(c0)] += edge;
+      q[m.target(c0)] += edge;
+    }
+  }
+  return q;
+}
+
+// The cost of moving the vertex of quadric q to p, which orders the
+// collapses: the area-weighted sum of its squared distances (Garland and
+// Heckbert's). Measured on fandisk at 1, 3 and 10 % of the vertices, it gives
+// 0.73x, 0.55x and 0.94x the Hausdorff distance and 0.67x, 0.50x, 0.83x the
+// mean distance of the same order normalized by the area (quadric_error
+// below), which lets large clusters grow first.
+template <typename Point>
+double quadric_cost(const Quadric& q, const Point& p)
+{
+  return q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+}
+
+// The error of moving the vertex of quadric q to p, in mesh units: the
+// area-weighted root mean square distance from p to the planes of the input
+// faces gathered into q (constraint planes included in the sum, not in the
+// area). It is zero for a vertex of a flat region and bounds no distance to
+// the surface itself (a vertex far from every plane may be near the surface
+// elsewhere and conversely).
+template <typename Point>
+double quadric_error(const Quadric& q, const Point& p)
+{
+  const double e = q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  return q.area > 0 ? std::sqrt(e / q.area) : std::sqrt(e);
+}
+
+struct Skeleton_statistics
+{
+  std::size_t feature_edges = 0;
+  Cleanup_statistics cleanup;
+  Anchor_statistics anchors;
+  std::size_t anchor_count = 0;
+};
+
+// The skeleton of the error-driven mode on the input working mesh, as the
+// paper's first iteration has it: classification at the sphere's level,
+// cleanup of Figure 7, feature vertices and boundary corners. Leaves the
+// feature flags of the cleaned graph in m.
+template <typename ConcurrencyTag, typename GeomTraits, typename Point>
+Skeleton_statistics quadric_skeleton(Working_mesh<Point>& m, const Gauss_sphere<GeomTraits>& sphere,
+                                     std::vector<char>& is_anchor)
+{
+  Skeleton_statistics s;
+  s.feature_edges = classify_working_mesh<ConcurrencyTag>(m, sphere);
+  Feature_graph<Point> g(m);
+  s.cleanup = clean_feature_graph(g);
+  s.anchors = select_anchors(g, is_anchor, sphere.epsilon());
+  s.anchor_count = std::size_t(std::count(is_anchor.begin(), is_anchor.end(), 1));
+  return s;
+}
+
+// The skeleton at `level` if level_given; else, from `level` down to 0, the
+// first skeleton that takes at most half of `target` (all of it when target is
+// 0), so that the quadrics place half of the vertices at least. Each level's
+// sphere is in the orientation of `seed`. Returns the level used in `level`.
+template <typename ConcurrencyTag, typename GeomTraits, typename Point>
+Skeleton_statistics skeleton_for_target(Working_mesh<Point>& m, unsigned int seed, bool level_given,
+                                        std::size_t& level, std::size_t target, std::vector<char>& is_anchor)
+{
+  for(;; --level) {
+    CGAL::Random rng(seed);
+    const Gauss_sphere<GeomTraits> sphere(level, rng);
+    const Skeleton_statistics s = quadric_skeleton<ConcurrencyTag>(m, sphere, is_anchor);
+    if(level_given || level == 0 || target == 0 || 2 * s.anchor_count <= target)
+      return s;
+  }
+}
+
+struct Completion_settings
+{
+  std::size_t target_vertices = 0;  // 0: no target
+  double max_error = (std::numeric_limits<double>::infinity)();
+  double max_normal_degrees = 45;   // between a face and the input face it descends from
+};
+
+struct Completion_statistics
+{
+  std::size_t collapses = 0;
+  std::size_t vertices = 0;        // after the completion
+  std::size_t repair_rounds = 0;
+  bool target_reached = true;
+  double seconds_collapses = 0, seconds_repair = 0;
+};
+
+// The collapses of the error-driven mode on m (the input working mesh, with
+// the skeleton's feature flags), the anchors of `locked` kept, in the order
+// of quadric_cost(). Stops when settings.target_vertices remain or when no
+// valid collapse is left whose quadric_error() is within settings.max_error.
+// Works on m in place and does not compact it.
+template <typename Point>
+Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::vector<Quadric> q,
+                                           const std::vector<char>& locked, const Completion_settings& settings)
+{
+  Working_mesh<Point>& m = engine.mesh();
+  const std::size_t n = m.number_of_vertices();
+  Completion_statistics stats;
+  // Whether a vertex is on a feature chain or the boundary does not change
+  // (merged edges stay features), so it is read once.
+  std::vector<char> on_chain(n, 0);
+  for(Index c = 0; c < m.corner_vertex.size(); ++c)
+    if(!m.face_removed[face_of(c)] && (m.feature[c] || m.is_border(c))) {
+      on_chain[m.vertex(c)] = 1;
+      on_chain[m.target(c)] = 1;
+    }
+  std::size_t live = 0;
+  for(Index v = 0; v < n; ++v)
+    live += m.vertex_corner[v] != nil;
+
+  struct Entry
+  {
+    double cost;
+    Index v, rank;
+    std::uint32_t version;
+    bool operator<(const Entry& e) const { return cost > e.cost || (cost == e.cost && v > e.v); }  // a min-heap
+  };
+  std::vector<std::uint32_t> version(n, 0);
+  std::vector<Entry> heap;
+  std::vector<std::pair<double, Index>> candidates;
+  // The targets v may collapse into, by increasing error: a chain vertex only
+  // along its chain, so that chains stay polylines and boundaries boundaries.
+  auto find_candidates = [&](Index v) {
+    candidates.clear();
+    m.for_each_neighbor(v, [&](Index u, Index c) {
+      if(!on_chain[v] || m.feature[c] || m.is_border(c))
+        candidates.emplace_back(quadric_cost(q[v], m.point[u]), u);
+    });
+    std::sort(candidates.begin(), candidates.end());
+  };
+  auto push_best = [&](Index v) {
+    if(locked[v] || m.vertex_corner[v] == nil)
+      return;
+    double best = (std::numeric_limits<double>::infinity)();
+    m.for_each_neighbor(v, [&](Index u, Index c) {
+      if(!on_chain[v] || m.feature[c] || m.is_border(c))
+        best = (std::min)(best, quadric_cost(q[v], m.point[u]));
+    });
+    if(best < (std::numeric_limits<double>::infinity)()) {
+      heap.push_back({best, v, 0, version[v]});
+      std::push_heap(heap.begin(), heap.end());
+    }
+  };
+  for(Index v = 0; v < n; ++v)
+    push_best(v);
+  std::vector<Index> ring;
+  const std::size_t target = settings.target_vertices;
+  while(!heap.empty() && (target == 0 || live > target)) {
+    const Entry e = heap.front();
+    std::pop_heap(heap.begin(), heap.end());
+    heap.pop_back();
+    if(m.vertex_corner[e.v] == nil || e.version != version[e.v])
+      continue;
+    find_candidates(e.v);
+    if(e.rank >= candidates.size())
+      continue;
+    const Index u = candidates[e.rank].second;
+    // The further candidates of v have the same area and a higher cost, so
+    // a higher error too: v waits for a change of its neighbourhood.
+    if(quadric_error(q[e.v], m.point[u]) > settings.max_error)
+      continue;
+    if(!engine.try_collapse(e.v, u)) {
+      if(e.rank + 1 < candidates.size()) {
+        heap.push_back({candidates[e.rank + 1].first, e.v, e.rank + 1, e.version});
+        std::push_heap(heap.begin(), heap.end());
+      }
+      continue;
+    }
+    q[u] += q[e.v];
+    --live;
+    ++stats.collapses;
+    // Every vertex whose neighbours or quadric changed: u and its ring.
+    ring.clear();
+    m.for_each_neighbor(u, [&](Index w, Index) { ring.push_back(w); });
+    ++version[u];
+    push_best(u);
+    for(Index w : ring) {
+      ++version[w];
+      push_best(w);
+    }
+  }
+  stats.vertices = live;
+  stats.target_reached = target == 0 ? true : live <= target;
+  return stats;
+}
+
+// The normals of the faces of m, unnormalized, for the engine's reference
+// normals.
+template <typename Point>
+std::vector<std::array<double, 3>> face_normals_of(const Working_mesh<Point>& m)
+{
+  std::vector<std::array<double, 3>> normals(m.number_of_faces());
+  for(Index f = 0; f < m.number_of_faces(); ++f) {
+    const auto n = CGAL::cross_product(m.point[m.corner_vertex[3 * f + 1]] - m.point[m.corner_vertex[3 * f]],
+                                       m.point[m.corner_vertex[3 * f + 2]] - m.point[m.corner_vertex[3 * f]]);
+    normals[f] = {{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())}};
+  }
+  return normals;
+}
+
+// The whole error-driven pass on m, the input working mesh with the
+// skeleton's feature flags and anchors: collapses, then, where the result
+// intersects itself, the cells of the faces involved are kept and the
+// collapses redone from the input; compacts m at the end.
+template <typename ConcurrencyTag, typename Point>
+Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<char> locked,
+                                           const Completion_settings& settings)
+{
+  CGAL::Real_timer timer;
+  const Working_mesh<Point> input = m;
+  const std::vector<Quadric> q = vertex_quadrics(input);
+  const std::vector<std::array<double, 3>> normals = face_normals_of(input);
+  Collapse_bounds bounds;
+  bounds.reference_normals = &normals;
+  bounds.max_reference_normal_degrees = settings.max_normal_degrees;
+  Completion_statistics stats;
+  for(;;) {
+    timer.reset();
+    timer.start();
+    Collapse_engine<Point> engine(m, bounds);
+    const std::size_t rounds = stats.repair_rounds;
+    const double seconds_repair = stats.seconds_repair;
+    stats = collapse_by_quadrics(engine, q, locked, settings);
+    stats.repair_rounds = rounds;
+    stats.seconds_collapses = timer.time();
+    timer.reset();
+    const std::vector<Index> corners = vertices_of_new_intersections<ConcurrencyTag>(engine);
+    const std::size_t added = corners.empty() ? 0 : keep_cells(engine.collapsed_into(), corners, locked);
+    stats.seconds_repair = seconds_repair + timer.time();
+    if(corners.empty())
+      break;
+    ++stats.repair_rounds;
+    if(added == 0)
+      break;
+    m = input;
+  }
+  m.compact();
+  return stats;
+}
+
+} // namespace internal
+} // namespace Gaussian_sphere_sampling
+} // namespace CGAL
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COMPLETE_BY_QUADRICS_H

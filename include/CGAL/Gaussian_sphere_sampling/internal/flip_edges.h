@@ -1,0 +1,384 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// All rights reserved.
+//
+// This file is part of the Gaussian_sphere_sampling package, proposed for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Gaussian_sphere_sampling authors
+//
+// The error-reducing edge flips after the triangulation, in both modes: the
+// output vertices are chosen, and flipping the diagonal of two faces changes
+// only which of them are joined, so a flip that brings the surface closer to
+// the input vertices it covers is a free gain. Each input vertex is given to
+// one output face, the nearest among the faces around the output vertex
+// nearest to it along the input's edges; a flip is made when the input
+// vertices of its two faces get a lower sum of distances and no higher
+// maximum, until no flip improves.
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FLIP_EDGES_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FLIP_EDGES_H
+
+#include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/repair_self_intersections.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <deque>
+#include <vector>
+
+namespace CGAL {
+namespace Gaussian_sphere_sampling {
+namespace internal {
+
+typedef std::array<double, 3> Vec3;
+
+inline Vec3 sub3(const Vec3& a, const Vec3& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
+inline double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross3(const Vec3& a, const Vec3& b)
+{
+  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+}
+
+// The distance from p to the triangle (a, b, c), by the regions of Ericson's
+// Real-Time Collision Detection, 5.1.5.
+inline double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const Vec3 ab = sub3(b, a), ac = sub3(c, a), ap = sub3(p, a);
+  auto at = [&](double v, double w) {  // the distance to a + v ab + w ac
+    const Vec3 q{{a[0] + v * ab[0] + w * ac[0], a[1] + v * ab[1] + w * ac[1], a[2] + v * ab[2] + w * ac[2]}};
+    const Vec3 d = sub3(p, q);
+    return std::sqrt(dot3(d, d));
+  };
+  const double d1 = dot3(ab, ap), d2 = dot3(ac, ap);
+  if(d1 <= 0 && d2 <= 0)
+    return at(0, 0);
+  const Vec3 bp = sub3(p, b);
+  const double d3 = dot3(ab, bp), d4 = dot3(ac, bp);
+  if(d3 >= 0 && d4 <= d3)
+    return at(1, 0);
+  const double vc = d1 * d4 - d3 * d2;
+  if(vc <= 0 && d1 >= 0 && d3 <= 0)
+    return at(d1 / (d1 - d3), 0);
+  const Vec3 cp = sub3(p, c);
+  const double d5 = dot3(ab, cp), d6 = dot3(ac, cp);
+  if(d6 >= 0 && d5 <= d6)
+    return at(0, 1);
+  const double vb = d5 * d2 - d1 * d6;
+  if(vb <= 0 && d2 >= 0 && d6 <= 0)
+    return at(0, d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if(va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return at(1 - w, w);
+  }
+  const double denominator = va + vb + vc;
+  if(!(denominator > 0)) {  // a degenerate triangle: its longest edge
+    const double e = (std::min)({at(0, 0), at(1, 0), at(0, 1)});
+    return e;
+  }
+  return at(vb / denominator, vc / denominator);
+}
+
+struct Flip_statistics
+{
+  std::size_t flips = 0;
+  std::size_t repair_rounds = 0;
+  double sum_before = 0, sum_after = 0;  // of the distances of the input vertices to their faces
+};
+
+template <typename Point>
+class Edge_flipper
+{
+public:
+  // `out` is the output working mesh (out.input[v] is the input number of its
+  // vertex v), `in` the input working mesh, numbered by input number.
+  Edge_flipper(Working_mesh<Point>& out, const Working_mesh<Point>& in, const std::vector<char>& frozen,
+               const Collapse_bounds& bounds = Collapse_bounds())
+    : m_(out), frozen_(frozen)
+  {
+    fold_cosine_ = std::cos(bounds.max_fold_degrees * 3.14159265358979323846 / 180);
+    min_sine_ = bounds.min_sine;
+    for(const Point& p : in.point)
+      in_point_.push_back(vec(p));
+    for(const Point& p : m_.point)
+      point_.push_back(vec(p));
+    assign(in);
+  }
+
+  const std::vector<char>& changed() const { return changed_; }
+
+  Flip_statistics run()
+  {
+    Flip_statistics stats;
+    for(double d : distance_)
+      stats.sum_before += d;
+    std::deque<Index> queue;
+    std::vector<char> queued(m_.corner_vertex.size(), 0);
+    auto push = [&](Index c) {
+      const Index o = m_.opposite[c];
+      if(o == nil || m_.feature[c])
+        return;
+      const Index e = (std::min)(c, o);
+      if(!queued[e]) {
+        queued[e] = 1;
+        queue.push_back(e);
+      }
+    };
+    for(Index c = 0; c < m_.corner_vertex.size(); ++c)
+      push(c);
+    while(!queue.empty()) {
+      const Index c = queue.front();
+      queue.pop_front();
+      queued[c] = 0;
+      if(m_.opposite[c] == nil || m_.feature[c] || !try_flip(c))
+        continue;
+      ++stats.flips;
+      const Index o = m_.opposite[c];
+      for(Index k : {next_corner(c), prev_corner(c), next_corner(o), prev_corner(o)})
+        push(k);
+    }
+    for(double d : distance_)
+      stats.sum_after += d;
+    return stats;
+  }
+
+private:
+  template <typename P>
+  static Vec3 vec(const P& p)
+  {
+    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  }
+  const Vec3& P(Index v) const { return point_[v]; }
+  Vec3 normal(Index a, Index b, Index c) const { return cross3(sub3(P(b), P(a)), sub3(P(c), P(a))); }
+  double distance_to_face(Index i, Index f) const
+  {
+    return point_triangle_distance(in_point_[i], P(m_.corner_vertex[3 * f]), P(m_.corner_vertex[3 * f + 1]),
+                                   P(m_.corner_vertex[3 * f + 2]));
+  }
+
+  // Each input vertex goes to the nearest face of the two rings of faces
+  // around the output vertex that a breadth-first search of the input's edges
+  // from all output vertices at once reaches it from. The nearest face of the
+  // whole output is nearly always among them (with one ring only, flips on
+  // fandisk raised the true distances of the vertices given to other faces),
+  // and a flip raises no true distance of the vertices given to other faces.
+  void assign(const Working_mesh<Point>& in)
+  {
+    const std::size_t n = in.number_of_vertices();
+    std::vector<Index> source(n, nil);
+    std::vector<Index> queue;
+    queue.reserve(n);
+    for(Index v = 0; v < m_.number_of_vertices(); ++v)
+      if(m_.vertex_corner[v] != nil) {
+        source[m_.input[v]] = v;
+        queue.push_back(Index(m_.input[v]));
+      }
+    for(std::size_t k = 0; k < queue.size(); ++k) {
+      const Index i = queue[k];
+      in.for_each_neighbor(i, [&](Index j, Index) {
+        if(source[j] == nil) {
+          source[j] = source[i];
+          queue.push_back(j);
+        }
+      });
+    }
+    // The two rings of each output vertex, made once.
+    std::vector<std::vector<Index>> rings(m_.number_of_vertices());
+    std::vector<Index> seen(m_.number_of_faces(), nil);
+    for(Index v = 0; v < m_.number_of_vertices(); ++v) {
+      if(m_.vertex_corner[v] == nil)
+        continue;
+      auto add = [&](Index c) {
+        const Index f = face_of(c);
+        if(seen[f] != v) {
+          seen[f] = v;
+          rings[v].push_back(f);
+        }
+      };
+      m_.for_each_neighbor(v, [&](Index w, Index) { m_.for_each_corner_around(w, add); });
+    }
+    face_points_.assign(m_.number_of_faces(), {});
+    distance_.assign(n, 0);
+    changed_.assign(m_.number_of_faces(), 0);
+    for(Index i = 0; i < n; ++i) {
+      if(source[i] == nil || in.vertex_corner[i] == nil)
+        continue;  // a vertex of no face, or of a component the output lost
+      Index best = nil;
+      double best_distance = 0;
+      for(Index f : rings[source[i]]) {
+        const double d = distance_to_face(i, f);
+        if(best == nil || d < best_distance) {
+          best = f;
+          best_distance = d;
+        }
+      }
+      face_points_[best].push_back(i);
+      distance_[i] = best_distance;
+    }
+  }
+
+  bool edge_exists(Index x, Index y) const
+  {
+    bool found = false;
+    m_.for_each_neighbor(x, [&](Index w, Index) { found = found || w == y; });
+    return found;
+  }
+
+  static double cosine(const Vec3& p, const Vec3& q)
+  {
+    const double l = std::sqrt(dot3(p, p) * dot3(q, q));
+    return l > 0 ? dot3(p, q) / l : 1.0;
+  }
+  bool folds(const Vec3& before_a, const Vec3& before_b, const Vec3& after_a, const Vec3& after_b) const
+  {
+    return cosine(after_a, after_b) < fold_cosine_ && !(cosine(before_a, before_b) < fold_cosine_);
+  }
+  Vec3 face_normal(Index f) const
+  {
+    return normal(m_.corner_vertex[3 * f], m_.corner_vertex[3 * f + 1], m_.corner_vertex[3 * f + 2]);
+  }
+
+  // The flip of the edge of corner c0 (a -> b in face (a, b, c)) whose twin
+  // o0 is in face (b, a, d), into the faces (a, d, c) and (b, c, d).
+  bool try_flip(Index c0)
+  {
+    const Index n1 = next_corner(c0), p1 = prev_corner(c0);
+    const Index o0 = m_.opposite[c0], n2 = next_corner(o0), p2 = prev_corner(o0);
+    const Index a = m_.vertex(c0), b = m_.vertex(n1), c = m_.vertex(p1), d = m_.vertex(p2);
+    if(c == d || frozen_[a] || frozen_[b] || frozen_[c] || frozen_[d] || edge_exists(c, d))
+      return false;
+    const Index f1 = face_of(c0), f2 = face_of(o0);
+    const Vec3 n_1 = normal(a, b, c), n_2 = normal(b, a, d);
+    const Vec3 m_1 = normal(a, d, c), m_2 = normal(b, c, d);
+    // no face reversed, none a sliver
+    for(const Vec3& x : {m_1, m_2})
+      if(!(dot3(x, n_1) > 0) || !(dot3(x, n_2) > 0))
+        return false;
+    auto sq = [&](Index x, Index y) { const Vec3 e = sub3(P(x), P(y)); return dot3(e, e); };
+    if(!(std::sqrt(dot3(m_1, m_1)) > min_sine_ * (std::max)({sq(a, d), sq(d, c), sq(c, a)})) ||
+       !(std::sqrt(dot3(m_2, m_2)) > min_sine_ * (std::max)({sq(b, c), sq(c, d), sq(d, b)})))
+      return false;
+    // no fold made, against each other and against the four faces around
+    if(folds(n_1, n_2, m_1, m_2))
+      return false;
+    auto outer = [&](Index k, const Vec3& before, const Vec3& after) {
+      const Index o = m_.opposite[k];
+      if(o == nil)
+        return false;
+      const Vec3 g = face_normal(face_of(o));
+      return folds(before, g, after, g);
+    };
+    if(outer(n2, n_2, m_1) || outer(p1, n_1, m_1) || outer(n1, n_1, m_2) || outer(p2, n_2, m_2))
+      return false;
+    // the distances of the input vertices of the two faces, before and after
+    const Vec3 &A = P(a), &B = P(b), &C = P(c), &D = P(d);
+    double before = 0, before_max = 0, after = 0, after_max = 0;
+    moved_.clear();
+    for(Index f : {f1, f2})
+      for(Index i : face_points_[f]) {
+        before += distance_[i];
+        before_max = (std::max)(before_max, distance_[i]);
+        const double x = point_triangle_distance(in_point_[i], A, D, C), y = point_triangle_distance(in_point_[i], B, C, D);
+        after += (std::min)(x, y);
+        after_max = (std::max)(after_max, (std::min)(x, y));
+        moved_.push_back({i, x <= y ? 0 : 1, (std::min)(x, y)});
+      }
+    // strictly lower by more than rounding, so that no sequence of flips cycles
+    if(!(after < before * (1 - 1e-9)) || after_max > before_max)
+      return false;
+
+    const Index A_ = m_.opposite[n1], C_ = m_.opposite[n2];
+    const char feature_A = m_.feature[n1], feature_C = m_.feature[n2];
+    m_.corner_vertex[n1] = d;
+    m_.corner_vertex[n2] = c;
+    auto link = [&](Index x, Index y, char feature) {
+      m_.opposite[x] = y;
+      m_.feature[x] = feature;
+      if(y != nil) {
+        m_.opposite[y] = x;
+        m_.feature[y] = feature;
+      }
+    };
+    link(c0, C_, feature_C);  // a -> d
+    link(o0, A_, feature_A);  // b -> c
+    link(n1, n2, 0);          // d -> c and c -> d
+    m_.vertex_corner[a] = c0;
+    m_.vertex_corner[b] = o0;
+    m_.vertex_corner[c] = p1;
+    m_.vertex_corner[d] = p2;
+    face_points_[f1].clear();
+    face_points_[f2].clear();
+    for(const Moved& x : moved_) {
+      face_points_[x.face == 0 ? f1 : f2].push_back(x.i);
+      distance_[x.i] = x.distance;
+    }
+    changed_[f1] = changed_[f2] = 1;
+    return true;
+  }
+
+  struct Moved
+  {
+    Index i;
+    int face;
+    double distance;
+  };
+
+  Working_mesh<Point>& m_;
+  const std::vector<char>& frozen_;
+  std::vector<Vec3> in_point_, point_;
+  std::vector<std::vector<Index>> face_points_;
+  std::vector<double> distance_;
+  std::vector<char> changed_;
+  std::vector<Moved> moved_;
+  double fold_cosine_, min_sine_;
+};
+
+// The flip pass on `out`, the output working mesh, against `in`, the input
+// one; where flips made the output intersect itself, the vertices of the
+// faces involved are frozen and the pass redone from the unflipped mesh.
+template <typename ConcurrencyTag, typename Point>
+Flip_statistics flip_edges(Working_mesh<Point>& out, const Working_mesh<Point>& in)
+{
+  const Working_mesh<Point> unflipped = out;
+  std::vector<char> frozen(out.number_of_vertices(), 0);
+  std::size_t rounds = 0;
+  for(;;) {
+    Edge_flipper<Point> flipper(out, in, frozen);
+    Flip_statistics stats = flipper.run();
+    const std::vector<char>& changed = flipper.changed();
+    const std::vector<Index> corners =
+      stats.flips == 0 ? std::vector<Index>()
+                       : vertices_of_new_intersections<ConcurrencyTag>(out, [&](Index f) { return changed[f] != 0; });
+    std::size_t added = 0;
+    for(Index v : corners)
+      if(!frozen[v]) {
+        frozen[v] = 1;
+        ++added;
+      }
+    stats.repair_rounds = rounds;
+    if(corners.empty())
+      return stats;
+    // Among them are the vertices of a flipped face, so that freezing them
+    // forbids at least one flip made: the rounds end.
+    ++rounds;
+    out = unflipped;
+    if(added == 0) {
+      stats.flips = 0;
+      stats.sum_after = stats.sum_before;
+      stats.repair_rounds = rounds;
+      return stats;
+    }
+  }
+}
+
+} // namespace internal
+} // namespace Gaussian_sphere_sampling
+} // namespace CGAL
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FLIP_EDGES_H
