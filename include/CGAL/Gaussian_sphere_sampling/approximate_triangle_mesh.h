@@ -457,6 +457,11 @@ the flooding (a Dijkstra search), plus a test of its output for
 self-intersections, repeated for each repair round; iterations after the first
 work on the output of the previous one, so their cost falls with the number of
 vertices.
+The error-driven mode classifies the input once per level it tries, then makes
+its collapses from a binary heap, `O(n log n)`, plus the self-intersection test
+of the faces the collapses changed. The flips assign each input vertex to an
+output face once, `O(n)`, and then cost, per flip tried, the number of input
+vertices of its two faces.
 
 \sa `detect_feature_edges()`, `approximate_triangle_mesh_into()`
 */
