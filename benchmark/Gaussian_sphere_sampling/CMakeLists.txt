@@ -19,7 +19,7 @@ target_link_libraries(approximation_quality PRIVATE CGAL::Eigen3_support OpenMes
 # The error-driven mode of approximate_triangle_mesh() (target_number_of_vertices,
 # max_error, flip_edges): measured only in a build that has it, so that the
 # harness builds with a library that has not.
-option(GSS_BENCH_ERROR_DRIVEN "Measure the error-driven mode of approximate_triangle_mesh()" OFF)
+option(GSS_BENCH_ERROR_DRIVEN "Measure the error-driven mode of approximate_triangle_mesh()" ON)
 if(GSS_BENCH_ERROR_DRIVEN)
   target_compile_definitions(approximation_quality PRIVATE GSS_BENCH_ERROR_DRIVEN)
 endif()

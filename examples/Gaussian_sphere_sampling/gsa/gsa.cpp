@@ -13,6 +13,7 @@
 #endif
 
 #include <climits>
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -33,6 +34,7 @@ const char* usage_text =
   "\n"
   "usage:\n"
   "  gsa approximate INPUT OUTPUT [--level L | --max-angle DEG] [--iterations N] [--seed S]\n"
+  "                  [--vertices N] [--max-error D] [--no-flip]\n"
   "                  [--min-removed F] [--merge-single-faces] [--threads T] [--measure]\n"
   "                  [--stats FILE.json] [--patches FILE.ply] [--quiet]\n"
   "  gsa features INPUT OUTPUT.ply [--level L] [--seed S] [--quiet]\n"
@@ -61,6 +63,12 @@ const char* approximate_help =
   "  --min-removed F  the vertex set has converged after an iteration that removes fewer than\n"
   "                   this fraction of the vertices, 0 <= F < 1 (default 0.001; 0: until an\n"
   "                   iteration removes no vertex, as the paper)\n"
+  "  --vertices N     the error-driven mode: the Gauss sphere's skeleton at the level kept, the\n"
+  "                   other vertices removed by quadric-ordered collapses down to N vertices\n"
+  "                   (without --level, the level is chosen from N)\n"
+  "  --max-error D    the error-driven mode, up to an error D in the mesh's units (the root mean\n"
+  "                   square distance to the planes of the merged input faces; not a Hausdorff bound)\n"
+  "  --no-flip        no error-reducing edge flips after the triangulation (on by default)\n"
   "  --merge-single-faces  merges one-face partitions into their closest neighbour (a rule the\n"
   "                   paper does not have; brings the counts of its Figure 8 within 1.3 times)\n"
   "  --seed S         seed of the random orientations (default 0)\n"
@@ -146,6 +154,8 @@ int approximate(const Arguments& args)
   if(!(min_removed >= 0 && min_removed < 1))
     throw Usage_error("--min-removed takes a fraction from 0 to below 1, not '" + args.text("--min-removed") + "'");
   const long threads = args.integer("--threads", 1, 1, 256);
+  const std::size_t target = std::size_t(args.integer("--vertices", 0, 3, LONG_MAX));
+  const double max_error = args.has("--max-error") ? args.number("--max-error", 0, HUGE_VAL) : 0;
   const bool quiet = args.has("--quiet"), measure = args.has("--measure");
   const std::string stats_path = args.text("--stats"), patches_path = args.text("--patches");
   check_output_path("output", output, {{input, "the input file"}});
@@ -174,7 +184,8 @@ int approximate(const Arguments& args)
                                                : level;
   const auto np = CGAL::parameters::gauss_sphere_level(used_level).random_seed(seed).visitor(visitor)
                     .min_removed_fraction(min_removed)
-                    .merge_single_face_partitions(args.has("--merge-single-faces"));
+                    .merge_single_face_partitions(args.has("--merge-single-faces"))
+                    .flip_edges(!args.has("--no-flip"));
   Mesh out;
   bool valid = false;
   CGAL::Real_timer algorithm;
@@ -190,15 +201,32 @@ int approximate(const Arguments& args)
     algorithm.stop();
   };
   // Without --iterations the library's own cap applies, so that gsa and the
-  // library stop alike.
-  if(args.has("--iterations"))
+  // library stop alike. --vertices and --max-error switch the error-driven
+  // mode on; without --level it chooses its level from the target.
+  const bool error_driven = target > 0 || args.has("--max-error");
+  if(error_driven) {
+    const auto base = CGAL::parameters::random_seed(seed).visitor(visitor).flip_edges(!args.has("--no-flip"));
+    const bool given_level = args.has("--level") || args.has("--max-angle");
+    if(target > 0 && args.has("--max-error"))
+      given_level ? run(base.gauss_sphere_level(used_level).target_number_of_vertices(target).max_error(max_error))
+                  : run(base.target_number_of_vertices(target).max_error(max_error));
+    else if(target > 0)
+      given_level ? run(base.gauss_sphere_level(used_level).target_number_of_vertices(target))
+                  : run(base.target_number_of_vertices(target));
+    else
+      run(base.gauss_sphere_level(used_level).max_error(max_error));
+  } else if(args.has("--iterations")) {
     run(np.number_of_iterations(iterations));
-  else
+  } else {
     run(np);
+  }
   if(!valid)
     throw std::runtime_error("the approximation is not a valid 2-manifold surface");
   const bool converged = !reports.empty() && reports.back().converged;
-  if(!reports.empty() && !converged) {
+  if(error_driven && !reports.empty() && !reports.back().target_reached)
+    std::cerr << "gsa: notice: " << reports.back().vertices << " vertices, not the " << target
+              << " asked for: the Gauss sphere's skeleton at this level allows no fewer (try a coarser --level)\n";
+  if(!error_driven && !reports.empty() && !converged) {
     const std::size_t before = reports.size() > 1 ? reports[reports.size() - 2].vertices : num_vertices(mesh);
     std::cerr << "gsa: notice: stopped at the iteration cap (" << reports.size()
               << ") before the vertex set converged: the last iteration removed " << before - reports.back().vertices
@@ -373,9 +401,9 @@ int main(int argc, char** argv)
   }
   try {
     if(command == "approximate") {
-      const Arguments args(argc, argv, 2, {"--quiet", "--measure", "--merge-single-faces"},
+      const Arguments args(argc, argv, 2, {"--quiet", "--measure", "--merge-single-faces", "--no-flip"},
                            {"--level", "--max-angle", "--iterations", "--min-removed", "--seed", "--threads", "--stats",
-                            "--patches"});
+                            "--patches", "--vertices", "--max-error"});
       if(args.help) { std::cout << approximate_help; return success; }
       return approximate(args);
     }

@@ -267,6 +267,17 @@ ok "$gsa" approximate "$data/triceratops.off" plain.off --level 1 --quiet
 counts() { grep -v '^#' "$1" | sed -n 2p | cut -d' ' -f1; }
 [ "$(counts merged.off)" -lt "$(counts plain.off)" ] && pass || fail "--merge-single-faces did not lower the count"
 
+# --- the error-driven mode
+ok "$gsa" approximate in.off v300.off --vertices 300 --quiet
+[ "$(counts v300.off)" -eq 300 ] && pass || fail "--vertices 300 did not give 300 vertices"
+ok "$gsa" approximate in.off v300_noflip.off --vertices 300 --no-flip --quiet
+cmp -s v300.off v300_noflip.off && fail "--no-flip changed nothing" || pass
+"$gsa" approximate "$data/triceratops.off" few.off --vertices 10 --level 2 2> few.err
+grep -q "not the 10 asked for" few.err && pass || fail "no notice when the target is below the skeleton"
+ok "$gsa" approximate in.off err.off --max-error 0.01 --quiet
+expect 1 "--vertices" o.off -- "$gsa" approximate in.off o.off --vertices 2
+expect 1 "--max-error" o.off -- "$gsa" approximate in.off o.off --max-error -1
+
 # the input is never modified
 [ "$(md5sum in.off | cut -d' ' -f1)" = "$sum_before" ] && pass || fail "the input was modified"
 
