@@ -5,4 +5,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 . scripts/common.sh
 gss_prepare
-./build/bin/gsa approximate data/meshes/fandisk.off build/fandisk_approximation.off --level 2
+./build/bin/gsa approximate data/meshes/fandisk.off build/fandisk_approximation.off --level 2 --measure
