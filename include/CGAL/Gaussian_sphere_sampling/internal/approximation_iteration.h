@@ -57,33 +57,19 @@ void triangulate_partitions(Working_mesh<Point>& w, std::vector<char> is_anchor,
                             Iteration_statistics& stats)
 {
   CGAL::Real_timer timer;
-  const Working_mesh<Point> cleaned = w;
-  for(;;) {
-    timer.start();
-    Feature_graph<Point> g(w);
-    const Flood flood = flood_from_anchors(g, is_anchor);
-    Collapse_engine<Point> engine(w, bounds);
-    stats.contraction = contract_partitions(engine, g, flood, is_anchor);
-    timer.stop();
-    stats.seconds_triangulation += timer.time();
-    timer.reset();
-    timer.start();
-    const std::vector<Index> corners = vertices_of_new_intersections<ConcurrencyTag>(engine);
-    const std::size_t added = corners.empty() ? 0 : keep_cells(engine.collapsed_into(), corners, is_anchor);
-    timer.stop();
-    stats.seconds_repair += timer.time();
-    timer.reset();
-    if(corners.empty())
-      return;
-    ++stats.repair_rounds;
-    if(added == 0)
-      return;
-    w = cleaned;
-  }
+  stats.repair_rounds = contract_without_new_intersections<ConcurrencyTag>(
+    w, is_anchor, bounds,
+    [&](Collapse_engine<Point>& engine) {
+      timer.start();
+      Feature_graph<Point> g(w);
+      const Flood flood = flood_from_anchors(g, is_anchor);
+      stats.contraction = contract_partitions(engine, g, flood, is_anchor);
+      timer.stop();
+    },
+    stats.seconds_repair);
+  stats.seconds_triangulation = timer.time();
 }
 
-// Replaces `w` by its approximation against `sphere`. The vertices of the
-// result are vertices of `w`.
 // What a user may change in an iteration.
 struct Iteration_options
 {
@@ -95,6 +81,8 @@ struct Iteration_options
   double merge_angle = 0.75;
 };
 
+// Replaces `w` by its approximation against `sphere`. The vertices of the
+// result are vertices of `w`.
 template <typename ConcurrencyTag, typename GeomTraits, typename Point>
 Iteration_statistics approximate_once(Working_mesh<Point>& w, const Gauss_sphere<GeomTraits>& sphere,
                                       const Iteration_options& options = Iteration_options())

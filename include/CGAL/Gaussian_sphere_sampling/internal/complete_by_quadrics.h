@@ -319,31 +319,22 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
                                            const Completion_settings& settings)
 {
   CGAL::Real_timer timer;
-  const Working_mesh<Point> input = m;
-  const std::vector<Quadric> q = vertex_quadrics(input);
+  const std::vector<Quadric> q = vertex_quadrics(m);
   Collapse_bounds bounds;
   bounds.max_reference_deviation_degrees = settings.max_normal_degrees;
   Completion_statistics stats;
-  for(;;) {
-    timer.reset();
-    timer.start();
-    Collapse_engine<Point> engine(m, bounds);
-    const std::size_t rounds = stats.repair_rounds;
-    const double seconds_repair = stats.seconds_repair;
-    stats = collapse_by_quadrics(engine, q, locked, settings);
-    stats.repair_rounds = rounds;
-    stats.seconds_collapses = timer.time();
-    timer.reset();
-    const std::vector<Index> corners = vertices_of_new_intersections<ConcurrencyTag>(engine);
-    const std::size_t added = corners.empty() ? 0 : keep_cells(engine.collapsed_into(), corners, locked);
-    stats.seconds_repair = seconds_repair + timer.time();
-    if(corners.empty())
-      break;
-    ++stats.repair_rounds;
-    if(added == 0)
-      break;
-    m = input;
-  }
+  double seconds_repair = 0;
+  const std::size_t rounds = contract_without_new_intersections<ConcurrencyTag>(
+    m, locked, bounds,
+    [&](Collapse_engine<Point>& engine) {
+      timer.reset();
+      timer.start();
+      stats = collapse_by_quadrics(engine, q, locked, settings);
+      stats.seconds_collapses = timer.time();
+    },
+    seconds_repair);
+  stats.repair_rounds = rounds;
+  stats.seconds_repair = seconds_repair;
   m.compact();
   return stats;
 }

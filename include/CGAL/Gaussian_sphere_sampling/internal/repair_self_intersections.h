@@ -21,6 +21,7 @@
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
 
 #include <CGAL/Bbox_3.h>
+#include <CGAL/Real_timer.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 
@@ -143,6 +144,39 @@ inline std::size_t keep_cells(const std::vector<Index>& collapsed_into, const st
     }
   }
   return added;
+}
+
+// The repair loop of both ordering policies: runs `contract(engine)` on w,
+// then tests the faces it changed; where two intersect, the cells of their
+// corners are kept (marked in `keep`, the policy's anchors or locked
+// vertices) and the contraction is redone from w as it was, until no
+// intersection is left or no vertex is left to keep (the input itself
+// intersects there). Returns the number of rounds that found intersections;
+// `seconds_test` receives the time of the tests.
+template <typename ConcurrencyTag, typename Point, typename Contract>
+std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vector<char>& keep,
+                                               const Collapse_bounds& bounds, const Contract& contract,
+                                               double& seconds_test)
+{
+  const Working_mesh<Point> before = w;
+  std::size_t rounds = 0;
+  CGAL::Real_timer timer;
+  for(;;) {
+    Collapse_engine<Point> engine(w, bounds);
+    contract(engine);
+    timer.start();
+    const std::vector<Index> corners = vertices_of_new_intersections<ConcurrencyTag>(engine);
+    const std::size_t added = corners.empty() ? 0 : keep_cells(engine.collapsed_into(), corners, keep);
+    timer.stop();
+    if(corners.empty())
+      break;
+    ++rounds;
+    if(added == 0)
+      break;
+    w = before;
+  }
+  seconds_test = timer.time();
+  return rounds;
 }
 
 } // namespace internal
