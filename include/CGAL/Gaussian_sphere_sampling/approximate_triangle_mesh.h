@@ -15,6 +15,7 @@
 #include <CGAL/Gaussian_sphere_sampling/internal/approximation_iteration.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/check_input.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/complete_by_quadrics.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/select_skeleton.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/flip_edges.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/parameters.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
@@ -43,7 +44,12 @@ namespace Gaussian_sphere_sampling {
 \brief What a visitor of `approximate_triangle_mesh()` is told after each iteration.
 
 The counts are those of the iteration that just ended; the times are
-wall-clock seconds measured with `CGAL::Real_timer`.
+wall-clock seconds measured with `CGAL::Real_timer`. In the error-driven mode
+the visitor is called once, at the end: the feature counts and `partitions` are
+those of the skeleton's last iteration, `seconds_cleanup` is the time of the
+skeleton's iterations, `seconds_triangulation` that of the quadric collapses,
+`seconds_repair` that of their self-intersection test and repair, and
+`seconds` the whole call.
 */
 struct Approximation_iteration
 {
@@ -60,8 +66,7 @@ struct Approximation_iteration
   double seconds_cleanup;         ///< of which partition cleanup and feature vertices
   double seconds_triangulation;   ///< of which wiring and triangulation (flooding and contraction)
   double seconds_repair;          ///< of which the self-intersection test and repair
-  std::size_t partitions;         ///< featureless regions after the cleanup of Figure 7 (0 in the
-                                  ///< error-driven mode, which does not form them)
+  std::size_t partitions;         ///< featureless regions after the cleanup of Figure 7
   bool last;                      ///< whether this is the last iteration
   bool converged;                 ///< on the last iteration: whether the vertex set converged (`false` when
                                   ///< `number_of_iterations` stopped the iterations first)
@@ -189,36 +194,45 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
       flip_edges<ConcurrencyTag>(result.mesh, input_mesh);
   };
 
+  Iteration_options options;
+  options.merge_single_face_partitions =
+    choose_parameter(get_parameter(np, internal_np::merge_single_face_partitions), false);
   if(error_driven) {
     CGAL::Real_timer timer;
     timer.start();
+    Skeleton_settings skeleton_settings;
+    skeleton_settings.level = level_given ? level : default_gauss_sphere_level;
+    skeleton_settings.level_given = level_given;
+    skeleton_settings.target_vertices = target;
+    skeleton_settings.max_iterations = (std::min)(skeleton_settings.max_iterations, max_iterations);
+    skeleton_settings.min_removed_fraction = min_removed;
+    skeleton_settings.seed = random_seed(np);
+    std::vector<char> locked;
+    const Skeleton_statistics skeleton =
+      select_skeleton<ConcurrencyTag, Geom_traits>(result.mesh, skeleton_settings, options, locked);
+    const double seconds_skeleton = timer.time();
     Completion_settings settings;
     settings.target_vertices = target;
     settings.max_error = error_bound;
-    std::vector<char> is_anchor;
-    std::size_t skeleton_level = level_given ? level : default_gauss_sphere_level;
-    const Skeleton_statistics skeleton = skeleton_for_target<ConcurrencyTag, Geom_traits>(
-      result.mesh, random_seed(np), level_given, skeleton_level, target, is_anchor);
-    const double seconds_cleanup = timer.time();
-    const Completion_statistics c = complete_by_quadrics<ConcurrencyTag>(result.mesh, std::move(is_anchor), settings);
+    const Completion_statistics c = complete_by_quadrics<ConcurrencyTag>(result.mesh, std::move(locked), settings);
     flip_pass();
+    const Iteration_statistics& s = skeleton.last;
     const Approximation_iteration report{1, result.mesh.number_of_vertices(), result.mesh.number_of_faces(),
-                                         skeleton.feature_edges, skeleton.anchors.feature_vertices,
-                                         skeleton.anchors.boundary_corners + skeleton.anchors.promoted, 0,
-                                         c.repair_rounds, timer.time(), 0, seconds_cleanup, c.seconds_collapses,
-                                         c.seconds_repair, 0, true, true, c.target_reached};
+                                         s.feature_edges, s.anchors.feature_vertices,
+                                         s.anchors.boundary_corners + s.anchors.promoted + s.contraction.unreached,
+                                         s.contraction.kept_for_validity, c.repair_rounds, timer.time(), 0,
+                                         seconds_skeleton, c.seconds_collapses, c.seconds_repair, s.partitions,
+                                         true, true, c.target_reached};
     visitor(report);
     if(verbose > 0)
-      std::cerr << "error-driven: " << report.vertices << " vertices, " << report.faces << " faces, "
-                << report.seconds << " s" << (c.target_reached ? "" : ", target not reached") << "\n";
+      std::cerr << "error-driven: skeleton of " << skeleton.vertices << " vertices (level " << skeleton.level << ", "
+                << skeleton.iterations << " iterations), " << report.vertices << " vertices, " << report.faces
+                << " faces, " << report.seconds << " s" << (c.target_reached ? "" : ", target not reached") << "\n";
     return result;
   }
 
   CGAL::Random rng(random_seed(np));
   Gauss_sphere<Geom_traits> sphere(level, rng);
-  Iteration_options options;
-  options.merge_single_face_partitions =
-    choose_parameter(get_parameter(np, internal_np::merge_single_face_partitions), false);
   std::size_t live_vertices = 0;
   for(Index v = 0; v < result.mesh.number_of_vertices(); ++v)
     live_vertices += result.mesh.vertex_corner[v] != nil;
@@ -304,12 +318,16 @@ the intersecting faces are kept and the iteration's triangulation is redone.
 (or no parameter), the function runs the paper's Algorithm 1 as described
 above: the level decides the number of vertices. With
 `target_number_of_vertices` or `max_error`, it runs the error-driven mode
-instead: one pass on the input, in which the Gauss sphere gives the skeleton
-(the feature vertices and boundary corners of the level after the cleanup,
-which are kept, and the feature chains between them, which stay polylines
-whose vertices are removed only along the chain) and the other vertices are
-removed by half-edge collapses in the order of Garland and Heckbert's plane
-quadrics, the surviving endpoint keeping its input point. The collapses stop
+instead. The Gauss sphere gives the skeleton: the vertices that the
+paper's Algorithm 1 converges to at a level (at most 8 iterations per
+level), which are kept. The other vertices are chosen from the input by
+half-edge collapses in the order of the plane quadric error (the mean squared
+distance to the planes of the input faces gathered into a vertex, with
+constraint planes along the boundaries), the surviving endpoint keeping its
+input point, and boundary vertices collapsing only along their boundary. The
+feature chains of the Gauss sphere are not kept as polylines: measured,
+that held back the collapses of the smooth regions between them and raised
+the Hausdorff distance (see the manual). The collapses stop
 at `target_number_of_vertices` vertices or when every collapse left would
 exceed `max_error` or break the surface. Besides the checks of the paper's mode, no face may
 turn by more than 45 degrees from the input face it descends from. The
@@ -399,9 +417,10 @@ among the ones listed below
     \cgalParamType{`std::size_t`, positive}
     \cgalParamDefault{unused: the paper's mode}
     \cgalParamExtra{the skeleton's level is `gauss_sphere_level` or
-                    `max_normal_deviation` if one is given; otherwise the
-                    first level from 2 down to 0 whose skeleton has at most
-                    half of the target's vertices. When the skeleton, the
+                    `max_normal_deviation` if one is given; otherwise level 2,
+                    and while its converged vertices are more than a quarter
+                    of the target, the iterations go on from them at the next
+                    coarser level, down to level 0. When the skeleton, the
                     boundaries and the validity checks leave more vertices,
                     the smallest valid result is given and the visitor's
                     `target_reached` is `false`.}
@@ -504,7 +523,8 @@ search on a binary heap) and `O(k log k)` for the self-intersection test of the
 `k` faces that the contraction changed; a repair round redoes the flooding and
 the contraction. Iterations after the first work on the output of the
 previous one, so their cost falls with the number of vertices.
-The error-driven mode classifies the input once per level it tries, then makes
+The error-driven mode runs the iterations of the paper's mode for its
+skeleton (the first on the input, the next ones on smaller meshes), then makes
 its collapses from a binary heap, `O(n log n)`, plus the self-intersection test
 of the faces the collapses changed. The flips assign each input vertex to an
 output face once, `O(n)`, and then cost, per flip tried, the number of input

@@ -10,26 +10,19 @@
 // Author(s)     : The Gaussian_sphere_sampling authors
 //
 // The error-driven mode, the collapse engine's second ordering policy: the
-// Gauss sphere gives the skeleton (the feature vertices and the boundary
-// corners of one level, with the feature chains between them), and the other
-// vertices are removed by half-edge collapses in the order of Garland and
-// Heckbert's quadric error, down to a vertex count or up to an error bound.
+// Gauss sphere gives the skeleton (select_skeleton.h), which is kept, and the
+// other vertices are removed by half-edge collapses in the order of a plane
+// quadric error, down to a vertex count or up to an error bound.
 // Each collapse v -> u keeps u's point, so the output vertices are input
 // vertices, bit for bit, as in the paper's mode.
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COMPLETE_BY_QUADRICS_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COMPLETE_BY_QUADRICS_H
 
-#include <CGAL/Gaussian_sphere_sampling/Gauss_sphere.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
-#include <CGAL/Gaussian_sphere_sampling/internal/Feature_graph.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
-#include <CGAL/Gaussian_sphere_sampling/internal/classify_working_mesh.h>
-#include <CGAL/Gaussian_sphere_sampling/internal/clean_feature_graph.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/repair_self_intersections.h>
-#include <CGAL/Gaussian_sphere_sampling/internal/select_anchors.h>
 
-#include <CGAL/Random.h>
 #include <CGAL/Real_timer.h>
 
 #include <algorithm>
@@ -128,15 +121,19 @@ std::vector<Quadric> vertex_quadrics(const Working_mesh<Point>& m)
 }
 
 // The cost of moving the vertex of quadric q to p, which orders the
-// collapses: the area-weighted sum of its squared distances (Garland and
-// Heckbert's). Measured on fandisk at 1, 3 and 10 % of the vertices, it gives
-// 0.73x, 0.55x and 0.94x the Hausdorff distance and 0.67x, 0.50x, 0.83x the
-// mean distance of the same order normalized by the area (quadric_error
-// below), which lets large clusters grow first.
+// collapses: the mean squared distance to the planes gathered into q, their
+// sum divided by their area, as meshoptimizer orders its collapses. With the
+// converged skeleton (select_skeleton.h) and no flips, over the 21 pairs with
+// meshoptimizer there, the median Hausdorff distance was 0.90x meshoptimizer's
+// with this cost and 0.92x with the area-weighted sum of Garland and Heckbert
+// (which the old skeleton of one classification preferred); with nothing
+// locked, 0.86x and 1.00x. The sum keeps the small faces of fine regions
+// collapsing first, whatever their curvature.
 template <typename Point>
 double quadric_cost(const Quadric& q, const Point& p)
 {
-  return q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  const double e = q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  return q.area > 0 ? e / q.area : e;
 }
 
 // The error of moving the vertex of quadric q to p, in mesh units: the
@@ -150,48 +147,6 @@ double quadric_error(const Quadric& q, const Point& p)
 {
   const double e = q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   return q.area > 0 ? std::sqrt(e / q.area) : std::sqrt(e);
-}
-
-struct Skeleton_statistics
-{
-  std::size_t feature_edges = 0;
-  Cleanup_statistics cleanup;
-  Anchor_statistics anchors;
-  std::size_t anchor_count = 0;
-};
-
-// The skeleton of the error-driven mode on the input working mesh, as the
-// paper's first iteration has it: classification at the sphere's level,
-// cleanup of Figure 7, feature vertices and boundary corners. Leaves the
-// feature flags of the cleaned graph in m.
-template <typename ConcurrencyTag, typename GeomTraits, typename Point>
-Skeleton_statistics quadric_skeleton(Working_mesh<Point>& m, const Gauss_sphere<GeomTraits>& sphere,
-                                     std::vector<char>& is_anchor)
-{
-  Skeleton_statistics s;
-  s.feature_edges = classify_working_mesh<ConcurrencyTag>(m, sphere);
-  Feature_graph<Point> g(m);
-  s.cleanup = clean_feature_graph(g);
-  s.anchors = select_anchors(g, is_anchor, sphere.epsilon());
-  s.anchor_count = std::size_t(std::count(is_anchor.begin(), is_anchor.end(), 1));
-  return s;
-}
-
-// The skeleton at `level` if level_given; else, from `level` down to 0, the
-// first skeleton that takes at most half of `target` (all of it when target is
-// 0), so that the quadrics place half of the vertices at least. Each level's
-// sphere is in the orientation of `seed`. Returns the level used in `level`.
-template <typename ConcurrencyTag, typename GeomTraits, typename Point>
-Skeleton_statistics skeleton_for_target(Working_mesh<Point>& m, unsigned int seed, bool level_given,
-                                        std::size_t& level, std::size_t target, std::vector<char>& is_anchor)
-{
-  for(;; --level) {
-    CGAL::Random rng(seed);
-    const Gauss_sphere<GeomTraits> sphere(level, rng);
-    const Skeleton_statistics s = quadric_skeleton<ConcurrencyTag>(m, sphere, is_anchor);
-    if(level_given || level == 0 || target == 0 || 2 * s.anchor_count <= target)
-      return s;
-  }
 }
 
 struct Completion_settings

@@ -30,6 +30,8 @@
 #include <cmath>
 #include <cstddef>
 #include <deque>
+#include <initializer_list>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -100,7 +102,7 @@ public:
   // vertex v), `in` the input working mesh, numbered by input number.
   Edge_flipper(Working_mesh<Point>& out, const Working_mesh<Point>& in, const std::vector<char>& frozen,
                const Collapse_bounds& bounds = Collapse_bounds())
-    : m_(out), frozen_(frozen)
+    : m_(out), in_(in), frozen_(frozen)
   {
     fold_cosine_ = std::cos(bounds.max_fold_degrees * 3.14159265358979323846 / 180);
     min_sine_ = bounds.min_sine;
@@ -203,11 +205,28 @@ private:
       };
       m_.for_each_neighbor(v, [&](Index w, Index) { m_.for_each_corner_around(w, add); });
     }
+    // The input is sampled at its vertices and at the centroids of its faces
+    // (numbered n + g): with the vertices alone, the flips of the outputs
+    // that keep most of the input vertices, whose faces cover one input
+    // vertex or none, raised the Hausdorff distance (armadillo at 80 % of
+    // its vertices: 0.062 -> 0.070 % of the diagonal).
+    const std::size_t faces = in.number_of_faces();
+    for(Index g = 0; g < faces; ++g) {
+      Vec3 centroid{{0, 0, 0}};
+      for(Index k = 0; k < 3; ++k)
+        for(int x = 0; x < 3; ++x)
+          centroid[x] += in_point_[in.corner_vertex[3 * g + k]][x] / 3;
+      in_point_.push_back(centroid);
+    }
+    source.resize(n + faces, nil);
+    for(Index g = 0; g < faces; ++g)
+      if(!in.face_removed[g])
+        source[n + g] = source[in.corner_vertex[3 * g]];
     face_points_.assign(m_.number_of_faces(), {});
-    distance_.assign(n, 0);
+    distance_.assign(n + faces, 0);
     changed_.assign(m_.number_of_faces(), 0);
-    for(Index i = 0; i < n; ++i) {
-      if(source[i] == nil || in.vertex_corner[i] == nil)
+    for(Index i = 0; i < n + faces; ++i) {
+      if(source[i] == nil || (i < n && in.vertex_corner[i] == nil))
         continue;  // a vertex of no face, or of a component the output lost
       Index best = nil;
       double best_distance = 0;
@@ -221,6 +240,58 @@ private:
       face_points_[best].push_back(i);
       distance_[i] = best_distance;
     }
+  }
+
+  // The distance from p to the input faces around the input vertices of
+  // `near`: an upper bound of its distance to the input surface, and close to
+  // it when one of them is near p.
+  double distance_to_input(const Vec3& p, std::initializer_list<Index> near) const
+  {
+    double best = (std::numeric_limits<double>::infinity)();
+    for(Index i : near)
+      if(i != nil && in_.vertex_corner[i] != nil)
+        in_.for_each_corner_around(i, [&](Index c) {
+          const Index g = face_of(c);
+          best = (std::min)(best, point_triangle_distance(p, in_point_[in_.corner_vertex[3 * g]],
+                                                          in_point_[in_.corner_vertex[3 * g + 1]],
+                                                          in_point_[in_.corner_vertex[3 * g + 2]]));
+        });
+    return best;
+  }
+  // The input vertex, among the samples given to the faces f1 and f2, nearest
+  // to p.
+  Index nearest_given(const Vec3& p, Index f1, Index f2) const
+  {
+    Index best = nil;
+    double best_distance = 0;
+    for(Index f : {f1, f2})
+      for(Index i : face_points_[f]) {
+        if(i >= in_.number_of_vertices())
+          continue;  // a face centroid
+        const Vec3 d = sub3(in_point_[i], p);
+        if(best == nil || dot3(d, d) < best_distance) {
+          best = i;
+          best_distance = dot3(d, d);
+        }
+      }
+    return best;
+  }
+  // The largest distance to the input of the midpoint of the diagonal (x, y)
+  // and of the centroids of the faces (x, y, z) and (y, x, w) around it.
+  double diagonal_distance(Index x, Index y, Index z, Index w, Index f1, Index f2) const
+  {
+    auto mean = [&](std::initializer_list<Index> vs) {
+      Vec3 r{{0, 0, 0}};
+      for(Index v : vs)
+        for(int k = 0; k < 3; ++k)
+          r[k] += P(v)[k] / double(vs.size());
+      return r;
+    };
+    const Index X = m_.input[x], Y = m_.input[y], Z = m_.input[z], W = m_.input[w];
+    double d = 0;
+    for(const Vec3& p : {mean({x, y}), mean({x, y, z}), mean({y, x, w})})
+      d = (std::max)(d, distance_to_input(p, {X, Y, Z, W, nearest_given(p, f1, f2)}));
+    return d;
   }
 
   bool edge_exists(Index x, Index y) const
@@ -292,6 +363,13 @@ private:
     // strictly lower by more than rounding, so that no sequence of flips cycles
     if(!(after < before * (1 - 1e-9)) || after_max > before_max)
       return false;
+    // The other way round, the surface to the input: a flip may bring the
+    // surface nearer to the few input vertices under it while its new
+    // diagonal cuts across a concave region or between two sheets. Without
+    // this check the flips raised the Hausdorff distance of the 10 % and finer
+    // outputs up to 4.3 times (triceratops at 80 % of its vertices).
+    if(diagonal_distance(c, d, a, b, f1, f2) > (std::max)(diagonal_distance(a, b, c, d, f1, f2), before_max))
+      return false;
 
     const Index A_ = m_.opposite[n1], C_ = m_.opposite[n2];
     const char feature_A = m_.feature[n1], feature_C = m_.feature[n2];
@@ -330,6 +408,7 @@ private:
   };
 
   Working_mesh<Point>& m_;
+  const Working_mesh<Point>& in_;
   const std::vector<char>& frozen_;
   std::vector<Vec3> in_point_, point_;
   std::vector<std::vector<Index>> face_points_;

@@ -1,0 +1,109 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// All rights reserved.
+//
+// This file is part of the Gaussian_sphere_sampling package, proposed for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Gaussian_sphere_sampling authors
+//
+// The skeleton of the error-driven mode: the vertices that the paper's
+// Algorithm 1 converges to at one level, which the quadric collapses
+// (complete_by_quadrics.h) keep while they choose the others.
+//
+// Why the converged vertex set and not the feature vertices of one
+// classification: measured on fandisk, triceratops, bunny00, armadillo and
+// elephant at 1, 3 and 10 % of their vertices and at the paper mode's counts
+// of levels 2 and 3 (21 pairs with meshoptimizer at the same count), the
+// median Hausdorff distance was 0.91x meshoptimizer's with the converged set,
+// 1.00x with one classification's feature vertices, and 1.37x with those and
+// their feature chains kept as polylines. One classification marks the noise
+// of the features as well, and the chains held back the collapses of the
+// smooth regions between them. The iterations remove that noise, as the paper
+// intends them to.
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_SELECT_SKELETON_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_SELECT_SKELETON_H
+
+#include <CGAL/Gaussian_sphere_sampling/Gauss_sphere.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/approximation_iteration.h>
+
+#include <CGAL/Random.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Gaussian_sphere_sampling {
+namespace internal {
+
+struct Skeleton_statistics
+{
+  std::size_t level = 0;           // the level whose converged vertices are the skeleton
+  std::size_t vertices = 0;        // in the skeleton
+  std::size_t iterations = 0;      // of Algorithm 1, over all the levels tried
+  Iteration_statistics last;       // of the last iteration
+};
+
+struct Skeleton_settings
+{
+  std::size_t level = 2;           // the level, or the first one tried
+  bool level_given = false;        // then no other level is tried
+  std::size_t target_vertices = 0; // 0: no target
+  // Per level; 8 was enough for the counts to settle on the meshes measured
+  // (and the later iterations remove a few vertices each, at full cost).
+  std::size_t max_iterations = 8;
+  double min_removed_fraction = 0.001;
+  unsigned int seed = 0;
+};
+
+// The skeleton's vertices in `locked` (by vertex of `input`, the input working
+// mesh): Algorithm 1 run from the input at settings.level until it converges
+// or max_iterations are done; unless the level was given, while the result
+// has more than a quarter of the target, the iterations go on from it at the
+// next coarser level, down to level 0. A quarter, not a half: with a half the
+// median Hausdorff distance of the pairs above was 0.97x meshoptimizer's
+// where a quarter gave 0.93x (before the flips' surface check).
+template <typename ConcurrencyTag, typename GeomTraits, typename Point>
+Skeleton_statistics select_skeleton(const Working_mesh<Point>& input, const Skeleton_settings& settings,
+                                    const Iteration_options& options, std::vector<char>& locked)
+{
+  Skeleton_statistics stats;
+  Working_mesh<Point> w = input;
+  CGAL::Random rng(settings.seed);
+  std::size_t level = settings.level;
+  std::size_t live = 0;
+  for(Index v = 0; v < w.number_of_vertices(); ++v)
+    live += w.vertex_corner[v] != nil;
+  for(;; --level) {
+    Gauss_sphere<GeomTraits> sphere(level, rng);
+    for(std::size_t i = 1; i <= settings.max_iterations && w.number_of_faces() > 0; ++i) {
+      if(i > 1)
+        sphere.set_random_rotation(rng);
+      stats.last = approximate_once<ConcurrencyTag>(w, sphere, options);
+      ++stats.iterations;
+      const std::size_t removed = live - w.number_of_vertices();
+      live = w.number_of_vertices();
+      if(removed == 0 || double(removed) < settings.min_removed_fraction * double(live + removed))
+        break;
+    }
+    if(settings.level_given || level == 0 || settings.target_vertices == 0 || 4 * live <= settings.target_vertices)
+      break;
+  }
+  stats.level = level;
+  stats.vertices = live;
+  locked.assign(input.number_of_vertices(), 0);
+  for(Index v = 0; v < w.number_of_vertices(); ++v)
+    if(w.vertex_corner[v] != nil)
+      locked[w.input[v]] = 1;
+  return stats;
+}
+
+} // namespace internal
+} // namespace Gaussian_sphere_sampling
+} // namespace CGAL
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_SELECT_SKELETON_H
