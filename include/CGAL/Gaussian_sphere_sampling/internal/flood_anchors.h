@@ -29,6 +29,13 @@
 #include <utility>
 #include <vector>
 
+// A hint to the processor that `address` will be read soon.
+#if defined(__GNUC__) || defined(__clang__)
+#  define CGAL_GSS_PREFETCH(address) __builtin_prefetch(address)
+#else
+#  define CGAL_GSS_PREFETCH(address) ((void)(address))
+#endif
+
 namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
@@ -44,20 +51,64 @@ struct Flood
 // Multi-source Dijkstra from the anchors, on a binary heap. A part that no
 // anchor reaches (a closed component whose partitions all merged away) gets one
 // of its vertices as anchor, which `is_anchor` receives.
+//
+// The flood jumps around the mesh, so its time is the cache misses, not the
+// heap. Hence the neighbours that a vertex may reach are listed once, in one
+// array by vertex (compressed sparse rows, built in passes over the corners in
+// their order), instead of a rotation around each popped vertex through faces
+// scattered in memory; what the flood reads of a vertex is one 16-byte node;
+// and the neighbours of a vertex are prefetched before any is read, so that
+// their misses overlap. Neither a done flag nor an anchor flag is needed: a
+// vertex already popped, or an anchor, has a distance no relaxation can lower
+// (the pops come by increasing distance and lengths are nonnegative). The pop
+// order is that of a heap of (distance, vertex) pairs whatever the order of
+// the relaxations, hence the same flood as a rotation around each vertex.
 template <typename Point>
 Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_anchor)
 {
   const Working_mesh<Point>& m = g.mesh;
   const std::size_t n = m.number_of_vertices();
+  struct Node
+  {
+    double distance;
+    Index parent;
+    Index first;  // the vertex's neighbours are reachable[first] to reachable[node[v + 1].first - 1]
+  };
+  std::vector<Node> node(n + 1, Node{std::numeric_limits<double>::infinity(), nil, 0});
+  std::vector<Index> reachable;
+  {
+    // x may reach y across corner c unless y is an anchor or lies on feature
+    // edges and c is no feature edge. Each corner is the edge to the next
+    // vertex of its face; a border edge has no corner the other way, so it
+    // also counts from its target.
+    auto for_each_move = [&](auto&& f) {
+      auto move = [&](Index x, Index y, Index c) {
+        if(!is_anchor[y] && (m.feature[c] || g.degree[y] == 0))
+          f(x, y);
+      };
+      for(Index c = 0; c < m.corner_vertex.size(); ++c) {
+        if(m.face_removed[face_of(c)])
+          continue;
+        move(m.vertex(c), m.target(c), c);
+        if(m.opposite[c] == nil)
+          move(m.target(c), m.vertex(c), c);
+      }
+    };
+    for_each_move([&](Index x, Index) { ++node[x + 1].first; });
+    for(std::size_t v = 0; v < n; ++v)
+      node[v + 1].first += node[v].first;
+    reachable.resize(node[n].first);
+    std::vector<Index> end(n);
+    for(std::size_t v = 0; v < n; ++v)
+      end[v] = node[v].first;
+    for_each_move([&](Index x, Index y) { reachable[end[x]++] = y; });
+  }
   Flood flood;
-  flood.distance.assign(n, std::numeric_limits<double>::infinity());
-  flood.parent.assign(n, nil);
   flood.order.reserve(n);
   typedef std::pair<double, Index> Entry;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  std::vector<char> done(n, 0);
   auto seed = [&](Index a) {
-    flood.distance[a] = 0;
+    node[a].distance = 0;
     queue.emplace(0.0, a);
   };
   for(Index v = 0; v < n; ++v)
@@ -69,28 +120,42 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
       const Entry top = queue.top();
       queue.pop();
       const Index x = top.second;
-      if(done[x])
-        continue;
-      done[x] = 1;
+      if(top.first > node[x].distance)
+        continue;  // x was reached closer since this entry was pushed
       flood.order.push_back(x);
-      m.for_each_neighbor(x, [&](Index y, Index c) {
-        if(done[y] || is_anchor[y] || (!g.feature(c) && g.degree[y] > 0))
-          return;
-        const double d = flood.distance[x] + edge_length(m, c);
-        if(d < flood.distance[y]) {
-          flood.distance[y] = d;
-          flood.parent[y] = x;
-          queue.emplace(d, y);
+      const Index* first = reachable.data() + node[x].first;
+      const Index* last = reachable.data() + node[x + 1].first;
+      for(const Index* y = first; y != last; ++y) {
+        CGAL_GSS_PREFETCH(&node[*y]);
+        CGAL_GSS_PREFETCH(&m.point[*y]);
+      }
+      const Point& px = m.point[x];
+      const double dx = node[x].distance;
+      for(const Index* y = first; y != last; ++y) {
+        const double d = dx + CGAL::sqrt(CGAL::to_double(CGAL::squared_distance(px, m.point[*y])));
+        if(d < node[*y].distance) {
+          node[*y].distance = d;
+          node[*y].parent = x;
+          queue.emplace(d, *y);
         }
-      });
+      }
     }
-    while(next_unreached < n && (done[next_unreached] || m.vertex_corner[next_unreached] == nil))
+    // With the queue empty, the vertices reached are those at a finite distance.
+    while(next_unreached < n &&
+          (node[next_unreached].distance < std::numeric_limits<double>::infinity() ||
+           m.vertex_corner[next_unreached] == nil))
       ++next_unreached;
     if(next_unreached == n)
       break;
     is_anchor[next_unreached] = 1;
     ++flood.unreached;
     seed(next_unreached);
+  }
+  flood.distance.resize(n);
+  flood.parent.resize(n);
+  for(Index v = 0; v < n; ++v) {
+    flood.distance[v] = node[v].distance;
+    flood.parent[v] = node[v].parent;
   }
   // Pop order is by increasing distance, a parent before its children.
   // Grouped by anchor (a counting sort, stable) and reversed, it is the
