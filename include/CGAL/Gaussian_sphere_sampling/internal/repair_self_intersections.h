@@ -146,19 +146,45 @@ inline std::size_t keep_cells(const std::vector<Index>& collapsed_into, const st
   return added;
 }
 
+// What collapses change of the working mesh: its connectivity, never the
+// points, the input numbers nor the reference normals. Keeping only this to
+// redo a contraction copies half as much on a mesh most of which the
+// contraction then removes.
+template <typename Point>
+struct Working_mesh_connectivity
+{
+  std::vector<Index> vertex_corner, corner_vertex, opposite;
+  std::vector<char> feature, face_removed;
+
+  explicit Working_mesh_connectivity(const Working_mesh<Point>& w)
+    : vertex_corner(w.vertex_corner), corner_vertex(w.corner_vertex), opposite(w.opposite), feature(w.feature),
+      face_removed(w.face_removed)
+  {}
+
+  void restore(Working_mesh<Point>& w) const
+  {
+    w.vertex_corner = vertex_corner;
+    w.corner_vertex = corner_vertex;
+    w.opposite = opposite;
+    w.feature = feature;
+    w.face_removed = face_removed;
+  }
+};
+
 // The repair loop of both ordering policies: runs `contract(engine)` on w,
 // then tests the faces it changed; where two intersect, the cells of their
 // corners are kept (marked in `keep`, the policy's anchors or locked
 // vertices) and the contraction is redone from w as it was, until no
 // intersection is left or no vertex is left to keep (the input itself
-// intersects there). Returns the number of rounds that found intersections;
+// intersects there). `contract` changes w only through the engine's
+// collapses. Returns the number of rounds that found intersections;
 // `seconds_test` receives the time of the tests.
 template <typename ConcurrencyTag, typename Point, typename Contract>
 std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vector<char>& keep,
                                                const Collapse_bounds& bounds, const Contract& contract,
                                                double& seconds_test)
 {
-  const Working_mesh<Point> before = w;
+  const Working_mesh_connectivity<Point> before(w);
   std::size_t rounds = 0;
   CGAL::Real_timer timer;
   for(;;) {
@@ -173,7 +199,7 @@ std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vect
     ++rounds;
     if(added == 0)
       break;
-    w = before;
+    before.restore(w);
   }
   seconds_test = timer.time();
   return rounds;
