@@ -23,6 +23,7 @@
 #include <CGAL/Gaussian_sphere_sampling/Gauss_sphere.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Feature_graph.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Vertex_heap.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/classify_working_mesh.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/clean_feature_graph.h>
@@ -222,88 +223,139 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
   Working_mesh<Point>& m = engine.mesh();
   const std::size_t n = m.number_of_vertices();
   Completion_statistics stats;
-  // Whether a vertex is on a feature chain or the boundary does not change
-  // (merged edges stay features), so it is read once.
-  std::vector<char> on_chain(n, 0);
+  // What the loop reads of each vertex, in one place so that a visit costs
+  // one cache line: its current target and that target's rank among
+  // find_candidates() (0 until a collapse into it fails), the collapse that
+  // last saw it in a ring (below), and two flags read once: locked, and on a
+  // feature chain or the boundary, which does not change (merged edges stay
+  // features).
+  struct State
+  {
+    Index target = nil, rank = 0, seen = 0;
+    char locked = 0, on_chain = 0;
+  };
+  std::vector<State> state(n);
+  for(Index v = 0; v < n; ++v)
+    state[v].locked = locked[v];
   for(Index c = 0; c < m.corner_vertex.size(); ++c)
     if(!m.face_removed[face_of(c)] && (m.feature[c] || m.is_border(c))) {
-      on_chain[m.vertex(c)] = 1;
-      on_chain[m.target(c)] = 1;
+      state[m.vertex(c)].on_chain = 1;
+      state[m.target(c)].on_chain = 1;
     }
   std::size_t live = 0;
   for(Index v = 0; v < n; ++v)
     live += m.vertex_corner[v] != nil;
 
-  struct Entry
-  {
-    double cost;
-    Index v, rank;
-    std::uint32_t version;
-    bool operator<(const Entry& e) const { return cost > e.cost || (cost == e.cost && v > e.v); }  // a min-heap
-  };
-  std::vector<std::uint32_t> version(n, 0);
-  std::vector<Entry> heap;
+  // Each vertex is in the heap at most once, with the cost of its target.
+  // The target is kept with it, so that a pop finds it without ranking the
+  // neighbours again.
+  Vertex_heap heap(n);
   std::vector<std::pair<double, Index>> candidates;
+  auto allowed = [&](Index v, Index c) { return !state[v].on_chain || m.feature[c] || m.is_border(c); };
   // The targets v may collapse into, by increasing error: a chain vertex only
   // along its chain, so that chains stay polylines and boundaries boundaries.
   auto find_candidates = [&](Index v) {
     candidates.clear();
     m.for_each_neighbor(v, [&](Index u, Index c) {
-      if(!on_chain[v] || m.feature[c] || m.is_border(c))
+      if(allowed(v, c))
         candidates.emplace_back(quadric_cost(q[v], m.point[u]), u);
     });
     std::sort(candidates.begin(), candidates.end());
   };
-  auto push_best = [&](Index v) {
-    if(locked[v] || m.vertex_corner[v] == nil)
+  // v at its best target (the first of find_candidates(), ties to the lower
+  // number as the sort has them), or out of the heap if it has none.
+  auto update = [&](Index v) {
+    State& s = state[v];
+    if(s.locked || m.vertex_corner[v] == nil) {
+      heap.remove(v);
       return;
-    double best = (std::numeric_limits<double>::infinity)();
-    m.for_each_neighbor(v, [&](Index u, Index c) {
-      if(!on_chain[v] || m.feature[c] || m.is_border(c))
-        best = (std::min)(best, quadric_cost(q[v], m.point[u]));
-    });
-    if(best < (std::numeric_limits<double>::infinity)()) {
-      heap.push_back({best, v, 0, version[v]});
-      std::push_heap(heap.begin(), heap.end());
     }
+    double best = (std::numeric_limits<double>::infinity)();
+    Index best_u = nil;
+    const Quadric& qv = q[v];
+    m.for_each_neighbor(v, [&](Index u, Index c) {
+      if(!allowed(v, c))
+        return;
+      const double cost = quadric_cost(qv, m.point[u]);
+      if(cost < best || (cost == best && u < best_u)) {
+        best = cost;
+        best_u = u;
+      }
+    });
+    if(best_u == nil) {
+      heap.remove(v);
+      return;
+    }
+    s.rank = 0;
+    s.target = best_u;
+    heap.set(v, best);
   };
   for(Index v = 0; v < n; ++v)
-    push_best(v);
+    update(v);
+  // The neighbours of v before a collapse v -> u, marked with the collapse's
+  // number in `seen`: after it, they are the vertices that lost v and may
+  // have gained u; the other neighbours of u kept theirs.
   std::vector<Index> ring;
+  Index collapse_number = 0;
   const std::size_t target = settings.target_vertices;
   while(!heap.empty() && (target == 0 || live > target)) {
-    const Entry e = heap.front();
-    std::pop_heap(heap.begin(), heap.end());
-    heap.pop_back();
-    if(m.vertex_corner[e.v] == nil || e.version != version[e.v])
-      continue;
-    find_candidates(e.v);
-    if(e.rank >= candidates.size())
-      continue;
-    const Index u = candidates[e.rank].second;
+    const Index v = heap.top();
+    const Index u = state[v].target;
     // The further candidates of v have the same area and a higher cost, so
     // a higher error too: v waits for a change of its neighbourhood.
-    if(quadric_error(q[e.v], m.point[u]) > settings.max_error)
+    if(quadric_error(q[v], m.point[u]) > settings.max_error) {
+      heap.remove(v);
       continue;
-    if(!engine.try_collapse(e.v, u)) {
-      if(e.rank + 1 < candidates.size()) {
-        heap.push_back({candidates[e.rank + 1].first, e.v, e.rank + 1, e.version});
-        std::push_heap(heap.begin(), heap.end());
+    }
+    ring.clear();
+    m.for_each_neighbor(v, [&](Index w, Index) {
+      if(w != u)
+        ring.push_back(w);
+    });
+    if(!engine.try_collapse(v, u)) {
+      find_candidates(v);
+      const Index next = state[v].rank + 1;
+      if(next < candidates.size()) {
+        state[v].rank = next;
+        state[v].target = candidates[next].second;
+        heap.set(v, candidates[next].first);
+      } else {
+        heap.remove(v);
       }
       continue;
     }
-    q[u] += q[e.v];
+    heap.remove(v);
+    q[u] += q[v];
     --live;
     ++stats.collapses;
-    // Every vertex whose neighbours or quadric changed: u and its ring.
-    ring.clear();
-    m.for_each_neighbor(u, [&](Index w, Index) { ring.push_back(w); });
-    ++version[u];
-    push_best(u);
+    ++collapse_number;
+    // Each vertex whose neighbours or quadric changed goes back to its best
+    // target at rank 0, as update() puts it; the cheaper paths below give
+    // the same entry.
+    update(u);
     for(Index w : ring) {
-      ++version[w];
-      push_best(w);
+      State& s = state[w];
+      s.seen = collapse_number;
+      // A vertex off the chains may go to any neighbour: if its best was
+      // not v, it is the better of that and u.
+      if(!s.on_chain && s.rank == 0 && s.target != v && heap.contains(w)) {
+        const double cost = quadric_cost(q[w], m.point[u]);
+        const double best = heap.cost(w);
+        if(cost < best || (cost == best && u < s.target)) {
+          s.target = u;
+          heap.set(w, cost);
+        }
+      } else {
+        update(w);
+      }
     }
+    // The other neighbours of u kept their candidates: only those off their
+    // best one (a failed collapse) or out of the heap need an update.
+    m.for_each_neighbor(u, [&](Index w, Index) {
+      const State& s = state[w];
+      if(s.seen != collapse_number && !s.locked && (s.rank != 0 || !heap.contains(w)))
+        update(w);
+    });
   }
   stats.vertices = live;
   stats.target_reached = target == 0 ? true : live <= target;
