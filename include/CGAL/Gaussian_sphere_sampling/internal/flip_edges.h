@@ -188,20 +188,61 @@ private:
         }
       });
     }
-    // The two rings of each output vertex, made once.
-    std::vector<std::vector<Index>> rings(m_.number_of_vertices());
+    // The two rings of each output vertex, made once, each face with its
+    // rank in the order of the search (the nearest face is the first of that
+    // order at the least distance). The faces at the vertex come first: the
+    // nearest is most often among them, and the faces farther than it are
+    // then passed over below.
+    struct Ring_face
+    {
+      Index face, rank;
+    };
+    std::vector<std::vector<Ring_face>> rings(m_.number_of_vertices());
     std::vector<Index> seen(m_.number_of_faces(), nil);
+    std::vector<Ring_face> outer;
     for(Index v = 0; v < m_.number_of_vertices(); ++v) {
       if(m_.vertex_corner[v] == nil)
         continue;
+      outer.clear();
+      Index rank = 0;
       auto add = [&](Index c) {
         const Index f = face_of(c);
         if(seen[f] != v) {
           seen[f] = v;
-          rings[v].push_back(f);
+          const Index* corner = &m_.corner_vertex[3 * f];
+          (corner[0] == v || corner[1] == v || corner[2] == v ? rings[v] : outer).push_back({f, rank});
+          ++rank;
         }
       };
       m_.for_each_neighbor(v, [&](Index w, Index) { m_.for_each_corner_around(w, add); });
+      rings[v].insert(rings[v].end(), outer.begin(), outer.end());
+    }
+    // Two lower bounds of the distance to each face, by which most faces of
+    // a ring are passed over without the exact distance: the distance to a
+    // ball around it (its centroid and the distance to its farthest corner),
+    // and the distance to its plane (its unit normal, and the centroid's
+    // offset from the plane). A face farther than the best distance so far
+    // is not chosen, so that the choice is the same.
+    struct Bounds
+    {
+      Vec3 centroid;
+      double radius;
+      Vec3 normal;
+      double offset;
+    };
+    std::vector<Bounds> bounds(m_.number_of_faces());
+    for(Index f = 0; f < m_.number_of_faces(); ++f) {
+      if(m_.face_removed[f])
+        continue;
+      const Vec3 &a = P(m_.corner_vertex[3 * f]), &b = P(m_.corner_vertex[3 * f + 1]), &c = P(m_.corner_vertex[3 * f + 2]);
+      Bounds& x = bounds[f];
+      x.centroid = {{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3}};
+      const Vec3 ga = sub3(a, x.centroid), gb = sub3(b, x.centroid), gc = sub3(c, x.centroid);
+      x.radius = std::sqrt((std::max)({dot3(ga, ga), dot3(gb, gb), dot3(gc, gc)}));
+      const Vec3 n = cross3(sub3(b, a), sub3(c, a));
+      const double l = std::sqrt(dot3(n, n));
+      x.normal = l > 0 ? Vec3{{n[0] / l, n[1] / l, n[2] / l}} : Vec3{{0, 0, 0}};  // no bound from a degenerate face
+      x.offset = -dot3(x.normal, ga);
     }
     face_points_.assign(m_.number_of_faces(), {});
     distance_.assign(n, 0);
@@ -209,12 +250,24 @@ private:
     for(Index i = 0; i < n; ++i) {
       if(source[i] == nil || in.vertex_corner[i] == nil)
         continue;  // a vertex of no face, or of a component the output lost
-      Index best = nil;
+      Index best = nil, best_rank = 0;
       double best_distance = 0;
-      for(Index f : rings[source[i]]) {
+      const Vec3& p = in_point_[i];
+      for(const Ring_face& r : rings[source[i]]) {
+        const Index f = r.face;
+        if(best != nil) {
+          const Bounds& x = bounds[f];
+          const Vec3 d = sub3(p, x.centroid);
+          const double reach = best_distance + x.radius;
+          // the margins cover the rounding of both sides
+          if(dot3(d, d) > reach * reach * (1 + 1e-9) ||
+             std::abs(dot3(x.normal, d) + x.offset) > best_distance * (1 + 1e-9) + 1e-9 * x.radius)
+            continue;
+        }
         const double d = distance_to_face(i, f);
-        if(best == nil || d < best_distance) {
+        if(best == nil || d < best_distance || (d == best_distance && r.rank < best_rank)) {
           best = f;
+          best_rank = r.rank;
           best_distance = d;
         }
       }
@@ -279,19 +332,27 @@ private:
     // the distances of the input vertices of the two faces, before and after
     const Vec3 &A = P(a), &B = P(b), &C = P(c), &D = P(d);
     double before = 0, before_max = 0, after = 0, after_max = 0;
-    moved_.clear();
     for(Index f : {f1, f2})
       for(Index i : face_points_[f]) {
         before += distance_[i];
         before_max = (std::max)(before_max, distance_[i]);
+      }
+    // strictly lower by more than rounding, so that no sequence of flips
+    // cycles; the partial sum and maximum only grow, so a flip is refused as
+    // soon as they pass the bounds, before most distances are computed
+    const double bound = before * (1 - 1e-9);
+    moved_.clear();
+    for(Index f : {f1, f2})
+      for(Index i : face_points_[f]) {
         const double x = point_triangle_distance(in_point_[i], A, D, C), y = point_triangle_distance(in_point_[i], B, C, D);
         after += (std::min)(x, y);
         after_max = (std::max)(after_max, (std::min)(x, y));
+        if(!(after < bound) || after_max > before_max)
+          return false;
         moved_.push_back({i, x <= y ? 0 : 1, (std::min)(x, y)});
       }
-    // strictly lower by more than rounding, so that no sequence of flips cycles
-    if(!(after < before * (1 - 1e-9)) || after_max > before_max)
-      return false;
+    if(!(after < bound))
+      return false;  // no input vertex at all
 
     const Index A_ = m_.opposite[n1], C_ = m_.opposite[n2];
     const char feature_A = m_.feature[n1], feature_C = m_.feature[n2];
