@@ -63,9 +63,10 @@ const char* approximate_help =
   "  --min-removed F  the vertex set has converged after an iteration that removes fewer than\n"
   "                   this fraction of the vertices, 0 <= F < 1 (default 0.001; 0: until an\n"
   "                   iteration removes no vertex, as the paper)\n"
-  "  --vertices N     the error-driven mode: the Gauss sphere's skeleton at the level kept, the\n"
-  "                   other vertices removed by quadric-ordered collapses down to N vertices\n"
-  "                   (without --level, the level is chosen from N)\n"
+  "  --vertices N     the error-driven mode: the vertices that the paper's mode converges to at\n"
+  "                   the level kept (the skeleton), the others chosen from the input by\n"
+  "                   quadric-ordered collapses down to N vertices (without --level: level 2, or\n"
+  "                   coarser until the skeleton has at most N/4 vertices)\n"
   "  --max-error D    the error-driven mode, up to an error D in the mesh's units (the root mean\n"
   "                   square distance to the planes of the merged input faces; not a Hausdorff bound)\n"
   "  --no-flip        no error-reducing edge flips after the triangulation (on by default)\n"
@@ -225,7 +226,7 @@ int approximate(const Arguments& args)
   const bool converged = !reports.empty() && reports.back().converged;
   if(error_driven && !reports.empty() && !reports.back().target_reached)
     std::cerr << "gsa: notice: " << reports.back().vertices << " vertices, not the " << target
-              << " asked for: the Gauss sphere's skeleton at this level allows no fewer (try a coarser --level)\n";
+              << " asked for: the Gauss sphere's skeleton at this level allows no fewer (try a coarser --level, or none)\n";
   if(!error_driven && !reports.empty() && !converged) {
     const std::size_t before = reports.size() > 1 ? reports[reports.size() - 2].vertices : num_vertices(mesh);
     std::cerr << "gsa: notice: stopped at the iteration cap (" << reports.size()
