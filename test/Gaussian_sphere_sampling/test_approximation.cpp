@@ -584,11 +584,9 @@ TEST_CASE("The error-driven mode reaches the vertex count and keeps the surface"
 TEST_CASE("The error-driven mode is closer to the input than the paper's at the same count",
           "[approximation][error_driven]")
 {
-  // Measured (both modes with their flips): lower on 5 of these 8 pairs, by up
-  // to 2.6 times (triceratops at level 2); on fandisk at level 2 and on
-  // elephant and mech-holes-shark at level 3 the paper's mode is 3 to 24 %
-  // lower (the skeleton's feature chains hold the collapses back there).
-  std::size_t lower = 0, pairs = 0;
+  // Measured (both modes with their flips, the skeleton the converged vertex
+  // set of a coarser level): lower on all 8 pairs, at 0.16 (triceratops at
+  // level 2) to 0.78 (fandisk at level 2) times the paper mode's distance.
   for(const char* name : {"fandisk.off", "triceratops.off", "elephant.off", "mech-holes-shark.off"})
     for(std::size_t level : {2, 3}) {
       const Surface_mesh input = read_data_mesh<Surface_mesh>(name);
@@ -599,11 +597,8 @@ TEST_CASE("The error-driven mode is closer to the input than the paper's at the 
                 << ", error-driven " << h_ours);
       CHECK(ours.target_reached);
       CHECK(ours.output.anchors.size() == paper.anchors.size());
-      CHECK(h_ours < 1.3 * h_paper);
-      lower += h_ours < h_paper;
-      ++pairs;
+      CHECK(h_ours < h_paper);
     }
-  CHECK(lower >= 5);
 }
 
 TEST_CASE("The flips lower the distance to the input vertices and raise no maximum", "[approximation][flips]")
