@@ -233,9 +233,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
 
   CGAL::Random rng(random_seed(np));
   Gauss_sphere<Geom_traits> sphere(level, rng);
-  std::size_t live_vertices = 0;
-  for(Index v = 0; v < result.mesh.number_of_vertices(); ++v)
-    live_vertices += result.mesh.vertex_corner[v] != nil;
+  std::size_t live_vertices = result.mesh.number_of_live_vertices();
   for(std::size_t i = 1; i <= max_iterations && result.mesh.number_of_faces() > 0; ++i) {
     if(i > 1)
       sphere.set_random_rotation(rng);
@@ -244,8 +242,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     const std::size_t before = live_vertices;
     const Iteration_statistics s = approximate_once<ConcurrencyTag>(result.mesh, sphere, options);
     live_vertices = result.mesh.number_of_vertices();
-    const std::size_t removed = before - live_vertices;
-    const bool converged = removed == 0 || double(removed) < min_removed * double(before);
+    const bool converged = has_converged(before, live_vertices, min_removed);
     const bool last = converged || i == max_iterations;
     // The flips belong to the last iteration's report (its time includes them).
     if(last)

@@ -72,6 +72,14 @@ struct Working_mesh
 
   std::size_t number_of_faces() const { return face_removed.size(); }
   std::size_t number_of_vertices() const { return point.size(); }
+  // The vertices still in a face (all of them after compact()).
+  std::size_t number_of_live_vertices() const
+  {
+    std::size_t live = 0;
+    for(Index v : vertex_corner)
+      live += v != nil;
+    return live;
+  }
 
   Index vertex(Index c) const { return corner_vertex[c]; }
   Index target(Index c) const { return corner_vertex[next_corner(c)]; }

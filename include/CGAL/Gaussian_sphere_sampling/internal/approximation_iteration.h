@@ -70,6 +70,15 @@ void triangulate_partitions(Working_mesh<Point>& w, std::vector<char> is_anchor,
   stats.seconds_triangulation = timer.time();
 }
 
+// Whether Algorithm 1 has converged after an iteration that took `before`
+// vertices to `after`: it removed none, or fewer than `min_removed_fraction`
+// of them.
+inline bool has_converged(std::size_t before, std::size_t after, double min_removed_fraction)
+{
+  const std::size_t removed = before - after;
+  return removed == 0 || double(removed) < min_removed_fraction * double(before);
+}
+
 // What a user may change in an iteration.
 struct Iteration_options
 {

@@ -69,7 +69,7 @@ struct Quadric
 };
 
 // The quadric of each vertex of m: the planes of its faces weighted by their
-// area, and through each boundary or feature edge a plane perpendicular to
+// area, and through each boundary edge a plane perpendicular to
 // the face, weighted by the edge's squared length, so that moving such an
 // edge away from its line costs as much as a face of its size.
 template <typename Point>
@@ -101,7 +101,7 @@ std::vector<Quadric> vertex_quadrics(const Working_mesh<Point>& m)
       q[m.corner_vertex[3 * f + k]] += face;
     for(Index k = 0; k < 3; ++k) {
       const Index c0 = 3 * f + k;
-      if(!m.feature[c0] && !m.is_border(c0))
+      if(!m.is_border(c0))
         continue;
       const std::array<double, 3> p = P(m.vertex(c0)), r = P(m.target(c0));
       const double ex = r[0] - p[0], ey = r[1] - p[1], ez = r[2] - p[2];
@@ -146,8 +146,7 @@ double quadric_cost(const Quadric& q, const Point& p)
 template <typename Point>
 double quadric_error(const Quadric& q, const Point& p)
 {
-  const double e = q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  return q.area > 0 ? std::sqrt(e / q.area) : std::sqrt(e);
+  return std::sqrt(quadric_cost(q, p));
 }
 
 struct Completion_settings
@@ -166,8 +165,8 @@ struct Completion_statistics
   double seconds_collapses = 0, seconds_repair = 0;
 };
 
-// The collapses of the error-driven mode on m (the input working mesh, with
-// the skeleton's feature flags), the anchors of `locked` kept, in the order
+// The collapses of the error-driven mode on m (the input working mesh), the
+// anchors of `locked` kept, in the order
 // of quadric_cost(). Stops when settings.target_vertices remain or when no
 // valid collapse is left whose quadric_error() is within settings.max_error.
 // Works on m in place and does not compact it.
@@ -181,34 +180,31 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
   // What the loop reads of each vertex, in one place so that a visit costs
   // one cache line: its current target and that target's rank among
   // find_candidates() (0 until a collapse into it fails), the collapse that
-  // last saw it in a ring (below), and two flags read once: locked, and on a
-  // feature chain or the boundary, which does not change (merged edges stay
-  // features).
+  // last saw it in a ring (below), and two flags read once: locked, and on
+  // the boundary, which collapses along the boundary do not change.
   struct State
   {
     Index target = nil, rank = 0, seen = 0;
-    char locked = 0, on_chain = 0;
+    char locked = 0, on_boundary = 0;
   };
   std::vector<State> state(n);
   for(Index v = 0; v < n; ++v)
     state[v].locked = locked[v];
   for(Index c = 0; c < m.corner_vertex.size(); ++c)
-    if(!m.face_removed[face_of(c)] && (m.feature[c] || m.is_border(c))) {
-      state[m.vertex(c)].on_chain = 1;
-      state[m.target(c)].on_chain = 1;
+    if(!m.face_removed[face_of(c)] && m.is_border(c)) {
+      state[m.vertex(c)].on_boundary = 1;
+      state[m.target(c)].on_boundary = 1;
     }
-  std::size_t live = 0;
-  for(Index v = 0; v < n; ++v)
-    live += m.vertex_corner[v] != nil;
+  std::size_t live = m.number_of_live_vertices();
 
   // Each vertex is in the heap at most once, with the cost of its target.
   // The target is kept with it, so that a pop finds it without ranking the
   // neighbours again.
   Vertex_heap heap(n);
   std::vector<std::pair<double, Index>> candidates;
-  auto allowed = [&](Index v, Index c) { return !state[v].on_chain || m.feature[c] || m.is_border(c); };
-  // The targets v may collapse into, by increasing error: a chain vertex only
-  // along its chain, so that chains stay polylines and boundaries boundaries.
+  auto allowed = [&](Index v, Index c) { return !state[v].on_boundary || m.is_border(c); };
+  // The targets v may collapse into, by increasing error: a boundary vertex
+  // only along its boundary, so that boundaries stay boundaries.
   auto find_candidates = [&](Index v) {
     candidates.clear();
     m.for_each_neighbor(v, [&](Index u, Index c) {
@@ -291,9 +287,9 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
     for(Index w : ring) {
       State& s = state[w];
       s.seen = collapse_number;
-      // A vertex off the chains may go to any neighbour: if its best was
+      // A vertex off the boundary may go to any neighbour: if its best was
       // not v, it is the better of that and u.
-      if(!s.on_chain && s.rank == 0 && s.target != v && heap.contains(w)) {
+      if(!s.on_boundary && s.rank == 0 && s.target != v && heap.contains(w)) {
         const double cost = quadric_cost(q[w], m.point[u]);
         const double best = heap.cost(w);
         if(cost < best || (cost == best && u < s.target)) {
@@ -317,8 +313,8 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
   return stats;
 }
 
-// The whole error-driven pass on m, the input working mesh with the
-// skeleton's feature flags and anchors: collapses, then, where the result
+// The whole error-driven pass on m, the input working mesh, with the
+// skeleton's vertices in `locked`: collapses, then, where the result
 // intersects itself, the cells of the faces involved are kept and the
 // collapses redone from the input; compacts m at the end.
 template <typename ConcurrencyTag, typename Point>

@@ -12,11 +12,12 @@
 // The error-reducing edge flips after the triangulation, in both modes: the
 // output vertices are chosen, and flipping the diagonal of two faces changes
 // only which of them are joined, so a flip that brings the surface closer to
-// the input vertices it covers is a free gain. Each input vertex is given to
-// one output face, the nearest among the faces around the output vertex
-// nearest to it along the input's edges; a flip is made when the input
-// vertices of its two faces get a lower sum of distances and no higher
-// maximum, until no flip improves.
+// the input it covers is a free gain. The input is sampled at its vertices and
+// face centroids; each sample is given to one output face, the nearest among
+// the faces around the output vertex nearest to it along the input's edges. A
+// flip is made when the samples of its two faces get a lower sum of distances
+// and no higher maximum, and its new diagonal is no farther from the input,
+// until no flip improves.
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FLIP_EDGES_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FLIP_EDGES_H
@@ -80,10 +81,8 @@ inline double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& 
     return at(1 - w, w);
   }
   const double denominator = va + vb + vc;
-  if(!(denominator > 0)) {  // a degenerate triangle: its longest edge
-    const double e = (std::min)({at(0, 0), at(1, 0), at(0, 1)});
-    return e;
-  }
+  if(!(denominator > 0))  // a degenerate triangle: its nearest corner
+    return (std::min)({at(0, 0), at(1, 0), at(0, 1)});
   return at(vb / denominator, vc / denominator);
 }
 
@@ -91,7 +90,7 @@ struct Flip_statistics
 {
   std::size_t flips = 0;
   std::size_t repair_rounds = 0;
-  double sum_before = 0, sum_after = 0;  // of the distances of the input vertices to their faces
+  double sum_before = 0, sum_after = 0;  // of the distances of the input samples to their faces
 };
 
 template <typename Point>

@@ -75,9 +75,7 @@ Skeleton_statistics select_skeleton(const Working_mesh<Point>& input, const Skel
   Working_mesh<Point> w = input;
   CGAL::Random rng(settings.seed);
   std::size_t level = settings.level;
-  std::size_t live = 0;
-  for(Index v = 0; v < w.number_of_vertices(); ++v)
-    live += w.vertex_corner[v] != nil;
+  std::size_t live = w.number_of_live_vertices();
   for(;; --level) {
     Gauss_sphere<GeomTraits> sphere(level, rng);
     for(std::size_t i = 1; i <= settings.max_iterations && w.number_of_faces() > 0; ++i) {
@@ -85,9 +83,9 @@ Skeleton_statistics select_skeleton(const Working_mesh<Point>& input, const Skel
         sphere.set_random_rotation(rng);
       stats.last = approximate_once<ConcurrencyTag>(w, sphere, options);
       ++stats.iterations;
-      const std::size_t removed = live - w.number_of_vertices();
+      const std::size_t before = live;
       live = w.number_of_vertices();
-      if(removed == 0 || double(removed) < settings.min_removed_fraction * double(live + removed))
+      if(has_converged(before, live, settings.min_removed_fraction))
         break;
     }
     if(settings.level_given || level == 0 || settings.target_vertices == 0 || 4 * live <= settings.target_vertices)
