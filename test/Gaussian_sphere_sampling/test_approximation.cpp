@@ -149,22 +149,24 @@ std::size_t faces_against_input(const Surface_mesh& input, const Surface_mesh& o
   return against;
 }
 
-void check_output(const Surface_mesh& input, const Output& o, bool input_self_intersects)
+void check_output(const Surface_mesh& input, const Output& o, bool input_self_intersects,
+                  double against_fraction = 0.025)
 {
   // No fold that the input does not have (150 degrees, the engine's bound).
   // The engine keeps each face within 90 degrees of the input face it stands
   // for; a large output face may still point against another input face under
   // it (the nearest to its centroid): measured at most 2 % of the faces on
   // these meshes, or 4 faces on the coarse outputs of level 1, and 7 of 282
-  // (2.5 %) on triceratops in the error-driven mode below its skeleton of
-  // level 0, where faces span its horns (the benchmark counts them for every
-  // method).
+  // (2.5 %) on triceratops in the error-driven mode, where faces span its
+  // horns (the benchmark counts them for every method). Below the coarsest
+  // skeleton, where the error-driven mode releases it, the caller gives a
+  // larger fraction.
+  // Where the input has sharper folds, they may be kept but not sharpened.
   const double input_fold = largest_fold(input);
-  if(input_fold <= 150)
-    CHECK(largest_fold(o.mesh) <= 150.0 + 1e-6);
+  CHECK(largest_fold(o.mesh) <= (std::max)(150.0, input_fold) + 1e-3);
   const std::size_t against = faces_against_input(input, o.mesh);
   INFO(against << " of " << num_faces(o.mesh) << " output faces point against the nearest input face");
-  CHECK(double(against) <= (std::max)(4.0, 0.025 * num_faces(o.mesh)));
+  CHECK(double(against) <= (std::max)(4.0, against_fraction * num_faces(o.mesh)));
 
   CHECK(o.valid);
   CHECK(num_faces(o.mesh) == o.triangles.size());
@@ -255,6 +257,11 @@ TEST_CASE("Approximation of CGAL's real meshes at levels 1 to 4", "[approximatio
       check_output(input, o, self_intersects);
     }
   }
+  // With seed 0, a 172-degree fold of this input (its sharpest) was
+  // sharpened to 179.96 degrees at level 1, before the engine bounded the
+  // folds it keeps by the input's sharpest.
+  const Surface_mesh mech = read_data_mesh<Surface_mesh>("mech-holes-shark.off");
+  check_output(mech, approximate(mech, 1, 0), PMP::does_self_intersect(mech));
 }
 
 TEST_CASE("The paper's meshes: fewer vertices at coarser levels", "[approximation][real]")
@@ -475,7 +482,7 @@ namespace {
 struct Run
 {
   Output output;
-  bool target_reached = false;
+  bool target_reached = false, skeleton_released = false;
   std::size_t reports = 0;
 };
 
@@ -490,6 +497,7 @@ Run approximate_with(const Surface_mesh& m, const NP& np)
          .visitor([&](const GSS::Approximation_iteration& it) {
            o.vertices_per_iteration.push_back(it.vertices);
            r.target_reached = it.target_reached;
+           r.skeleton_released = it.skeleton_released;
            ++r.reports;
          }));
   REQUIRE(PMP::is_polygon_soup_a_polygon_mesh(o.triangles));
@@ -536,7 +544,7 @@ std::pair<double, double> vertex_distances(const Surface_mesh& input, const Surf
 }
 
 // The anchors of the skeleton that the mode locks, as input vertex numbers.
-std::set<std::size_t> skeleton_anchors(const Surface_mesh& m, std::size_t target)
+std::set<std::size_t> skeleton_anchors(const Surface_mesh& m, std::size_t target, int level = -1)
 {
   typedef GSS::internal::Working_mesh<Point_3> W;
   W w;
@@ -545,6 +553,10 @@ std::set<std::size_t> skeleton_anchors(const Surface_mesh& m, std::size_t target
   std::vector<char> is_anchor;
   GSS::internal::Skeleton_settings settings;
   settings.target_vertices = target;
+  if(level >= 0) {
+    settings.level = std::size_t(level);
+    settings.level_given = true;
+  }
   GSS::internal::select_skeleton<CGAL::Sequential_tag, K>(w, settings, GSS::internal::Iteration_options(), is_anchor);
   std::set<std::size_t> s;
   for(std::size_t v = 0; v < is_anchor.size(); ++v)
@@ -566,17 +578,27 @@ TEST_CASE("The error-driven mode reaches the vertex count and keeps the surface"
       INFO(name << " to " << target << " vertices, skeleton " << skeleton.size());
       const Run r = approximate_with(input, params::target_number_of_vertices(target));
       CHECK(r.reports == 1);
-      // Either the count is met exactly, or the skeleton and the validity of
-      // the surface do not allow that few vertices.
+      // The count is met exactly, or the validity of the surface does not
+      // allow that few vertices; the skeleton is kept unless it alone has
+      // more vertices than the target, and then the output goes below it.
       if(r.target_reached)
         CHECK(r.output.anchors.size() == target);
       else
         CHECK(r.output.anchors.size() > target);
-      check_output(input, r.output, self_intersects);
+      CHECK(r.skeleton_released == (skeleton.size() > target));
+      if(r.skeleton_released)
+        CHECK(r.output.anchors.size() < skeleton.size());
+      // Below the skeleton of level 0 (here and in the flips' test below),
+      // the outputs are coarse enough for faces to span a leg or the trunk
+      // of the elephant: measured 7 of 116 faces (6.0 %) at 54 vertices and
+      // 9 of 174 at 83, where meshoptimizer has 10 of 107 and 11 of 167 at
+      // about the same counts.
+      check_output(input, r.output, self_intersects, r.skeleton_released ? 0.08 : 0.025);
       std::set<std::size_t> present;
       for(SM_vertex v : r.output.anchor_vertices)
         present.insert(v.idx());
-      CHECK(std::includes(present.begin(), present.end(), skeleton.begin(), skeleton.end()));
+      if(!r.skeleton_released)
+        CHECK(std::includes(present.begin(), present.end(), skeleton.begin(), skeleton.end()));
     }
   }
 }
@@ -616,7 +638,7 @@ TEST_CASE("The flips lower the distance to the input vertices and raise no maxim
       const double h_flipped = hausdorff(input, flipped.output.mesh), h_unflipped = hausdorff(input, unflipped.output.mesh);
       INFO(name << " at " << target << " vertices: mean " << mean_unflipped << " -> " << mean_flipped << ", max "
                 << max_unflipped << " -> " << max_flipped << ", Hausdorff " << h_unflipped << " -> " << h_flipped);
-      check_output(input, flipped.output, self_intersects);
+      check_output(input, flipped.output, self_intersects, flipped.skeleton_released ? 0.08 : 0.025);
       CHECK(flipped.output.anchors == unflipped.output.anchors);
       CHECK(flipped.output.triangles != unflipped.output.triangles);  // some flip was made
       CHECK(mean_flipped < mean_unflipped);
@@ -640,12 +662,26 @@ TEST_CASE("The error-driven mode: a target below the skeleton, an error bound, b
           "[approximation][error_driven]")
 {
   const Surface_mesh input = read_data_mesh<Surface_mesh>("fandisk.off");
-  // The skeleton of level 0 alone has more than 4 vertices: the smallest valid
-  // result is given, and said to miss the target.
-  const Run few = approximate_with(input, params::target_number_of_vertices(4));
+  // The skeleton of level 0 alone has more than 4 vertices. With the level
+  // given, it is kept: the smallest valid result is given, and said to miss
+  // the target.
+  const std::set<std::size_t> skeleton = skeleton_anchors(input, 4, 0);
+  const Run few = approximate_with(input, params::target_number_of_vertices(4).gauss_sphere_level(0));
+  INFO("skeleton of level 0: " << skeleton.size() << " vertices, output " << few.output.anchors.size());
   CHECK_FALSE(few.target_reached);
-  CHECK(few.output.anchors.size() > 4);
+  CHECK_FALSE(few.skeleton_released);
+  std::set<std::size_t> present;
+  for(SM_vertex v : few.output.anchor_vertices)
+    present.insert(v.idx());
+  CHECK(std::includes(present.begin(), present.end(), skeleton.begin(), skeleton.end()));
   check_output(input, few.output, false);
+  // Without it, the skeleton is released and the collapses go below it.
+  const std::size_t below = skeleton_anchors(input, 4).size() / 2;
+  const Run released = approximate_with(input, params::target_number_of_vertices(below));
+  CHECK(released.skeleton_released);
+  CHECK(released.target_reached);
+  CHECK(released.output.anchors.size() == below);
+  check_output(input, released.output, false);
   // The error bound alone: a tighter one keeps more vertices.
   const double d = diagonal(input);
   const Run loose = approximate_with(input, params::max_error(0.01 * d));

@@ -66,7 +66,8 @@ const char* approximate_help =
   "  --vertices N     the error-driven mode: the vertices that the paper's mode converges to at\n"
   "                   the level kept (the skeleton), the others chosen from the input by\n"
   "                   quadric-ordered collapses down to N vertices (without --level: level 2, or\n"
-  "                   coarser until the skeleton has at most N/4 vertices)\n"
+  "                   coarser until the skeleton has at most N/4 vertices; below what level 0\n"
+  "                   allows, the skeleton is released so that N is reached)\n"
   "  --max-error D    the error-driven mode, up to an error D in the mesh's units (the root mean\n"
   "                   square distance to the planes of the merged input faces; not a Hausdorff bound)\n"
   "  --no-flip        no error-reducing edge flips after the triangulation (on by default)\n"
@@ -205,9 +206,9 @@ int approximate(const Arguments& args)
   // library stop alike. --vertices and --max-error switch the error-driven
   // mode on; without --level it chooses its level from the target.
   const bool error_driven = target > 0 || args.has("--max-error");
+  const bool given_level = args.has("--level") || args.has("--max-angle");
   if(error_driven) {
     const auto base = CGAL::parameters::random_seed(seed).visitor(visitor).flip_edges(!args.has("--no-flip"));
-    const bool given_level = args.has("--level") || args.has("--max-angle");
     if(target > 0 && args.has("--max-error"))
       given_level ? run(base.gauss_sphere_level(used_level).target_number_of_vertices(target).max_error(max_error))
                   : run(base.target_number_of_vertices(target).max_error(max_error));
@@ -224,9 +225,14 @@ int approximate(const Arguments& args)
   if(!valid)
     throw std::runtime_error("the approximation is not a valid 2-manifold surface");
   const bool converged = !reports.empty() && reports.back().converged;
+  if(error_driven && !reports.empty() && reports.back().skeleton_released)
+    std::cerr << "gsa: notice: " << target << " vertices is below what the Gauss sphere's coarsest skeleton"
+              << " allows: its vertices were released to the quadric collapses\n";
   if(error_driven && !reports.empty() && !reports.back().target_reached)
-    std::cerr << "gsa: notice: " << reports.back().vertices << " vertices, not the " << target
-              << " asked for: the Gauss sphere's skeleton at this level allows no fewer (try a coarser --level, or none)\n";
+    std::cerr << "gsa: notice: " << reports.back().vertices << " vertices, not the " << target << " asked for: "
+              << (given_level ? "the Gauss sphere's skeleton at this level allows no fewer (try a coarser --level, or none)"
+                              : "the boundaries and the validity of the surface allow no fewer")
+              << "\n";
   if(!error_driven && !reports.empty() && !converged) {
     const std::size_t before = reports.size() > 1 ? reports[reports.size() - 2].vertices : num_vertices(mesh);
     std::cerr << "gsa: notice: stopped at the iteration cap (" << reports.size()
@@ -265,8 +271,11 @@ int approximate(const Arguments& args)
     json << "{\n  \"input\": {\"vertices\": " << num_vertices(mesh) << ", \"faces\": " << num_faces(mesh) << "},\n"
          << "  \"output\": {\"vertices\": " << num_vertices(out) << ", \"faces\": " << num_faces(out) << "},\n"
          << "  \"level\": " << used_level << ",\n  \"epsilon_degrees\": " << std::setprecision(17) << epsilon << ",\n"
-         << "  \"seed\": " << seed << ",\n  \"converged\": " << (converged ? "true" : "false")
-         << ",\n  \"iterations\": [";
+         << "  \"seed\": " << seed << ",\n  \"converged\": " << (converged ? "true" : "false") << ",\n";
+    if(error_driven && !reports.empty())
+      json << "  \"target_reached\": " << (reports.back().target_reached ? "true" : "false")
+           << ",\n  \"skeleton_released\": " << (reports.back().skeleton_released ? "true" : "false") << ",\n";
+    json << "  \"iterations\": [";
     for(std::size_t i = 0; i < reports.size(); ++i) {
       const auto& r = reports[i];
       classification += r.seconds_classification;

@@ -72,6 +72,9 @@ struct Approximation_iteration
                                   ///< `number_of_iterations` stopped the iterations first)
   bool target_reached;            ///< on the last iteration: whether `target_number_of_vertices` (or
                                   ///< `max_error`) was met; always `true` in the paper's mode
+  bool skeleton_released = false; ///< in the error-driven mode: whether the target was below what the
+                                  ///< level-0 skeleton allows, so that the skeleton's vertices were
+                                  ///< unlocked for the last collapses (see `target_number_of_vertices`)
 };
 
 /*!
@@ -214,6 +217,9 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     Completion_settings settings;
     settings.target_vertices = target;
     settings.max_error = error_bound;
+    // A user who gave the level asked for its skeleton; otherwise the target
+    // comes first, even below the coarsest skeleton.
+    settings.release_skeleton = !level_given;
     const Completion_statistics c = complete_by_quadrics<ConcurrencyTag>(result.mesh, std::move(locked), settings);
     flip_pass();
     const Iteration_statistics& s = skeleton.last;
@@ -222,12 +228,13 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
                                          s.anchors.boundary_corners + s.anchors.promoted + s.contraction.unreached,
                                          s.contraction.kept_for_validity, c.repair_rounds, timer.time(), 0,
                                          seconds_skeleton, c.seconds_collapses, c.seconds_repair, s.partitions,
-                                         true, true, c.target_reached};
+                                         true, true, c.target_reached, c.skeleton_released};
     visitor(report);
     if(verbose > 0)
       std::cerr << "error-driven: skeleton of " << skeleton.vertices << " vertices (level " << skeleton.level << ", "
                 << skeleton.iterations << " iterations), " << report.vertices << " vertices, " << report.faces
-                << " faces, " << report.seconds << " s" << (c.target_reached ? "" : ", target not reached") << "\n";
+                << " faces, " << report.seconds << " s" << (c.skeleton_released ? ", skeleton released" : "")
+                << (c.target_reached ? "" : ", target not reached") << "\n";
     return result;
   }
 
@@ -307,7 +314,7 @@ corners of a flat sheet). The triangulation is made of half-edge collapses,
 each of which keeps the surviving vertex where it is; a vertex whose removal
 would break the link condition, reverse a face, make a sliver (the sine of a
 smallest angle below \f$ 10^{-6} \f$) or fold two adjacent faces by more than
-150 degrees where the faces they replace were not already folded that much, is
+150 degrees (or sharpen a fold the faces they replace already had), is
 kept; where the output of an iteration intersects itself, the vertices around
 the intersecting faces are kept and the iteration's triangulation is redone.
 
@@ -417,22 +424,26 @@ among the ones listed below
                     `max_normal_deviation` if one is given; otherwise level 2,
                     and while its converged vertices are more than a quarter
                     of the target, the iterations go on from them at the next
-                    coarser level, down to level 0. When the skeleton, the
-                    boundaries and the validity checks leave more vertices,
-                    the smallest valid result is given and the visitor's
-                    `target_reached` is `false`.}
+                    coarser level, down to level 0. When the target is below
+                    what the level-0 skeleton allows, the skeleton's vertices
+                    are unlocked once the other collapses are done, and the
+                    collapses go on among all the vertices (the visitor's
+                    `skeleton_released` is then `true`); with a level given,
+                    the skeleton stays. When the skeleton, the boundaries and
+                    the validity checks leave more vertices, the smallest
+                    valid result is given and the visitor's `target_reached`
+                    is `false`.}
   \cgalParamNEnd
   \cgalParamNBegin{max_error}
     \cgalParamDescription{switches on the error-driven mode, which then makes
                           no collapse whose quadric error exceeds this
-                          distance (the collapses are still ordered by the
-                          quadric cost, the area-weighted sum of squared
-                          distances): the error of a collapse
+                          distance (the collapses are ordered by the same
+                          error): the error of a collapse
                           \f$ v \to u \f$ is the area-weighted root mean
                           square of the distances from \f$ u \f$ to the planes
                           of the input faces gathered into \f$ v \f$ (the
-                          planes through boundary and feature edges counted in
-                          the sum, not in the area)}
+                          planes through boundary edges counted in the sum,
+                          not in the area)}
     \cgalParamType{`double`, in the units of the mesh, nonnegative}
     \cgalParamDefault{unbounded}
     \cgalParamExtra{a mean over planes, not a bound of the Hausdorff

@@ -39,8 +39,10 @@ namespace internal {
 struct Collapse_bounds
 {
   // No fold: two adjacent faces whose normals are further apart than this
-  // (degrees) are made only where the faces they replace were already that far
-  // apart, so that a crease of the input may be followed but none is created.
+  // (degrees) are made only where the faces they replace were already at
+  // least as far apart, or no further apart than the input's sharpest fold
+  // (Working_mesh::input_fold_cosine), so that a crease of the input may be
+  // followed but no fold is made that the input does not have.
   double max_fold_degrees = 150;
   // No sliver: twice the area of a new face over its longest edge squared (the
   // sine of its smallest angle, up to a factor of two at most) stays above
@@ -314,8 +316,13 @@ private:
       const double l = norm(p) * norm(q);
       return l > 0 ? dot(p, q) / l : 1.0;
     };
-    if(cosine(a.new_normal, n.new_normal) < fold_cosine_ &&
-       (n.new_adjacency || !(cosine(a.old_normal, n.old_normal) < fold_cosine_)))
+    // A fold above the bound may stay where the faces had it, and may
+    // sharpen up to the input's sharpest fold, not beyond: letting such a
+    // fold grow at will turned a 172-degree fold of mech-holes-shark into
+    // 179.96 degrees, two faces back to back.
+    const double after = cosine(a.new_normal, n.new_normal);
+    if(after < fold_cosine_ && (n.new_adjacency || after < cosine(a.old_normal, n.old_normal)) &&
+       after < m_.input_fold_cosine)
       folded_ = true;
   }
 

@@ -69,6 +69,10 @@ struct Working_mesh
   // face's vertices, never which input face it stands for); zero where the
   // input face is degenerate. The engine keeps faces from turning against it.
   std::vector<std::array<float, 3>> reference_normal;
+  // The cosine of the sharpest fold of the input: the smallest cosine between
+  // the normals of two adjacent input faces (1 without any). The engine makes
+  // no sharper fold above its bound.
+  double input_fold_cosine = 1;
 
   std::size_t number_of_faces() const { return face_removed.size(); }
   std::size_t number_of_vertices() const { return point.size(); }
@@ -226,6 +230,26 @@ void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<
       if(!is_border(o, tm))
         w.opposite[get(halfedge_corner, h)] = get(halfedge_corner, o);
     }
+  // In double precision, as the engine measures its folds.
+  std::vector<std::array<double, 3>> normal(c / 3);
+  for(Index f = 0; f < c / 3; ++f) {
+    const Point& p = w.point[w.corner_vertex[3 * f]];
+    const auto n = CGAL::cross_product(w.point[w.corner_vertex[3 * f + 1]] - p, w.point[w.corner_vertex[3 * f + 2]] - p);
+    const double l = std::sqrt(CGAL::to_double(n * n));
+    normal[f] = l > 0 && std::isfinite(l)
+                  ? std::array<double, 3>{{CGAL::to_double(n.x()) / l, CGAL::to_double(n.y()) / l, CGAL::to_double(n.z()) / l}}
+                  : std::array<double, 3>{{0, 0, 0}};
+  }
+  for(Index k = 0; k < c; ++k) {
+    const Index o = w.opposite[k];
+    if(o == nil || o < k)
+      continue;
+    const auto& a = normal[face_of(k)];
+    const auto& b = normal[face_of(o)];
+    const double cosine = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    if((a[0] != 0 || a[1] != 0 || a[2] != 0) && (b[0] != 0 || b[1] != 0 || b[2] != 0))
+      w.input_fold_cosine = (std::min)(w.input_fold_cosine, cosine);
+  }
 }
 
 } // namespace internal

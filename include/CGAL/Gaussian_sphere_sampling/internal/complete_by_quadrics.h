@@ -154,6 +154,9 @@ struct Completion_settings
   std::size_t target_vertices = 0;  // 0: no target
   double max_error = (std::numeric_limits<double>::infinity)();
   double max_normal_degrees = 45;   // between a face and the input face it descends from
+  // When the collapses stop above the target, the skeleton's vertices are
+  // unlocked and the collapses go on among all the vertices left.
+  bool release_skeleton = false;
 };
 
 struct Completion_statistics
@@ -162,13 +165,19 @@ struct Completion_statistics
   std::size_t vertices = 0;        // after the completion
   std::size_t repair_rounds = 0;
   bool target_reached = true;
+  bool skeleton_released = false;
   double seconds_collapses = 0, seconds_repair = 0;
 };
 
+// What `locked` holds of a vertex in the error-driven mode.
+enum Lock : char { unlocked = 0, in_skeleton = 1, kept_by_repair = 2 };
+
 // The collapses of the error-driven mode on m (the input working mesh), the
-// anchors of `locked` kept, in the order
-// of quadric_cost(). Stops when settings.target_vertices remain or when no
-// valid collapse is left whose quadric_error() is within settings.max_error.
+// vertices of `locked` kept, in the order of quadric_cost(). Stops when
+// settings.target_vertices remain or when no valid collapse is left whose
+// quadric_error() is within settings.max_error; with
+// settings.release_skeleton, a stop above the target unlocks the skeleton
+// (not the vertices kept by the repair) and the collapses go on.
 // Works on m in place and does not compact it.
 template <typename Point>
 Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::vector<Quadric> q,
@@ -249,7 +258,17 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
   std::vector<Index> ring;
   Index collapse_number = 0;
   const std::size_t target = settings.target_vertices;
-  while(!heap.empty() && (target == 0 || live > target)) {
+  for(;;) {
+    if(heap.empty() && target != 0 && live > target && settings.release_skeleton && !stats.skeleton_released) {
+      stats.skeleton_released = true;
+      for(Index v = 0; v < n; ++v) {
+        state[v].locked = locked[v] == kept_by_repair;
+        if(!heap.contains(v))
+          update(v);
+      }
+    }
+    if(heap.empty() || (target != 0 && live <= target))
+      break;
     const Index v = heap.top();
     const Index u = state[v].target;
     // The further candidates of v have the same area and a higher cost, so
@@ -327,15 +346,20 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
   bounds.max_reference_deviation_degrees = settings.max_normal_degrees;
   Completion_statistics stats;
   double seconds_repair = 0;
+  // The repair marks what it keeps apart from the skeleton when the skeleton
+  // may be released, which must not release those.
+  const char repair_mark = settings.release_skeleton ? kept_by_repair : in_skeleton;
+  double seconds_collapses = 0;
   const std::size_t rounds = contract_without_new_intersections<ConcurrencyTag>(
     m, locked, bounds,
     [&](Collapse_engine<Point>& engine) {
       timer.reset();
       timer.start();
       stats = collapse_by_quadrics(engine, q, locked, settings);
-      stats.seconds_collapses = timer.time();
+      seconds_collapses += timer.time();
     },
-    seconds_repair);
+    seconds_repair, repair_mark);
+  stats.seconds_collapses = seconds_collapses;
   stats.repair_rounds = rounds;
   stats.seconds_repair = seconds_repair;
   m.compact();

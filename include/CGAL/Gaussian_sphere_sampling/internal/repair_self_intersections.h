@@ -125,10 +125,11 @@ std::vector<Index> vertices_of_new_intersections(const Collapse_engine<Point>& e
   return vertices_of_new_intersections<ConcurrencyTag>(engine.mesh(), [&](Index f) { return engine.changed(f); });
 }
 
-// Marks as anchors every vertex of the cells of `corners` (the vertices that
-// were collapsed into them, directly or not). Returns how many were added.
+// Marks as anchors (with `mark`) every vertex of the cells of `corners` (the
+// vertices that were collapsed into them, directly or not) whose mark is
+// lower. Returns how many were marked.
 inline std::size_t keep_cells(const std::vector<Index>& collapsed_into, const std::vector<Index>& corners,
-                              std::vector<char>& is_anchor)
+                              std::vector<char>& is_anchor, char mark = 1)
 {
   std::vector<char> corner(is_anchor.size(), 0);
   for(Index v : corners)
@@ -138,8 +139,8 @@ inline std::size_t keep_cells(const std::vector<Index>& collapsed_into, const st
     Index r = v;
     while(collapsed_into[r] != nil)
       r = collapsed_into[r];
-    if(corner[r] && !is_anchor[v]) {
-      is_anchor[v] = 1;
+    if(corner[r] && is_anchor[v] < mark) {
+      is_anchor[v] = mark;
       ++added;
     }
   }
@@ -173,8 +174,8 @@ struct Working_mesh_connectivity
 
 // The repair loop of both ordering policies: runs `contract(engine)` on w,
 // then tests the faces it changed; where two intersect, the cells of their
-// corners are kept (marked in `keep`, the policy's anchors or locked
-// vertices) and the contraction is redone from w as it was, until no
+// corners are kept (marked in `keep` with `mark`, the policy's anchors or
+// locked vertices) and the contraction is redone from w as it was, until no
 // intersection is left or no vertex is left to keep (the input itself
 // intersects there). `contract` changes w only through the engine's
 // collapses. Returns the number of rounds that found intersections;
@@ -182,7 +183,7 @@ struct Working_mesh_connectivity
 template <typename ConcurrencyTag, typename Point, typename Contract>
 std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vector<char>& keep,
                                                const Collapse_bounds& bounds, const Contract& contract,
-                                               double& seconds_test)
+                                               double& seconds_test, char mark = 1)
 {
   const Working_mesh_connectivity<Point> before(w);
   std::size_t rounds = 0;
@@ -192,7 +193,7 @@ std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vect
     contract(engine);
     timer.start();
     const std::vector<Index> corners = vertices_of_new_intersections<ConcurrencyTag>(engine);
-    const std::size_t added = corners.empty() ? 0 : keep_cells(engine.collapsed_into(), corners, keep);
+    const std::size_t added = corners.empty() ? 0 : keep_cells(engine.collapsed_into(), corners, keep, mark);
     timer.stop();
     if(corners.empty())
       break;
