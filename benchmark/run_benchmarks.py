@@ -936,7 +936,9 @@ def error_driven_section(rows):
     body = []
     for r, m, g in with_peers(rows, "target"):
         body.append([r["mesh"], r["setting"], r["target_vertices"], r["vertices"],
-                     {"1": "yes", "0": "no"}.get(r["target_reached"], "-"), cell(r, "hausdorff_pct", 3),
+                     {"1": "yes", "0": "no"}.get(r["target_reached"], "-")
+                     + (" (skeleton released)" if r.get("skeleton_released") == "1" else ""),
+                     cell(r, "hausdorff_pct", 3),
                      cell(m, "hausdorff_pct", 3), cell(g, "hausdorff_pct", 3), cell(r, "mean_pct", 4),
                      cell(m, "mean_pct", 4), count(r, "folds"), count(r, "inverted_faces"),
                      validity(r), cell(r, "seconds", 3), cell(m, "seconds", 3)])

@@ -507,6 +507,7 @@ struct Result
   double seconds_first_iteration = -1;  // ours: the visitor's seconds of iteration 1
   std::size_t seed = 0;                 // ours: random_seed
   int target_reached = -1;              // ours in the error-driven mode: what the visitor says
+  int skeleton_released = -1;           // likewise
   std::string parameter;  // VSA's proxies, meshoptimizer's target index count
   std::string note;
   Errors errors;
@@ -598,6 +599,7 @@ Result run_ours(const Mesh& mesh, const Ours_settings& s)
 #ifdef GSS_BENCH_ERROR_DRIVEN
   r.converged = !iterations.empty() && iterations.back().converged;
   r.target_reached = !iterations.empty() && iterations.back().target_reached ? 1 : 0;
+  r.skeleton_released = !iterations.empty() && iterations.back().skeleton_released ? 1 : 0;
 #else
   r.converged = r.iterations < s.max_iterations ||
                 (r.iterations >= 2 && iterations[r.iterations - 1].vertices == iterations[r.iterations - 2].vertices);
@@ -937,7 +939,7 @@ const char* const csv_header =
   "hausdorff_pct,mean_pct,mean_input_to_output_pct,mean_output_to_input_pct,max_normal_angle_deg,"
   "p95_normal_angle_deg,mean_normal_angle_deg,seconds_first_iteration,seed,target_reached,input_max_fold_deg,"
   "max_fold_deg,folds,inverted_faces,manifold,components,euler_characteristic,boundary_cycles,topology_kept,"
-  "self_intersecting,foreign_vertices,parameter,note\n";
+  "self_intersecting,foreign_vertices,skeleton_released,parameter,note\n";
 
 // A CSV field, with its quotes doubled.
 std::string quoted(const std::string& text)
@@ -962,7 +964,7 @@ std::string csv_line(const Input& in, const Result& r)
     << r.shape.max_fold << ',' << r.shape.folds << ',' << r.shape.inverted << ',' << r.shape.manifold << ','
     << r.shape.components << ',' << r.shape.euler << ',' << r.shape.boundary_cycles << ','
     << r.shape.topology_kept << ',' << r.shape.self_intersecting << ',' << r.shape.foreign_vertices << ','
-    << quoted(r.parameter) << ',' << quoted(r.note) << "\n";
+    << r.skeleton_released << ',' << quoted(r.parameter) << ',' << quoted(r.note) << "\n";
   return s.str();
 }
 

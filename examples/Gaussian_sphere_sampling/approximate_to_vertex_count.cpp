@@ -75,7 +75,7 @@ int main(int argc, char** argv)
   }
   std::cout << "input: " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n"
             << "output: " << points.size() << " vertices, " << triangles.size() << " faces"
-            << (reached ? "" : " (the skeleton and the surface's validity allow no fewer vertices)") << "\n";
+            << (reached ? "" : " (the boundaries and the surface's validity allow no fewer vertices)") << "\n";
   if(!valid) {
     std::cerr << "error: the output is not a valid 2-manifold\n";
     return 4;

@@ -230,15 +230,106 @@ void orient_components(Mesh& mesh, ReversedMap reversed)
     PMP::reverse_face_orientations(to_reverse, mesh);
 }
 
+// Whether the soup is already what the repairs below would make of it: a
+// triangle soup whose points are all distinct and used, with no repeated
+// index in a triangle, no two triangles on the same three points, each
+// directed edge in one triangle only (consistent orientation, at most two
+// triangles on an edge), and the triangles around each point in one fan.
+// Then CGAL's repair and orientation of the soup change nothing, and they
+// are skipped: on a 1.2 million face mesh they took 22 of the reading's 28
+// seconds. Linear but for the sort of the points.
+inline bool is_clean_triangle_surface(const std::vector<Point_3>& points,
+                                      const std::vector<std::vector<std::size_t>>& polygons)
+{
+  const std::size_t n = points.size();
+  for(const auto& p : polygons)
+    if(p.size() != 3 || p[0] == p[1] || p[1] == p[2] || p[2] == p[0])
+      return false;
+  // Distinct points, as CGAL's repair compares them (so -0 equals 0).
+  std::vector<std::size_t> order(n);
+  for(std::size_t i = 0; i < n; ++i)
+    order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a] < points[b]; });
+  for(std::size_t i = 1; i < n; ++i)
+    if(points[order[i - 1]] == points[order[i]])
+      return false;
+  // The directed edges leaving each point, as (target, triangle).
+  std::vector<std::size_t> first(n + 1, 0);
+  for(const auto& p : polygons)
+    for(std::size_t v : p)
+      ++first[v + 1];
+  for(std::size_t v = 0; v < n; ++v) {
+    if(first[v + 1] == 0)
+      return false;  // an isolated point
+    first[v + 1] += first[v];
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> out(first[n]);
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+  for(std::size_t t = 0; t < polygons.size(); ++t)
+    for(int k = 0; k < 3; ++k)
+      out[fill[polygons[t][k]]++] = {polygons[t][(k + 1) % 3], t};
+  // The triangle holding the directed edge a -> b, or none.
+  const std::size_t none = std::size_t(-1);
+  auto triangle_of = [&](std::size_t a, std::size_t b) {
+    for(std::size_t i = first[a]; i < first[a + 1]; ++i)
+      if(out[i].first == b)
+        return out[i].second;
+    return none;
+  };
+  auto previous = [&](std::size_t t, std::size_t v) {  // the point before v in triangle t
+    const auto& p = polygons[t];
+    return p[0] == v ? p[2] : p[1] == v ? p[0] : p[1];
+  };
+  for(std::size_t v = 0; v < n; ++v) {
+    const std::size_t degree = first[v + 1] - first[v];
+    std::size_t start = first[v], starts = 0;
+    for(std::size_t i = first[v]; i < first[v + 1]; ++i) {
+      for(std::size_t j = first[v]; j < i; ++j)
+        if(out[j].first == out[i].first)
+          return false;  // a directed edge twice
+      if(triangle_of(out[i].first, v) == none) {
+        start = i;
+        ++starts;
+      }
+    }
+    if(starts > 1)
+      return false;
+    // Around v from the start, each triangle to the one across its edge
+    // into v: all of them must be reached.
+    std::size_t t = out[start].second, steps = 1;
+    for(;;) {
+      const std::size_t next = triangle_of(v, previous(t, v));
+      if(next == none || next == out[start].second)
+        break;
+      if(++steps > degree)
+        return false;
+      t = next;
+    }
+    if(steps != degree)
+      return false;
+  }
+  // Two triangles on the same three points, oppositely oriented, are glued
+  // along their three edges.
+  for(std::size_t t = 0; t < polygons.size(); ++t) {
+    const auto& p = polygons[t];
+    const std::size_t u = triangle_of(p[1], p[0]);
+    if(u != none && u == triangle_of(p[2], p[1]) && u == triangle_of(p[0], p[2]))
+      return false;
+  }
+  return true;
+}
+
 // Reads `path` as a triangle mesh; `note` receives one line per repair made.
 inline Mesh read_mesh(const std::string& path, const std::function<void(const std::string&)>& note)
 {
   std::vector<Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
   read_checked_soup(path, points, polygons);
+  const bool clean = is_clean_triangle_surface(points, polygons);
 
   const std::size_t points_before = points.size(), polygons_before = polygons.size();
-  PMP::repair_polygon_soup(points, polygons);
+  if(!clean)
+    PMP::repair_polygon_soup(points, polygons);
   if(points.size() != points_before || polygons.size() != polygons_before)
     note("repaired: " + std::to_string(points_before - points.size()) +
          " duplicated or isolated vertices merged or removed, " + std::to_string(polygons_before - polygons.size()) +
@@ -254,9 +345,9 @@ inline Mesh read_mesh(const std::string& path, const std::function<void(const st
   std::vector<char> reversed(polygons.size(), 0);
   Reversal_visitor visitor;
   visitor.reversed = &reversed;
-  if(!PMP::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor)))
+  if(!clean && !PMP::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor)))
     note("repaired: vertices duplicated to make the surface manifold");
-  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+  if(!clean && !PMP::is_polygon_soup_a_polygon_mesh(polygons))
     throw Input_error(path + ": the faces do not form an orientable 2-manifold surface, even after repair");
 
   Mesh mesh;

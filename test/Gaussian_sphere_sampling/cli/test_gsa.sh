@@ -243,6 +243,12 @@ repaired "repaired" d.off -- "$gsa" approximate duplicated.off d.off --level 1
 # three triangles on one edge: a non-manifold edge, split by the repair
 printf 'OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n' > nonmanifold.off
 repaired "repaired" nm.off -- "$gsa" approximate nonmanifold.off nm.off --level 1
+# two fans at one vertex (a bow tie of two triangles): the vertex is duplicated
+printf 'OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n3 0 1 2\n3 0 3 4\n' > bowtie.off
+repaired "duplicated to make the surface manifold" bt.off -- "$gsa" approximate bowtie.off bt.off --level 1
+# a triangle twice, once each way, beside a tetrahedron: the copy is removed
+printf 'OFF\n7 6 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 0 0\n6 0 0\n5 1 0\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 4 5 6\n3 4 6 5\n' > twice.off
+repaired "1 degenerate or duplicated faces removed" tw.off -- "$gsa" approximate twice.off tw.off --level 1
 printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n3 0 1 2\n3 0 2 3\n' > zero_area.off
 ok "$gsa" approximate zero_area.off z.off --level 1 --quiet
 printf 'OFF\n5 1 0\n0 0 0\n1 0 0\n0 1 0\n5 5 5\n6 6 6\n3 0 1 2\n' > isolated.off
@@ -274,6 +280,11 @@ ok "$gsa" approximate in.off v300_noflip.off --vertices 300 --no-flip --quiet
 cmp -s v300.off v300_noflip.off && fail "--no-flip changed nothing" || pass
 "$gsa" approximate "$data/triceratops.off" few.off --vertices 10 --level 2 2> few.err
 grep -q "not the 10 asked for" few.err && pass || fail "no notice when the target is below the skeleton"
+# without --level, the skeleton is released below what level 0 allows
+"$gsa" approximate in.off v16.off --vertices 16 --stats v16.json 2> v16.err >/dev/null
+grep -q "its vertices were released" v16.err && pass || fail "no notice when the skeleton is released ('$(cat v16.err)')"
+[ "$(counts v16.off)" -eq 16 ] && pass || fail "--vertices 16 gave $(counts v16.off) vertices"
+grep -q '"skeleton_released": true' v16.json && pass || fail "--stats does not say the skeleton was released"
 ok "$gsa" approximate in.off err.off --max-error 0.01 --quiet
 expect 1 "--vertices" o.off -- "$gsa" approximate in.off o.off --vertices 2
 expect 1 "--max-error" o.off -- "$gsa" approximate in.off o.off --max-error -1
