@@ -104,9 +104,13 @@ FIGURE_8_LEVELS = [1, 2, 3]
 MODES = {
     "smoke": Mode(["fandisk"], [2], [], [], 3, [], ["fandisk"], False, False, [],
                   Error_driven(["L2", "1%"], ["1"], [2], "gh,meshopt")),
+    # The scaling series (ours and meshoptimizer only) and its peak memory
+    # are in quick mode too: they are the linear-time targets' measures.
     "quick": Mode(["fandisk", "triceratops"], [1, 2, 3, 4], ["fandisk", "triceratops"], [10], 4,
-                  [Scaled("bunny00", 2, "meshopt", "2,3", "", "3", "1%", "meshopt")],
-                  ["fandisk", "triceratops"], False, False, [1, 2, 3, 4], ERROR_DRIVEN),
+                  [Scaled("bunny00", 1, "meshopt", "2,3", "", "", "", ""),
+                   Scaled("bunny00", 2, "meshopt", "2,3", "", "3", "1%", "meshopt"),
+                   Scaled("bunny00", 3, "meshopt", "2,3", "", "", "", "")],
+                  ["fandisk", "triceratops"] + SCALING, False, False, [1, 2, 3, 4], ERROR_DRIVEN),
     "full": Mode(ALL_MESHES, [1, 2, 3, 4], ["fandisk", "triceratops"], [5, 10, 20, 30], 10,
                  [Scaled("bunny00", 1, "vsa,gh,lt,meshopt,openmesh", "2,3", "", "", "", ""),
                   Scaled("bunny00", 2, "gh,lt,meshopt,openmesh", "2,3", "", "3", "1%", "meshopt"),
