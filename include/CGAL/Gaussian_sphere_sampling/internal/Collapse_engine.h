@@ -105,11 +105,19 @@ public:
     m_.for_each_corner_around(v, [&](Index c) {
       ring_.push_back(c);
       const Index p = prev_corner(c);
-      if(m_.target(c) == u)
+      const Index t = m_.target(c), o = m_.opposite[next_corner(c)];
+      if(t == u)
         e.h0 = c;
       if(m_.vertex(p) == u)
         e.h1 = p;
       e.v_on_border = e.v_on_border || m_.opposite[c] == nil || m_.opposite[p] == nil;
+      // What the geometric predicate reads of this face, scattered over
+      // arrays larger than the cache: fetched now, while the topological
+      // predicate runs, rather than one miss after the other later.
+      prefetch(&m_.reference_normal[face_of(c)]);
+      prefetch(&m_.point[t]);
+      if(o != nil)
+        prefetch(&m_.corner_vertex[o]);
     });
     return e;
   }
@@ -160,14 +168,22 @@ public:
     const Index f0 = e.h0 != nil ? face_of(e.h0) : nil, f1 = e.h1 != nil ? face_of(e.h1) : nil;
     around_.clear();
     folded_ = false;
+    // The apexes of the faces across the edges opposite v, for the folds
+    // below (their corners were fetched by edge_faces()).
+    for(Index c : ring_) {
+      const Index o = m_.opposite[next_corner(c)];
+      if(o != nil)
+        prefetch(&m_.point[m_.vertex(prev_corner(o))]);
+    }
     const Point& pu = m_.point[u];
     for(Index c : ring_) {
       const Index f = face_of(c);
       if(f == f0 || f == f1)
         continue;
       const Index a = m_.target(c), b = m_.vertex(prev_corner(c));
-      Around r{c, f, normal(v, a, b), normal(u, a, b)};
+      Around r{c, f, normal(v, a, b), normal(u, a, b), 0};
       const double nb = norm(r.old_normal), na = norm(r.new_normal);
+      r.new_norm = na;
       if(!(dot(r.old_normal, r.new_normal) > change_cosine_ * nb * na))
         return false;
       const auto& ref = m_.reference_normal[f];
@@ -257,6 +273,7 @@ private:
   {
     Index corner, face;
     Vec old_normal, new_normal;
+    double new_norm;  // norm(new_normal)
   };
   struct Neighbor
   {
@@ -320,7 +337,14 @@ private:
     // sharpen up to the input's sharpest fold, not beyond: letting such a
     // fold grow at will turned a 172-degree fold of mech-holes-shark into
     // 179.96 degrees, two faces back to back.
-    const double after = cosine(a.new_normal, n.new_normal);
+    const double d = dot(a.new_normal, n.new_normal);
+    // With d >= 0 the cosine after is 1 or d over a positive length, at
+    // least zero or NaN, so it is below no bound <= 0: the usual case, decided
+    // without its two square roots (the full test below gives the same).
+    if(d >= 0 && (fold_cosine_ <= 0 || m_.input_fold_cosine <= 0))
+      return;
+    const double l = a.new_norm * norm(n.new_normal);  // as cosine(a.new_normal, n.new_normal)
+    const double after = l > 0 ? d / l : 1.0;
     if(after < fold_cosine_ && (n.new_adjacency || after < cosine(a.old_normal, n.old_normal)) &&
        after < m_.input_fold_cosine)
       folded_ = true;

@@ -50,6 +50,19 @@ inline Index face_of(Index c) { return c / 3; }
 inline Index next_corner(Index c) { return c % 3 == 2 ? c - 2 : c + 1; }
 inline Index prev_corner(Index c) { return c % 3 == 0 ? c + 2 : c - 1; }
 
+// A hint that *p will be read soon. The collapses and the flooding visit the
+// mesh in the order of their costs, all over arrays larger than the cache,
+// so that they mostly wait for memory unless what they will read is asked
+// for ahead.
+inline void prefetch(const void* p)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
 template <typename Point>
 struct Working_mesh
 {

@@ -258,6 +258,7 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
   std::vector<Index> ring;
   Index collapse_number = 0;
   const std::size_t target = settings.target_vertices;
+  const bool bounded_error = settings.max_error < (std::numeric_limits<double>::infinity)();
   for(;;) {
     if(heap.empty() && target != 0 && live > target && settings.release_skeleton && !stats.skeleton_released) {
       stats.skeleton_released = true;
@@ -273,14 +274,22 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
     const Index u = state[v].target;
     // The further candidates of v have the same area and a higher cost, so
     // a higher error too: v waits for a change of its neighbourhood.
-    if(quadric_error(q[v], m.point[u]) > settings.max_error) {
+    // (No error is above an infinite bound, not even that of an infinite cost.)
+    if(bounded_error && quadric_error(q[v], m.point[u]) > settings.max_error) {
       heap.remove(v);
       continue;
     }
     ring.clear();
     m.for_each_neighbor(v, [&](Index w, Index) {
-      if(w != u)
+      if(w != u) {
         ring.push_back(w);
+        // read by the updates after the collapse, which come after the
+        // engine's tests: time enough to fetch them
+        prefetch(&state[w]);
+        prefetch(&q[w]);
+        prefetch(reinterpret_cast<const char*>(&q[w] + 1) - 1);  // a quadric spans two cache lines
+        prefetch(&m.vertex_corner[w]);
+      }
     });
     if(!engine.try_collapse(v, u)) {
       find_candidates(v);

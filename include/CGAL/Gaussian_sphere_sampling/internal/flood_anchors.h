@@ -29,13 +29,6 @@
 #include <utility>
 #include <vector>
 
-// A hint to the processor that `address` will be read soon.
-#if defined(__GNUC__) || defined(__clang__)
-#  define CGAL_GSS_PREFETCH(address) __builtin_prefetch(address)
-#else
-#  define CGAL_GSS_PREFETCH(address) ((void)(address))
-#endif
-
 namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
@@ -126,8 +119,8 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
       const Index* first = reachable.data() + node[x].first;
       const Index* last = reachable.data() + node[x + 1].first;
       for(const Index* y = first; y != last; ++y) {
-        CGAL_GSS_PREFETCH(&node[*y]);
-        CGAL_GSS_PREFETCH(&m.point[*y]);
+        prefetch(&node[*y]);
+        prefetch(&m.point[*y]);
       }
       const Point& px = m.point[x];
       const double dx = node[x].distance;
