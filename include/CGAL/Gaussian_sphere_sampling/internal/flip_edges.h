@@ -265,9 +265,28 @@ private:
     face_points_.assign(m_.number_of_faces(), {});
     distance_.assign(n + faces, 0);
     changed_.assign(m_.number_of_faces(), 0);
-    for(Index i = 0; i < n + faces; ++i) {
-      if(source[i] == nil || (i < n && in.vertex_corner[i] == nil))
-        continue;  // a vertex of no face, or of a component the output lost
+    // The samples by output vertex (a counting sort), so that each ring and
+    // the bounds of its faces are read from the cache for all the samples
+    // it serves: in the input's order the rings were read all over memory,
+    // and on 4.8 million faces this pass took longer than the collapses.
+    // The faces' lists are then filled in the input's order, as before.
+    std::vector<Index> first(m_.number_of_vertices() + 1, 0);
+    for(Index i = 0; i < n + faces; ++i)
+      if(source[i] != nil && !(i < n && in.vertex_corner[i] == nil))
+        ++first[source[i] + 1];
+      else
+        source[i] = nil;  // a vertex of no face, or of a component the output lost
+    for(std::size_t v = 0; v < m_.number_of_vertices(); ++v)
+      first[v + 1] += first[v];
+    std::vector<Index> by_source(first.back());
+    {
+      std::vector<Index> fill(first.begin(), first.end() - 1);
+      for(Index i = 0; i < n + faces; ++i)
+        if(source[i] != nil)
+          by_source[fill[source[i]]++] = i;
+    }
+    std::vector<Index> chosen(n + faces, nil);
+    for(const Index i : by_source) {
       Index best = nil, best_rank = 0;
       double best_distance = 0;
       const Vec3& p = in_point_[i];
@@ -289,9 +308,12 @@ private:
           best_distance = d;
         }
       }
-      face_points_[best].push_back(i);
+      chosen[i] = best;
       distance_[i] = best_distance;
     }
+    for(Index i = 0; i < n + faces; ++i)
+      if(chosen[i] != nil)
+        face_points_[chosen[i]].push_back(i);
   }
 
   // The distance from p to the input faces around the input vertices of
