@@ -111,7 +111,7 @@ inline void check_off_header(const std::string& path, std::uintmax_t file_size)
 // a sign or a word where a number is expected, a number out of range) returns
 // false, and CGAL's reader reads the file instead, with its messages. The
 // same numbers either way (std::from_chars rounds as the stream does), in
-// about a fifth of the time: 0.5 s instead of 2.7 s for a 1.2 million face
+// about a third of the time: 0.8 s instead of 2.5 s for a 1.2 million face
 // mesh.
 inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, std::vector<Point_3>& points,
                            std::vector<std::vector<std::size_t>>& polygons)
@@ -159,8 +159,10 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
       ++q;
     return q == finish;
   };
-  if(!next_line() || std::string(begin, finish).find_first_not_of(" \t\r", 3) != std::string::npos ||
-     std::string(begin, (std::min)(begin + 3, finish)) != "OFF")
+  if(!next_line())
+    return false;
+  const std::string keyword(begin, finish);
+  if(keyword.compare(0, 3, "OFF") != 0 || keyword.find_first_not_of(" \t\r", 3) != std::string::npos)
     return false;
   std::size_t counts[3];
   if(!next_line() || !numbers(counts, 3))

@@ -72,9 +72,9 @@ struct Approximation_iteration
                                   ///< `number_of_iterations` stopped the iterations first)
   bool target_reached;            ///< on the last iteration: whether `target_number_of_vertices` (or
                                   ///< `max_error`) was met; always `true` in the paper's mode
-  bool skeleton_released = false; ///< in the error-driven mode: whether the target was below what the
-                                  ///< level-0 skeleton allows, so that the skeleton's vertices were
-                                  ///< unlocked for the last collapses (see `target_number_of_vertices`)
+  bool skeleton_released = false; ///< in the error-driven mode: whether the collapses stopped above the
+                                  ///< target with the skeleton kept, so that its vertices were unlocked
+                                  ///< for the last collapses (see `target_number_of_vertices`)
 };
 
 /*!
@@ -424,10 +424,11 @@ among the ones listed below
                     `max_normal_deviation` if one is given; otherwise level 2,
                     and while its converged vertices are more than a quarter
                     of the target, the iterations go on from them at the next
-                    coarser level, down to level 0. When the target is below
-                    what the level-0 skeleton allows, the skeleton's vertices
-                    are unlocked once the other collapses are done, and the
-                    collapses go on among all the vertices (the visitor's
+                    coarser level, down to level 0. When the collapses stop
+                    above the target with the skeleton kept (the level-0
+                    skeleton alone has more vertices, or the validity checks
+                    hold the others), the skeleton's vertices are unlocked and
+                    the collapses go on among all the vertices (the visitor's
                     `skeleton_released` is then `true`); with a level given,
                     the skeleton stays. When the skeleton, the boundaries and
                     the validity checks leave more vertices, the smallest

@@ -29,6 +29,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -57,6 +58,18 @@ struct Collapse_bounds
   // less than 90 degrees each could otherwise do over many collapses.
   double max_reference_deviation_degrees = 90;
 };
+
+// The fold rule of the collapses and of the flips, on the cosines of the
+// angle between the normals of two adjacent faces after and before a change
+// (`before` infinite for faces that were not adjacent): a fold beyond the
+// bound is made only where the faces had it at least as sharp, or where the
+// input has one as sharp. A fold may thus stay, and sharpen up to the input's
+// sharpest, not beyond: letting it grow at will turned a 172-degree fold of
+// mech-holes-shark into 179.96 degrees, two faces back to back.
+inline bool makes_fold(double after, double before, double bound_cosine, double input_fold_cosine)
+{
+  return after < bound_cosine && after < before && after < input_fold_cosine;
+}
 
 template <typename Point>
 class Collapse_engine
@@ -333,10 +346,6 @@ private:
       const double l = norm(p) * norm(q);
       return l > 0 ? dot(p, q) / l : 1.0;
     };
-    // A fold above the bound may stay where the faces had it, and may
-    // sharpen up to the input's sharpest fold, not beyond: letting such a
-    // fold grow at will turned a 172-degree fold of mech-holes-shark into
-    // 179.96 degrees, two faces back to back.
     const double d = dot(a.new_normal, n.new_normal);
     // With d >= 0 the cosine after is 1 or d over a positive length, at
     // least zero or NaN, so it is below no bound <= 0: the usual case, decided
@@ -345,8 +354,11 @@ private:
       return;
     const double l = a.new_norm * norm(n.new_normal);  // as cosine(a.new_normal, n.new_normal)
     const double after = l > 0 ? d / l : 1.0;
-    if(after < fold_cosine_ && (n.new_adjacency || after < cosine(a.old_normal, n.old_normal)) &&
-       after < m_.input_fold_cosine)
+    if(!(after < fold_cosine_))
+      return;  // before the square roots of the cosine before
+    const double before =
+      n.new_adjacency ? (std::numeric_limits<double>::infinity)() : cosine(a.old_normal, n.old_normal);
+    if(makes_fold(after, before, fold_cosine_, m_.input_fold_cosine))
       folded_ = true;
   }
 

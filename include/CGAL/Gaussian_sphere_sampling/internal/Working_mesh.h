@@ -228,14 +228,20 @@ void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<
   w.opposite.assign(c, nil);
   w.feature.assign(c, 0);
   w.face_removed.assign(c / 3, 0);
+  // The unit normals, in double precision for the sharpest fold (as the
+  // engine measures its folds), in float for the reference normals.
   w.reference_normal.assign(c / 3, {{0.f, 0.f, 0.f}});
+  std::vector<std::array<double, 3>> normal(c / 3, {{0, 0, 0}});
+  std::vector<char> has_normal(c / 3, 0);
   for(Index f = 0; f < c / 3; ++f) {
     const Point& p = w.point[w.corner_vertex[3 * f]];
     const auto n = CGAL::cross_product(w.point[w.corner_vertex[3 * f + 1]] - p, w.point[w.corner_vertex[3 * f + 2]] - p);
     const double l = std::sqrt(CGAL::to_double(n * n));
-    if(l > 0 && std::isfinite(l))
-      w.reference_normal[f] = {{float(CGAL::to_double(n.x()) / l), float(CGAL::to_double(n.y()) / l),
-                                float(CGAL::to_double(n.z()) / l)}};
+    if(l > 0 && std::isfinite(l)) {
+      normal[f] = {{CGAL::to_double(n.x()) / l, CGAL::to_double(n.y()) / l, CGAL::to_double(n.z()) / l}};
+      w.reference_normal[f] = {{float(normal[f][0]), float(normal[f][1]), float(normal[f][2])}};
+      has_normal[f] = 1;
+    }
   }
   for(auto f : faces(tm))
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
@@ -243,25 +249,13 @@ void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<
       if(!is_border(o, tm))
         w.opposite[get(halfedge_corner, h)] = get(halfedge_corner, o);
     }
-  // In double precision, as the engine measures its folds.
-  std::vector<std::array<double, 3>> normal(c / 3);
-  for(Index f = 0; f < c / 3; ++f) {
-    const Point& p = w.point[w.corner_vertex[3 * f]];
-    const auto n = CGAL::cross_product(w.point[w.corner_vertex[3 * f + 1]] - p, w.point[w.corner_vertex[3 * f + 2]] - p);
-    const double l = std::sqrt(CGAL::to_double(n * n));
-    normal[f] = l > 0 && std::isfinite(l)
-                  ? std::array<double, 3>{{CGAL::to_double(n.x()) / l, CGAL::to_double(n.y()) / l, CGAL::to_double(n.z()) / l}}
-                  : std::array<double, 3>{{0, 0, 0}};
-  }
   for(Index k = 0; k < c; ++k) {
     const Index o = w.opposite[k];
-    if(o == nil || o < k)
+    if(o == nil || o < k || !has_normal[face_of(k)] || !has_normal[face_of(o)])
       continue;
     const auto& a = normal[face_of(k)];
     const auto& b = normal[face_of(o)];
-    const double cosine = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    if((a[0] != 0 || a[1] != 0 || a[2] != 0) && (b[0] != 0 || b[1] != 0 || b[2] != 0))
-      w.input_fold_cosine = (std::min)(w.input_fold_cosine, cosine);
+    w.input_fold_cosine = (std::min)(w.input_fold_cosine, a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
   }
 }
 

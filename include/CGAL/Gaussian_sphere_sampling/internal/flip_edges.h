@@ -382,10 +382,8 @@ private:
   }
   bool folds(const Vec3& before_a, const Vec3& before_b, const Vec3& after_a, const Vec3& after_b) const
   {
-    // As the collapse engine has it: an old fold may stay, and sharpen up to
-    // the input's sharpest fold.
     const double after = cosine(after_a, after_b);
-    return after < fold_cosine_ && after < cosine(before_a, before_b) && after < m_.input_fold_cosine;
+    return after < fold_cosine_ && makes_fold(after, cosine(before_a, before_b), fold_cosine_, m_.input_fold_cosine);
   }
   Vec3 face_normal(Index f) const
   {
