@@ -244,7 +244,7 @@ def process_runs(args, mode, rows, paths, work):
                            "algorithm_seconds": fields.get("seconds", ""),
                            "algorithm_cpu_seconds": fields.get("cpu_seconds", ""),
                            "process_seconds": f"{seconds:.4f}", "peak_mib": fields.get("peak_mib", ""),
-                           "mesh_mib": ""})
+                           "call_peak_mib": fields.get("call_peak_mib", ""), "mesh_mib": ""})
         # The input mesh alone: a process that only reads it.
         command = [quality, "read", "--input", paths[name]]
         print("+ " + " ".join(command), file=sys.stderr, flush=True)
@@ -258,7 +258,7 @@ def process_runs(args, mode, rows, paths, work):
         result.append({"mesh": name, "input_faces": fields.get("faces", ""), "method": "read", "level": "",
                        "exit_code": done.returncode, "vertices": fields.get("vertices", ""), "algorithm_seconds": "",
                        "algorithm_cpu_seconds": "", "process_seconds": f"{seconds:.4f}",
-                       "peak_mib": fields.get("peak_mib", ""), "mesh_mib": mesh_mib})
+                       "peak_mib": fields.get("peak_mib", ""), "call_peak_mib": "", "mesh_mib": mesh_mib})
     return result
 
 
@@ -857,19 +857,29 @@ def scaling_section(rows, processes):
     body = []
     for mesh in SCALING:
         reader = [p for p in processes if p["mesh"] == mesh and p["method"] == "read" and p.get("mesh_mib")]
+        peer = [p for p in processes if p["mesh"] == mesh and p["method"] == "meshopt" and p["exit_code"] == 0
+                and p.get("call_peak_mib")]
+        peer_call = float(peer[0]["call_peak_mib"]) if peer else -1
         for p in processes:
             if p["mesh"] == mesh and p["method"] == "ours" and p["exit_code"] == 0 and p["peak_mib"] and reader:
                 alone = float(reader[0]["mesh_mib"])
-                body.append([mesh, p["input_faces"], p["level"], fixed(float(p["peak_mib"]), 0), fixed(alone, 0),
-                             ratio(float(p["peak_mib"]), alone)])
+                call = float(p.get("call_peak_mib") or -1)
+                body.append([mesh, p["input_faces"], p["level"], fixed(float(p["peak_mib"]), 0), fixed(call, 0),
+                             fixed(peer_call, 0), fixed(alone, 0), ratio(float(p["peak_mib"]), alone),
+                             ratio(call, alone), ratio(peer_call, alone)])
                 if mesh == SCALING[-1]:
-                    headline.append(f"{mesh}, level {p['level']}: peak memory of our whole process / the input "
-                                    f"mesh alone {ratio(float(p['peak_mib']), alone)}")
-    md.append("Peak memory (`VmHWM`) of our whole process (reading, approximation, writing) over the resident "
-              "memory of the input `Surface_mesh` alone (a process that only reads it: `VmRSS` after the reading "
-              "less before):\n\n" + (table(["mesh", "faces", "level", "ours: peak MiB", "mesh alone MiB",
-                                             "peak / mesh"], [":---", "---:", "---:", "---:", "---:", "---:"], body)
-                                      if body else "Not run in this mode."))
+                    headline.append(f"{mesh}, level {p['level']}: peak memory / the input mesh alone: our whole "
+                                    f"process {ratio(float(p['peak_mib']), alone)}, our call alone "
+                                    f"{ratio(call, alone)} (meshopt's call at level 2's count "
+                                    f"{ratio(peer_call, alone)})")
+    md.append("Peak memory (`VmHWM`) of our whole process (reading, approximation, writing), and of the call "
+              "alone (the peak reset after the reading, with the mesh resident: the method's own memory), over "
+              "the resident memory of the input `Surface_mesh` alone (a process that only reads it: `VmRSS` "
+              "after the reading less before). meshoptimizer's call includes its conversion of the mesh to its "
+              "arrays, at our level 2 count:\n\n" +
+              (table(["mesh", "faces", "level", "ours: peak MiB", "ours: call peak MiB", "meshopt: call peak MiB",
+                      "mesh alone MiB", "peak / mesh", "call / mesh", "meshopt call / mesh"],
+                     [":---"] + ["---:"] * 9, body) if body else "Not run in this mode."))
     return "\n\n".join(md), headline
 
 

@@ -1185,6 +1185,14 @@ int run_command(const std::string& method, const Options& o)
   Mesh mesh;
   if(!read_mesh(o.get("--input"), mesh))
     return EXIT_INPUT;
+  // The peak of the method's call alone as well (the mesh resident, the
+  // reading's freed heap given back first): the reader's own peak is more
+  // than twice the mesh.
+  const double peak_reading = gss_benchmark::peak_resident_mib();
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+  const bool peak_reset = gss_benchmark::reset_peak_memory();
   const std::size_t target = std::size_t(std::stoul(o.get("--target", "0")));
   const std::size_t parameter = std::size_t(std::stoul(o.get("--parameter", "0")));
   Result r;
@@ -1204,14 +1212,19 @@ int run_command(const std::string& method, const Options& o)
     r = run_openmesh(mesh, target);
   else
     throw std::invalid_argument(method);
+  const double peak_call = gss_benchmark::peak_resident_mib();
   if(r.vertices == 0) {
     std::cerr << "error: " << method << " gave no output" << (r.note.empty() ? "" : ": " + r.note) << "\n";
     return EXIT_OUTPUT;
   }
   if(!write_mesh(o.get("--output"), r.output))
     return EXIT_OUTPUT;
+  const double peak = (std::max)({peak_reading, peak_call, gss_benchmark::peak_resident_mib()});
   std::cout << "method=" << method << " vertices=" << r.vertices << " faces=" << r.faces
-            << " seconds=" << r.seconds << " cpu_seconds=" << r.cpu_seconds << " peak_mib=" << gss_benchmark::peak_resident_mib() << "\n";
+            << " seconds=" << r.seconds << " cpu_seconds=" << r.cpu_seconds << " peak_mib=" << peak;
+  if(peak_reset)
+    std::cout << " call_peak_mib=" << peak_call;
+  std::cout << "\n";
   return EXIT_DONE;
 }
 

@@ -63,14 +63,6 @@ double resident_memory_mib()
   return std::atof(gss_benchmark::first_value("/proc/self/status", "VmRSS").c_str()) / 1024.0;
 }
 
-// Resets the peak resident set size (Linux 4.0 and later), so that ru_maxrss
-// tells the peak of what follows alone; false where the kernel refuses.
-bool reset_peak_memory()
-{
-  std::ofstream clear_refs("/proc/self/clear_refs");
-  return bool(clear_refs << "5" << std::flush);
-}
-
 struct Input
 {
   std::string name;          // file name

@@ -68,6 +68,15 @@ inline double peak_resident_mib()
   return std::atof(first_value("/proc/self/status", "VmHWM").c_str()) / 1024.0;
 }
 
+// Resets the peak resident set size (Linux 4.0 and later) to the resident
+// size now, so that VmHWM and ru_maxrss tell the peak of what follows alone;
+// false where the kernel refuses.
+inline bool reset_peak_memory()
+{
+  std::ofstream clear_refs("/proc/self/clear_refs");
+  return bool(clear_refs << "5" << std::flush);
+}
+
 inline double peak_memory_mib()
 {
   rusage usage;

@@ -191,7 +191,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
   // The input, numbered by input number, against which the flips measure.
   Working_mesh<typename Geom_traits::Point_3> input_mesh;
   if(flip)
-    input_mesh = result.mesh;
+    input_mesh = flip_reference(result.mesh);
   auto flip_pass = [&]() {
     if(flip)
       flip_edges<ConcurrencyTag>(result.mesh, input_mesh);

@@ -203,6 +203,12 @@ void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<
   auto halfedge_corner = get(CGAL::dynamic_halfedge_property_t<Index>(), tm);
   w = Working_mesh<Point>();
   vertex_of_input.clear();
+  // Reserved, as the arrays grown by doubling held up to twice their size
+  // (and three times while being moved): the largest allocations of the
+  // set-up on a mesh of millions of faces.
+  vertex_of_input.reserve(vertices(tm).size());
+  w.point.reserve(vertices(tm).size());
+  w.corner_vertex.reserve(3 * std::size_t(faces(tm).size()));
   for(auto v : vertices(tm)) {
     put(vertex_number, v, Index(vertex_of_input.size()));
     vertex_of_input.push_back(v);

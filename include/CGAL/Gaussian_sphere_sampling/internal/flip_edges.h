@@ -101,12 +101,10 @@ public:
   // vertex v), `in` the input working mesh, numbered by input number.
   Edge_flipper(Working_mesh<Point>& out, const Working_mesh<Point>& in, const std::vector<char>& frozen,
                const Collapse_bounds& bounds = Collapse_bounds())
-    : m_(out), in_(in), frozen_(frozen)
+    : m_(out), in_(in), frozen_(frozen), n_(Index(in.number_of_vertices()))
   {
     fold_cosine_ = std::cos(bounds.max_fold_degrees * 3.14159265358979323846 / 180);
     min_sine_ = bounds.min_sine;
-    for(const Point& p : in.point)
-      in_point_.push_back(vec(p));
     for(const Point& p : m_.point)
       point_.push_back(vec(p));
     assign(in);
@@ -156,10 +154,26 @@ private:
     return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
   }
   const Vec3& P(Index v) const { return point_[v]; }
+  Vec3 input_point(Index i) const { return vec(in_.point[i]); }
+  // The input sample i: vertex i, or for i >= n_ the centroid of face i - n_.
+  // Computed where it is read rather than stored: an array of the samples
+  // was, on 4.8 million faces, the largest allocation of the whole call.
+  Vec3 sample(Index i) const
+  {
+    if(i < n_)
+      return input_point(i);
+    Vec3 centroid{{0, 0, 0}};
+    for(Index k = 0; k < 3; ++k) {
+      const Vec3 p = input_point(in_.corner_vertex[3 * (i - n_) + k]);
+      for(int x = 0; x < 3; ++x)
+        centroid[x] += p[x] / 3;
+    }
+    return centroid;
+  }
   Vec3 normal(Index a, Index b, Index c) const { return cross3(sub3(P(b), P(a)), sub3(P(c), P(a))); }
   double distance_to_face(Index i, Index f) const
   {
-    return point_triangle_distance(in_point_[i], P(m_.corner_vertex[3 * f]), P(m_.corner_vertex[3 * f + 1]),
+    return point_triangle_distance(sample(i), P(m_.corner_vertex[3 * f]), P(m_.corner_vertex[3 * f + 1]),
                                    P(m_.corner_vertex[3 * f + 2]));
   }
 
@@ -251,13 +265,6 @@ private:
     // vertex or none, raised the Hausdorff distance (armadillo at 80 % of
     // its vertices: 0.062 -> 0.070 % of the diagonal).
     const std::size_t faces = in.number_of_faces();
-    for(Index g = 0; g < faces; ++g) {
-      Vec3 centroid{{0, 0, 0}};
-      for(Index k = 0; k < 3; ++k)
-        for(int x = 0; x < 3; ++x)
-          centroid[x] += in_point_[in.corner_vertex[3 * g + k]][x] / 3;
-      in_point_.push_back(centroid);
-    }
     source.resize(n + faces, nil);
     for(Index g = 0; g < faces; ++g)
       if(!in.face_removed[g])
@@ -289,7 +296,7 @@ private:
     for(const Index i : by_source) {
       Index best = nil, best_rank = 0;
       double best_distance = 0;
-      const Vec3& p = in_point_[i];
+      const Vec3 p = sample(i);
       for(const Ring_face& r : rings[source[i]]) {
         const Index f = r.face;
         if(best != nil) {
@@ -326,9 +333,9 @@ private:
       if(i != nil && in_.vertex_corner[i] != nil)
         in_.for_each_corner_around(i, [&](Index c) {
           const Index g = face_of(c);
-          best = (std::min)(best, point_triangle_distance(p, in_point_[in_.corner_vertex[3 * g]],
-                                                          in_point_[in_.corner_vertex[3 * g + 1]],
-                                                          in_point_[in_.corner_vertex[3 * g + 2]]));
+          best = (std::min)(best, point_triangle_distance(p, input_point(in_.corner_vertex[3 * g]),
+                                                          input_point(in_.corner_vertex[3 * g + 1]),
+                                                          input_point(in_.corner_vertex[3 * g + 2])));
         });
     return best;
   }
@@ -342,7 +349,7 @@ private:
       for(Index i : face_points_[f]) {
         if(i >= in_.number_of_vertices())
           continue;  // a face centroid
-        const Vec3 d = sub3(in_point_[i], p);
+        const Vec3 d = sub3(input_point(i), p);
         if(best == nil || dot3(d, d) < best_distance) {
           best = i;
           best_distance = dot3(d, d);
@@ -437,7 +444,8 @@ private:
     moved_.clear();
     for(Index f : {f1, f2})
       for(Index i : face_points_[f]) {
-        const double x = point_triangle_distance(in_point_[i], A, D, C), y = point_triangle_distance(in_point_[i], B, C, D);
+        const Vec3 q = sample(i);
+        const double x = point_triangle_distance(q, A, D, C), y = point_triangle_distance(q, B, C, D);
         after += (std::min)(x, y);
         after_max = (std::max)(after_max, (std::min)(x, y));
         if(!(after < bound) || after_max > before_max)
@@ -493,13 +501,31 @@ private:
   Working_mesh<Point>& m_;
   const Working_mesh<Point>& in_;
   const std::vector<char>& frozen_;
-  std::vector<Vec3> in_point_, point_;
+  const Index n_;  // the number of input vertices
+  std::vector<Vec3> point_;
   std::vector<std::vector<Index>> face_points_;
   std::vector<double> distance_;
   std::vector<char> changed_;
   std::vector<Moved> moved_;
   double fold_cosine_, min_sine_;
 };
+
+// The input as the flip pass reads it, taken from the working mesh before
+// the first collapse: its points and connectivity. The arrays that only the
+// collapses read (input numbers, features, reference normals) are left out:
+// the whole copy lived through the call and, on 4.8 million faces, was a
+// quarter of its peak memory.
+template <typename Point>
+Working_mesh<Point> flip_reference(const Working_mesh<Point>& w)
+{
+  Working_mesh<Point> r;
+  r.point = w.point;
+  r.vertex_corner = w.vertex_corner;
+  r.corner_vertex = w.corner_vertex;
+  r.opposite = w.opposite;
+  r.face_removed = w.face_removed;
+  return r;
+}
 
 // The flip pass on `out`, the output working mesh, against `in`, the input
 // one; where flips made the output intersect itself, the vertices of the
