@@ -194,8 +194,21 @@ private:
         source[m_.input[v]] = v;
         queue.push_back(Index(m_.input[v]));
       }
+    // The search runs all over the input: what the vertices a few places
+    // ahead in the queue will read is fetched now, their first corner, then
+    // that corner's face and its twin.
+    constexpr std::size_t ahead = 8;
     for(std::size_t k = 0; k < queue.size(); ++k) {
       const Index i = queue[k];
+      if(k + 2 * ahead < queue.size())
+        prefetch(&in.vertex_corner[queue[k + 2 * ahead]]);
+      if(k + ahead < queue.size()) {
+        const Index c = in.vertex_corner[queue[k + ahead]];
+        if(c != nil) {
+          prefetch(&in.corner_vertex[c]);
+          prefetch(&in.opposite[c]);
+        }
+      }
       in.for_each_neighbor(i, [&](Index j, Index) {
         if(source[j] == nil) {
           source[j] = source[i];
@@ -293,12 +306,29 @@ private:
           by_source[fill[source[i]]++] = i;
     }
     std::vector<Index> chosen(n + faces, nil);
-    for(const Index i : by_source) {
+    // The search of each sample starts from the face chosen for the sample
+    // before it of the same output vertex (neighbours in the input's order,
+    // most often given the same face): with its distance as the bound from
+    // the start, the other faces are passed over by their bounds alone. The
+    // choice is the same, the nearest face and the first in rank among the
+    // nearest, since a face is passed over only when farther than a distance
+    // reached. (On the subdivided bunny, this pass was a fifth of the paper
+    // mode's call.)
+    std::vector<Index> slot(m_.number_of_faces(), nil);  // the place of each face in the ring being read
+    // The nearest face of the ring of v to sample i, and its distance.
+    auto nearest = [&](Index i, Index v, Index hint, double& best_distance) {
       Index best = nil, best_rank = 0;
-      double best_distance = 0;
+      best_distance = 0;
       const Vec3 p = sample(i);
-      for(const Ring_face& r : rings[source[i]]) {
+      if(hint != nil) {
+        best = hint;
+        best_rank = rings[v][slot[hint]].rank;
+        best_distance = distance_to_face(i, hint);
+      }
+      for(const Ring_face& r : rings[v]) {
         const Index f = r.face;
+        if(f == hint)
+          continue;
         if(best != nil) {
           const Bounds& x = bounds[f];
           const Vec3 d = sub3(p, x.centroid);
@@ -315,8 +345,18 @@ private:
           best_distance = d;
         }
       }
-      chosen[i] = best;
-      distance_[i] = best_distance;
+      return best;
+    };
+    for(Index v = 0; v < m_.number_of_vertices(); ++v) {
+      if(first[v] == first[v + 1])
+        continue;
+      for(Index k = 0; k < rings[v].size(); ++k)
+        slot[rings[v][k].face] = k;
+      Index hint = nil;
+      for(Index k = first[v]; k < first[v + 1]; ++k) {
+        const Index i = by_source[k];
+        hint = chosen[i] = nearest(i, v, hint, distance_[i]);
+      }
     }
     for(Index i = 0; i < n + faces; ++i)
       if(chosen[i] != nil)
