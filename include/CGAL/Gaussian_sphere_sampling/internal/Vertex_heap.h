@@ -39,6 +39,14 @@ public:
 
   bool empty() const { return heap_.empty(); }
   Index top() const { return heap_.front().v; }
+  // The top after a pop, if nothing else changes: a guess of the next
+  // vertex to be read, nil if there is none.
+  Index second() const
+  {
+    if(heap_.size() < 3)
+      return heap_.size() == 2 ? heap_[1].v : nil;
+    return less(heap_[2], heap_[1]) ? heap_[2].v : heap_[1].v;
+  }
   bool contains(Index v) const { return position_[v] != nil; }
   // The cost of v, which must be in the heap.
   double cost(Index v) const { return heap_[position_[v]].cost; }

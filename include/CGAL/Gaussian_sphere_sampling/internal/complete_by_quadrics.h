@@ -272,6 +272,13 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
       break;
     const Index v = heap.top();
     const Index u = state[v].target;
+    // The vertex most likely to come next, fetched while this one is tried:
+    // the heap's order is all over the mesh, each pop a miss otherwise.
+    const Index guess = heap.second();
+    if(guess != nil) {
+      prefetch(&m.vertex_corner[guess]);
+      prefetch(&state[guess]);
+    }
     // The further candidates of v have the same area and a higher cost, so
     // a higher error too: v waits for a change of its neighbourhood.
     // (No error is above an infinite bound, not even that of an infinite cost.)
@@ -291,7 +298,14 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
         prefetch(&m.vertex_corner[w]);
       }
     });
-    if(!engine.try_collapse(v, u)) {
+    const bool collapsed = engine.try_collapse(v, u);
+    if(guess != nil && m.vertex_corner[guess] != nil) {
+      const Index c = m.vertex_corner[guess];
+      prefetch(&m.corner_vertex[c]);
+      prefetch(&m.opposite[c]);
+      prefetch(&m.point[state[guess].target]);
+    }
+    if(!collapsed) {
       find_candidates(v);
       const Index next = state[v].rank + 1;
       if(next < candidates.size()) {
