@@ -24,6 +24,7 @@
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/parallel_for.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/repair_self_intersections.h>
 
 #include <algorithm>
@@ -93,7 +94,7 @@ struct Flip_statistics
   double sum_before = 0, sum_after = 0;  // of the distances of the input samples to their faces
 };
 
-template <typename Point>
+template <typename ConcurrencyTag, typename Point>
 class Edge_flipper
 {
 public:
@@ -313,18 +314,15 @@ private:
     // choice is the same, the nearest face and the first in rank among the
     // nearest, since a face is passed over only when farther than a distance
     // reached. (On the subdivided bunny, this pass was a fifth of the paper
-    // mode's call.)
-    std::vector<Index> slot(m_.number_of_faces(), nil);  // the place of each face in the ring being read
-    // The nearest face of the ring of v to sample i, and its distance.
-    auto nearest = [&](Index i, Index v, Index hint, double& best_distance) {
-      Index best = nil, best_rank = 0;
+    // mode's call.) nearest() returns that face of the ring of v for sample
+    // i, its rank and distance in best_rank and best_distance; a hint comes
+    // with its rank in best_rank.
+    auto nearest = [&](Index i, Index v, Index hint, Index& best_rank, double& best_distance) {
+      Index best = nil;
       best_distance = 0;
       const Vec3 p = sample(i);
-      if(hint != nil) {
-        best = hint;
-        best_rank = rings[v][slot[hint]].rank;
-        best_distance = distance_to_face(i, hint);
-      }
+      if(hint != nil)
+        best_distance = distance_to_face(i, best = hint);
       for(const Ring_face& r : rings[v]) {
         const Index f = r.face;
         if(f == hint)
@@ -347,17 +345,15 @@ private:
       }
       return best;
     };
-    for(Index v = 0; v < m_.number_of_vertices(); ++v) {
-      if(first[v] == first[v + 1])
-        continue;
-      for(Index k = 0; k < rings[v].size(); ++k)
-        slot[rings[v][k].face] = k;
-      Index hint = nil;
+    // The output vertices apart: each writes the choices of its own samples
+    // only, in the same order whatever the schedule.
+    for_each_index<ConcurrencyTag>(m_.number_of_vertices(), [&](std::size_t v) {
+      Index hint = nil, rank = 0;
       for(Index k = first[v]; k < first[v + 1]; ++k) {
         const Index i = by_source[k];
-        hint = chosen[i] = nearest(i, v, hint, distance_[i]);
+        hint = chosen[i] = nearest(i, Index(v), hint, rank, distance_[i]);
       }
-    }
+    });
     for(Index i = 0; i < n + faces; ++i)
       if(chosen[i] != nil)
         face_points_[chosen[i]].push_back(i);
@@ -577,7 +573,7 @@ Flip_statistics flip_edges(Working_mesh<Point>& out, const Working_mesh<Point>& 
   std::vector<char> frozen(out.number_of_vertices(), 0);
   std::size_t rounds = 0;
   for(;;) {
-    Edge_flipper<Point> flipper(out, in, frozen);
+    Edge_flipper<ConcurrencyTag, Point> flipper(out, in, frozen);
     Flip_statistics stats = flipper.run();
     const std::vector<char>& changed = flipper.changed();
     const std::vector<Index> corners =
