@@ -60,7 +60,8 @@ struct Approximation_iteration
   std::size_t feature_vertices;   ///< feature vertices after the cleanup of Figure 7
   std::size_t promoted_vertices;  ///< vertices promoted to keep holes and polygons
   std::size_t kept_vertices;      ///< vertices kept because removing them would break the surface
-  std::size_t repair_rounds;      ///< contractions redone to remove self-intersections
+  std::size_t repair_rounds;      ///< contractions redone to remove self-intersections and faces
+                                  ///< pointing against the input
   double seconds;                 ///< wall-clock time of the iteration
   double seconds_classification;  ///< of which classification
   double seconds_cleanup;         ///< of which partition cleanup and feature vertices
@@ -188,10 +189,10 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     throw std::invalid_argument("approximate_triangle_mesh: the input has non-manifold vertices");
 
   const bool flip = choose_parameter(get_parameter(np, internal_np::flip_edges), true);
-  // The input, numbered by input number, against which the flips measure.
-  Working_mesh<typename Geom_traits::Point_3> input_mesh;
-  if(flip)
-    input_mesh = result.mesh;
+  // The input, numbered by input number, against which the flips measure and
+  // which no face may point against (Input_surface.h).
+  const Working_mesh<typename Geom_traits::Point_3> input_mesh = result.mesh;
+  const Input_surface<typename Geom_traits::Point_3> surface(input_mesh);
   auto flip_pass = [&]() {
     if(flip)
       flip_edges<ConcurrencyTag>(result.mesh, input_mesh);
@@ -220,7 +221,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     // A user who gave the level asked for its skeleton; otherwise the target
     // comes first, even below the coarsest skeleton.
     settings.release_skeleton = !level_given;
-    const Completion_statistics c = complete_by_quadrics<ConcurrencyTag>(result.mesh, std::move(locked), settings);
+    const Completion_statistics c = complete_by_quadrics<ConcurrencyTag>(result.mesh, std::move(locked), settings, surface);
     flip_pass();
     const Iteration_statistics& s = skeleton.last;
     const Approximation_iteration report{1, result.mesh.number_of_vertices(), result.mesh.number_of_faces(),
@@ -247,7 +248,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     CGAL::Real_timer timer;
     timer.start();
     const std::size_t before = live_vertices;
-    const Iteration_statistics s = approximate_once<ConcurrencyTag>(result.mesh, sphere, options);
+    const Iteration_statistics s = approximate_once<ConcurrencyTag>(result.mesh, sphere, options, surface);
     live_vertices = result.mesh.number_of_vertices();
     const bool converged = has_converged(before, live_vertices, min_removed);
     const bool last = converged || i == max_iterations;
@@ -315,8 +316,12 @@ each of which keeps the surviving vertex where it is; a vertex whose removal
 would break the link condition, reverse a face, make a sliver (the sine of a
 smallest angle below \f$ 10^{-6} \f$) or fold two adjacent faces by more than
 150 degrees (or sharpen a fold the faces they replace already had), is
-kept; where the output of an iteration intersects itself, the vertices around
-the intersecting faces are kept and the iteration's triangulation is redone.
+kept; where the output of an iteration intersects itself, or has a face
+whose normal is at more than 90 degrees from that of the input face nearest
+to its centroid (that face found by a walk on the input from the face's
+corners: the thin parts of the input, where another sheet is nearer, may
+escape it), the vertices around those faces are kept and the iteration's
+triangulation is redone. The flips make no such face either.
 
 <b>Two modes.</b> With `gauss_sphere_level` or `max_normal_deviation` alone
 (or no parameter), the function runs the paper's Algorithm 1 as described
@@ -459,7 +464,8 @@ among the ones listed below
                           boundary edge when the input vertices covered by its
                           two faces get closer to the surface in sum, none
                           farther than the farthest was, and no face is
-                          reversed, folded or made to intersect another}
+                          reversed, folded, made to intersect another or to
+                          point against the input face nearest to it}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
     \cgalParamExtra{the output vertices are the same either way}

@@ -20,6 +20,7 @@
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COLLAPSE_ENGINE_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COLLAPSE_ENGINE_H
 
+#include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 
 #include <CGAL/assertions.h>
@@ -54,8 +55,10 @@ struct Collapse_bounds
   double max_normal_change_degrees = 90;
   // Angle (degrees) between the normal of a face after the collapse and that
   // of the input face it stands for (Working_mesh::reference_normal): 90 keeps
-  // every face from turning against the input surface, which small steps of
-  // less than 90 degrees each could otherwise do over many collapses.
+  // every face from turning against that input face, which small steps of
+  // less than 90 degrees each could otherwise do over many collapses. The
+  // input under a face stretched far from that input face may face another
+  // way: that is the engine's `surface` test.
   double max_reference_deviation_degrees = 90;
 };
 
@@ -78,8 +81,11 @@ class Collapse_engine
   typedef std::array<double, 3> Vec;
 
 public:
-  explicit Collapse_engine(Working_mesh<Point>& m, Collapse_bounds bounds = Collapse_bounds())
-    : m_(m), mark_(m.number_of_vertices(), 0), collapsed_into_(m.number_of_vertices(), nil),
+  // `surface`: the input, which no new face far from its reference normal
+  // may point against (none such test when null).
+  explicit Collapse_engine(Working_mesh<Point>& m, Collapse_bounds bounds = Collapse_bounds(),
+                           const Input_surface<Point>* surface = nullptr)
+    : m_(m), surface_(surface), mark_(m.number_of_vertices(), 0), collapsed_into_(m.number_of_vertices(), nil),
       changed_(m.number_of_faces(), 0)
   {
     fold_cosine_ = std::cos(bounds.max_fold_degrees * 3.14159265358979323846 / 180);
@@ -194,15 +200,17 @@ public:
       if(f == f0 || f == f1)
         continue;
       const Index a = m_.target(c), b = m_.vertex(prev_corner(c));
-      Around r{c, f, normal(v, a, b), normal(u, a, b), 0};
+      Around r{c, f, normal(v, a, b), normal(u, a, b), 0, false};
       const double nb = norm(r.old_normal), na = norm(r.new_normal);
       r.new_norm = na;
       if(!(dot(r.old_normal, r.new_normal) > change_cosine_ * nb * na))
         return false;
       const auto& ref = m_.reference_normal[f];
       const Vec reference{{ref[0], ref[1], ref[2]}};
-      if(dot(reference, reference) > 0 && !(dot(reference, r.new_normal) > reference_cosine_ * na))
+      const double along = dot(reference, r.new_normal);
+      if(dot(reference, reference) > 0 && !(along > reference_cosine_ * na))
         return false;
+      r.suspect = surface_ != nullptr && !(along > suspect_cosine * na);
       const Point& pa = m_.point[a];
       const Point& pb = m_.point[b];
       const double longest = (std::max)({sq(pu, pa), sq(pu, pb), sq(pa, pb)});
@@ -223,6 +231,14 @@ public:
       if(folded_)
         return false;
     }
+    // Last, the costliest test, on the few faces that turned far from their
+    // reference normal: whether they point against the input under them.
+    for(const Around& a : around_)
+      if(a.suspect && surface_->points_against(to_vec3(pu), to_vec3(m_.point[m_.target(a.corner)]),
+                                               to_vec3(m_.point[m_.vertex(prev_corner(a.corner))]),
+                                               {Index(m_.input[u]), Index(m_.input[m_.target(a.corner)]),
+                                                Index(m_.input[m_.vertex(prev_corner(a.corner))])}))
+        return false;
     return true;
   }
 
@@ -287,7 +303,19 @@ private:
     Index corner, face;
     Vec old_normal, new_normal;
     double new_norm;  // norm(new_normal)
+    bool suspect;     // far enough from its reference normal to be tested against the input
   };
+  // The faces further than this from their reference normal (60 degrees)
+  // are tested against the input at once: most faces that the contractions
+  // made against the input were (small faces standing nearly upright on the
+  // surface, 70 to 90 degrees from it), and refusing their collapses spares
+  // redoing a whole contraction for them: on the subdivided bunny (1.2M
+  // faces) the first iteration was otherwise redone twice, for 18 faces,
+  // which doubled the call's time. The others, faces stretched far from
+  // their slot at the coarse levels, are tested once the contraction is done
+  // (repair_self_intersections.h); testing every new face at once would
+  // cost a walk on the input per face of every collapse tried.
+  static constexpr double suspect_cosine = 0.5;
   struct Neighbor
   {
     bool exists = false, new_adjacency = false;
@@ -384,6 +412,7 @@ private:
   }
 
   Working_mesh<Point>& m_;
+  const Input_surface<Point>* surface_;
   std::vector<Index> mark_;
   Index stamp_ = 0;
   std::vector<Index> collapsed_into_;

@@ -18,6 +18,7 @@
 #include <CGAL/Gaussian_sphere_sampling/Gauss_sphere.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Feature_graph.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/classify_working_mesh.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/clean_feature_graph.h>
@@ -43,22 +44,23 @@ struct Iteration_statistics
   std::size_t partitions = 0;            // after the cleanup
   Anchor_statistics anchors;
   Contraction_statistics contraction;
-  std::size_t repair_rounds = 0;         // contractions redone to remove self-intersections
+  std::size_t repair_rounds = 0;         // contractions redone to remove self-intersections or faces against the input
   double seconds_classification = 0, seconds_cleanup = 0, seconds_triangulation = 0, seconds_repair = 0;
 };
 
 // The stages after the anchors: flooding, contraction, and the test for
-// self-intersections that the contraction made; where there are some, the
-// cells of the intersecting faces are kept as they are and the contraction
+// self-intersections and for faces against the input surface (`surface`;
+// none when null) that the contraction made; where there are some, the
+// cells of the faces involved are kept as they are and the contraction
 // redone from the iteration's cleaned mesh, until none is left or no vertex is
 // left to keep (the input itself intersects there).
 template <typename ConcurrencyTag, typename Point>
 void triangulate_partitions(Working_mesh<Point>& w, std::vector<char> is_anchor, const Collapse_bounds& bounds,
-                            Iteration_statistics& stats)
+                            const Input_surface<Point>* surface, Iteration_statistics& stats)
 {
   CGAL::Real_timer timer;
   stats.repair_rounds = contract_without_new_intersections<ConcurrencyTag>(
-    w, is_anchor, bounds,
+    w, is_anchor, bounds, surface,
     [&](Collapse_engine<Point>& engine) {
       timer.start();
       Feature_graph<Point> g(w);
@@ -91,10 +93,11 @@ struct Iteration_options
 };
 
 // Replaces `w` by its approximation against `sphere`. The vertices of the
-// result are vertices of `w`.
+// result are vertices of `w`; none of its faces points against `surface`
+// (the input of the first iteration) where the faces of `w` did not.
 template <typename ConcurrencyTag, typename GeomTraits, typename Point>
 Iteration_statistics approximate_once(Working_mesh<Point>& w, const Gauss_sphere<GeomTraits>& sphere,
-                                      const Iteration_options& options = Iteration_options())
+                                      const Iteration_options& options, const Input_surface<Point>& surface)
 {
   Iteration_statistics stats;
   CGAL::Real_timer timer;
@@ -121,7 +124,7 @@ Iteration_statistics approximate_once(Working_mesh<Point>& w, const Gauss_sphere
   }
   stats.seconds_cleanup = timer.time();
 
-  triangulate_partitions<ConcurrencyTag>(w, std::move(is_anchor), options.bounds, stats);
+  triangulate_partitions<ConcurrencyTag>(w, std::move(is_anchor), options.bounds, &surface, stats);
   w.compact();
   return stats;
 }

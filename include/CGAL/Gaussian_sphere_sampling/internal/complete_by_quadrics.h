@@ -20,6 +20,7 @@
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COMPLETE_BY_QUADRICS_H
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Vertex_heap.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/repair_self_intersections.h>
@@ -343,11 +344,12 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
 
 // The whole error-driven pass on m, the input working mesh, with the
 // skeleton's vertices in `locked`: collapses, then, where the result
-// intersects itself, the cells of the faces involved are kept and the
-// collapses redone from the input; compacts m at the end.
+// intersects itself or a face points against `surface` (a copy of the
+// input, which m does not stay), the cells of the faces involved are kept
+// and the collapses redone from the input; compacts m at the end.
 template <typename ConcurrencyTag, typename Point>
 Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<char> locked,
-                                           const Completion_settings& settings)
+                                           const Completion_settings& settings, const Input_surface<Point>& surface)
 {
   CGAL::Real_timer timer;
   const std::vector<Quadric> q = vertex_quadrics(m);
@@ -360,7 +362,7 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
   const char repair_mark = settings.release_skeleton ? kept_by_repair : in_skeleton;
   double seconds_collapses = 0;
   const std::size_t rounds = contract_without_new_intersections<ConcurrencyTag>(
-    m, locked, bounds,
+    m, locked, bounds, &surface,
     [&](Collapse_engine<Point>& engine) {
       timer.reset();
       timer.start();

@@ -23,6 +23,7 @@
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FLIP_EDGES_H
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/repair_self_intersections.h>
 
@@ -39,53 +40,6 @@ namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
 
-typedef std::array<double, 3> Vec3;
-
-inline Vec3 sub3(const Vec3& a, const Vec3& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
-inline double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline Vec3 cross3(const Vec3& a, const Vec3& b)
-{
-  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
-}
-
-// The distance from p to the triangle (a, b, c), by the regions of Ericson's
-// Real-Time Collision Detection, 5.1.5.
-inline double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
-{
-  const Vec3 ab = sub3(b, a), ac = sub3(c, a), ap = sub3(p, a);
-  auto at = [&](double v, double w) {  // the distance to a + v ab + w ac
-    const Vec3 q{{a[0] + v * ab[0] + w * ac[0], a[1] + v * ab[1] + w * ac[1], a[2] + v * ab[2] + w * ac[2]}};
-    const Vec3 d = sub3(p, q);
-    return std::sqrt(dot3(d, d));
-  };
-  const double d1 = dot3(ab, ap), d2 = dot3(ac, ap);
-  if(d1 <= 0 && d2 <= 0)
-    return at(0, 0);
-  const Vec3 bp = sub3(p, b);
-  const double d3 = dot3(ab, bp), d4 = dot3(ac, bp);
-  if(d3 >= 0 && d4 <= d3)
-    return at(1, 0);
-  const double vc = d1 * d4 - d3 * d2;
-  if(vc <= 0 && d1 >= 0 && d3 <= 0)
-    return at(d1 / (d1 - d3), 0);
-  const Vec3 cp = sub3(p, c);
-  const double d5 = dot3(ab, cp), d6 = dot3(ac, cp);
-  if(d6 >= 0 && d5 <= d6)
-    return at(0, 1);
-  const double vb = d5 * d2 - d1 * d6;
-  if(vb <= 0 && d2 >= 0 && d6 <= 0)
-    return at(0, d2 / (d2 - d6));
-  const double va = d3 * d6 - d5 * d4;
-  if(va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return at(1 - w, w);
-  }
-  const double denominator = va + vb + vc;
-  if(!(denominator > 0))  // a degenerate triangle: its nearest corner
-    return (std::min)({at(0, 0), at(1, 0), at(0, 1)});
-  return at(vb / denominator, vc / denominator);
-}
-
 struct Flip_statistics
 {
   std::size_t flips = 0;
@@ -101,7 +55,7 @@ public:
   // vertex v), `in` the input working mesh, numbered by input number.
   Edge_flipper(Working_mesh<Point>& out, const Working_mesh<Point>& in, const std::vector<char>& frozen,
                const Collapse_bounds& bounds = Collapse_bounds())
-    : m_(out), in_(in), frozen_(frozen)
+    : m_(out), in_(in), surface_(in), frozen_(frozen)
   {
     fold_cosine_ = std::cos(bounds.max_fold_degrees * 3.14159265358979323846 / 180);
     min_sine_ = bounds.min_sine;
@@ -453,6 +407,12 @@ private:
     // outputs up to 4.3 times (triceratops at 80 % of its vertices).
     if(diagonal_distance(c, d, a, b, f1, f2) > (std::max)(diagonal_distance(a, b, c, d, f1, f2), before_max))
       return false;
+    // No new face against the input under it, as the contractions keep
+    // (Input_surface.h): last, since it is the costliest test and few flips
+    // reach it.
+    const Index I_a = Index(m_.input[a]), I_b = Index(m_.input[b]), I_c = Index(m_.input[c]), I_d = Index(m_.input[d]);
+    if(surface_.points_against(A, D, C, {I_a, I_d, I_c}) || surface_.points_against(B, C, D, {I_b, I_c, I_d}))
+      return false;
 
     const Index A_ = m_.opposite[n1], C_ = m_.opposite[n2];
     const char feature_A = m_.feature[n1], feature_C = m_.feature[n2];
@@ -492,6 +452,7 @@ private:
 
   Working_mesh<Point>& m_;
   const Working_mesh<Point>& in_;
+  Input_surface<Point> surface_;
   const std::vector<char>& frozen_;
   std::vector<Vec3> in_point_, point_;
   std::vector<std::vector<Index>> face_points_;

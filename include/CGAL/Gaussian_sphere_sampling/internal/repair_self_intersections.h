@@ -13,12 +13,15 @@
 // Only the faces that a collapse changed are tested, against every live face
 // near them (a box intersection of the two sets): a pair of faces that the
 // contraction left as they were is no defect of the contraction, the input
-// intersected there already. The cost follows the output's size.
+// intersected there already. The cost follows the output's size. The same
+// faces are tested against the input surface under them (Input_surface.h),
+// and the faces that point against it repaired the same way.
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_REPAIR_SELF_INTERSECTIONS_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_REPAIR_SELF_INTERSECTIONS_H
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Real_timer.h>
@@ -125,6 +128,25 @@ std::vector<Index> vertices_of_new_intersections(const Collapse_engine<Point>& e
   return vertices_of_new_intersections<ConcurrencyTag>(engine.mesh(), [&](Index f) { return engine.changed(f); });
 }
 
+// Appends to `corners` the vertices of the faces that the engine's collapses
+// changed and that point against the input surface under them. The faces
+// that no collapse changed are as the iteration found them, which were
+// tested when they were made (or are input faces).
+template <typename Point>
+void add_vertices_of_faces_against_input(const Collapse_engine<Point>& engine, const Input_surface<Point>& surface,
+                                         std::vector<Index>& corners)
+{
+  const Working_mesh<Point>& w = engine.mesh();
+  for(Index f = 0; f < w.number_of_faces(); ++f) {
+    if(w.face_removed[f] || !engine.changed(f))
+      continue;
+    const Index* c = &w.corner_vertex[3 * f];
+    if(surface.points_against(to_vec3(w.point[c[0]]), to_vec3(w.point[c[1]]), to_vec3(w.point[c[2]]),
+                              {Index(w.input[c[0]]), Index(w.input[c[1]]), Index(w.input[c[2]])}))
+      corners.insert(corners.end(), c, c + 3);
+  }
+}
+
 // Marks as anchors (with `mark`) every vertex of the cells of `corners` (the
 // vertices that were collapsed into them, directly or not) whose mark is
 // lower. Returns how many were marked.
@@ -173,26 +195,29 @@ struct Working_mesh_connectivity
 };
 
 // The repair loop of both ordering policies: runs `contract(engine)` on w,
-// then tests the faces it changed; where two intersect, the cells of their
-// corners are kept (marked in `keep` with `mark`, the policy's anchors or
-// locked vertices) and the contraction is redone from w as it was, until no
-// intersection is left or no vertex is left to keep (the input itself
-// intersects there). `contract` changes w only through the engine's
-// collapses. Returns the number of rounds that found intersections;
-// `seconds_test` receives the time of the tests.
+// then tests the faces it changed; where two intersect, or where one points
+// against the input surface under it (`surface`, the input; no such test
+// when null), the cells of their corners are kept (marked in `keep` with
+// `mark`, the policy's anchors or locked vertices) and the contraction is
+// redone from w as it was, until no such face is left or no vertex is left
+// to keep (the input itself intersects there). `contract` changes w only
+// through the engine's collapses. Returns the number of rounds that found
+// such faces; `seconds_test` receives the time of the tests.
 template <typename ConcurrencyTag, typename Point, typename Contract>
 std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vector<char>& keep,
-                                               const Collapse_bounds& bounds, const Contract& contract,
-                                               double& seconds_test, char mark = 1)
+                                               const Collapse_bounds& bounds, const Input_surface<Point>* surface,
+                                               const Contract& contract, double& seconds_test, char mark = 1)
 {
   const Working_mesh_connectivity<Point> before(w);
   std::size_t rounds = 0;
   CGAL::Real_timer timer;
   for(;;) {
-    Collapse_engine<Point> engine(w, bounds);
+    Collapse_engine<Point> engine(w, bounds, surface);
     contract(engine);
     timer.start();
-    const std::vector<Index> corners = vertices_of_new_intersections<ConcurrencyTag>(engine);
+    std::vector<Index> corners = vertices_of_new_intersections<ConcurrencyTag>(engine);
+    if(surface != nullptr)
+      add_vertices_of_faces_against_input(engine, *surface, corners);
     const std::size_t added = corners.empty() ? 0 : keep_cells(engine.collapsed_into(), corners, keep, mark);
     timer.stop();
     if(corners.empty())

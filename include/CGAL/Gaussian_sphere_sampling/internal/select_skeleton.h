@@ -73,6 +73,7 @@ Skeleton_statistics select_skeleton(const Working_mesh<Point>& input, const Skel
 {
   Skeleton_statistics stats;
   Working_mesh<Point> w = input;
+  const Input_surface<Point> surface(input);
   CGAL::Random rng(settings.seed);
   std::size_t level = settings.level;
   std::size_t live = w.number_of_live_vertices();
@@ -81,7 +82,7 @@ Skeleton_statistics select_skeleton(const Working_mesh<Point>& input, const Skel
     for(std::size_t i = 1; i <= settings.max_iterations && w.number_of_faces() > 0; ++i) {
       if(i > 1)
         sphere.set_random_rotation(rng);
-      stats.last = approximate_once<ConcurrencyTag>(w, sphere, options);
+      stats.last = approximate_once<ConcurrencyTag>(w, sphere, options, surface);
       ++stats.iterations;
       const std::size_t before = live;
       live = w.number_of_vertices();

@@ -1,0 +1,204 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// All rights reserved.
+//
+// This file is part of the Gaussian_sphere_sampling package, proposed for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Gaussian_sphere_sampling authors
+//
+// The input surface under an output face: the input face nearest to the
+// face's centroid, found by walking the input from the face's corners, which
+// are input vertices. No face may point against it. The collapse engine's own
+// bound, the input face that a face slot stood for (its reference normal),
+// says little of the input under a face that collapses have stretched far
+// from that slot: triceratops kept 10 to 14 faces of a few hundred pointing
+// against the input face nearest to their centroid at level 1 (small faces
+// standing nearly upright on the surface, 70 to 90 degrees from their
+// reference normal, or faces across a thin part), and the faces assigned no
+// input sample by the flips' assignment were most of them, so that the
+// samples could not tell them either.
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_INPUT_SURFACE_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_INPUT_SURFACE_H
+
+#include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
+
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <initializer_list>
+#include <limits>
+
+namespace CGAL {
+namespace Gaussian_sphere_sampling {
+namespace internal {
+
+typedef std::array<double, 3> Vec3;
+
+inline Vec3 sub3(const Vec3& a, const Vec3& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
+inline double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross3(const Vec3& a, const Vec3& b)
+{
+  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+}
+
+// The distance from p to the triangle (a, b, c), by the regions of Ericson's
+// Real-Time Collision Detection, 5.1.5.
+inline double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const Vec3 ab = sub3(b, a), ac = sub3(c, a), ap = sub3(p, a);
+  auto at = [&](double v, double w) {  // the distance to a + v ab + w ac
+    const Vec3 q{{a[0] + v * ab[0] + w * ac[0], a[1] + v * ab[1] + w * ac[1], a[2] + v * ab[2] + w * ac[2]}};
+    const Vec3 d = sub3(p, q);
+    return std::sqrt(dot3(d, d));
+  };
+  const double d1 = dot3(ab, ap), d2 = dot3(ac, ap);
+  if(d1 <= 0 && d2 <= 0)
+    return at(0, 0);
+  const Vec3 bp = sub3(p, b);
+  const double d3 = dot3(ab, bp), d4 = dot3(ac, bp);
+  if(d3 >= 0 && d4 <= d3)
+    return at(1, 0);
+  const double vc = d1 * d4 - d3 * d2;
+  if(vc <= 0 && d1 >= 0 && d3 <= 0)
+    return at(d1 / (d1 - d3), 0);
+  const Vec3 cp = sub3(p, c);
+  const double d5 = dot3(ab, cp), d6 = dot3(ac, cp);
+  if(d6 >= 0 && d5 <= d6)
+    return at(0, 1);
+  const double vb = d5 * d2 - d1 * d6;
+  if(vb <= 0 && d2 >= 0 && d6 <= 0)
+    return at(0, d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if(va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return at(1 - w, w);
+  }
+  const double denominator = va + vb + vc;
+  if(!(denominator > 0))  // a degenerate triangle: its nearest corner
+    return (std::min)({at(0, 0), at(1, 0), at(0, 1)});
+  return at(vb / denominator, vc / denominator);
+}
+
+template <typename P>
+Vec3 to_vec3(const P& p)
+{
+  return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+}
+
+// The input working mesh (numbered by input number), asked which way the
+// input faces near a point face.
+template <typename Point>
+class Input_surface
+{
+public:
+  explicit Input_surface(const Working_mesh<Point>& input) : in_(input) {}
+
+  const Working_mesh<Point>& mesh() const { return in_; }
+
+  // Whether the triangle (a, b, c) points against the input near its
+  // centroid: the nearest input face found from the input vertices `starts`
+  // (its corners) has a normal at more than 90 degrees from its own. The
+  // nearest face is looked for around the vertex that a descent from the
+  // start nearest to the centroid ends at, the vertex nearest to the
+  // centroid that no neighbour improves on, among the faces of its two
+  // rings: the nearest face of the whole input but where a thin part brings
+  // another sheet nearer than any face the descent reaches (descents from
+  // all three corners were 1.5 times slower on the subdivided bunny, for the
+  // same outputs on triceratops, fandisk and the bunny). Faces at the least
+  // distance up to rounding (the two faces of the edge nearest to the
+  // centroid, across a crease) all count: the one nearest for another
+  // measure may be either.
+  bool points_against(const Vec3& a, const Vec3& b, const Vec3& c, std::initializer_list<Index> starts) const
+  {
+    const Vec3 n = cross3(sub3(b, a), sub3(c, a));
+    if(!(dot3(n, n) > 0))
+      return false;  // a degenerate face has no side
+    const Vec3 p{{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3}};
+    Index start = nil;
+    double nearest = (std::numeric_limits<double>::infinity)();
+    for(Index s : starts)
+      if(s != nil && in_.vertex_corner[s] != nil && squared_distance(p, s) < nearest) {
+        start = s;
+        nearest = squared_distance(p, s);
+      }
+    if(start == nil)
+      return false;
+    const Index v = descend(p, start);
+    double best = (std::numeric_limits<double>::infinity)(), tie = 0;
+    bool against = false;
+    // The faces already measured: a face of the second ring is around two or
+    // three of the ring's vertices.
+    std::array<Index, 64> seen;
+    std::size_t seen_count = 0;
+    auto visit = [&](Index corner) {
+      const Index g = face_of(corner);
+      if(std::find(seen.begin(), seen.begin() + seen_count, g) != seen.begin() + seen_count)
+        return;
+      if(seen_count < seen.size())
+        seen[seen_count++] = g;
+      const Vec3 x = point(in_.corner_vertex[3 * g]), y = point(in_.corner_vertex[3 * g + 1]),
+                 z = point(in_.corner_vertex[3 * g + 2]);
+      const double d = point_triangle_distance(p, x, y, z);
+      const bool opposed = dot3(n, cross3(sub3(y, x), sub3(z, x))) < 0;
+      // the margin covers the rounding of the distances of a shared edge
+      const double margin = 1e-9 * std::sqrt(dot3(sub3(y, x), sub3(y, x)) + dot3(sub3(z, x), sub3(z, x)));
+      if(d < best - tie) {
+        against = opposed;
+        best = d;
+        tie = margin;
+      } else if(d <= best + (std::max)(tie, margin)) {
+        against = against || opposed;
+        tie = (std::max)(tie, margin);
+      }
+    };
+    in_.for_each_corner_around(v, visit);
+    in_.for_each_neighbor(v, [&](Index w, Index) { in_.for_each_corner_around(w, visit); });
+    return against;
+  }
+
+private:
+  Vec3 point(Index v) const { return to_vec3(in_.point[v]); }
+  double squared_distance(const Vec3& p, Index v) const
+  {
+    const Vec3 d = sub3(point(v), p);
+    return dot3(d, d);
+  }
+
+  // The input vertex where the descent from `start` to p stops: each step
+  // goes to the neighbour nearest to p, while one is nearer than the vertex.
+  Index descend(const Vec3& p, Index start) const
+  {
+    if(start == nil || in_.vertex_corner[start] == nil)
+      return nil;
+    Index v = start;
+    double d = squared_distance(p, v);
+    for(;;) {
+      Index next = v;
+      in_.for_each_neighbor(v, [&](Index w, Index) {
+        const double e = squared_distance(p, w);
+        if(e < d) {
+          d = e;
+          next = w;
+        }
+      });
+      if(next == v)
+        return v;
+      v = next;
+    }
+  }
+
+  const Working_mesh<Point>& in_;
+};
+
+} // namespace internal
+} // namespace Gaussian_sphere_sampling
+} // namespace CGAL
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_INPUT_SURFACE_H
