@@ -149,24 +149,37 @@ std::size_t faces_against_input(const Surface_mesh& input, const Surface_mesh& o
   return against;
 }
 
+// How many output faces may point against the input face nearest to their
+// centroid: at most `faces`, or `fraction` of the output's faces.
+struct Against_input
+{
+  std::size_t faces;
+  double fraction;
+};
+// The paper's mode repairs them (Input_surface.h): none is left but, at
+// level 1, faces across a thin part whose other sheet is nearer than the
+// walk from their corners reaches. Measured on fandisk, triceratops and
+// bunny00 at levels 1 to 4 and seeds 0 to 2: 2 faces in 36 outputs, from 109
+// before the repair (triceratops at level 1, seed 1: 14); on the 8 meshes
+// below at seed 1, none but 2 of 1534 on armadillo at level 1.
+const Against_input paper_mode_against{2, 0};
+// The error-driven mode keeps each face within 45 degrees of the input face
+// it stands for and repairs none after its collapses: measured 7 of 282
+// faces (2.5 %) on triceratops, where faces span its horns; below the
+// coarsest skeleton, where it is released, 7 of 116 and 9 of 174 on elephant.
+const Against_input error_driven_against{4, 0.025};
+const Against_input released_against{4, 0.08};
+
 void check_output(const Surface_mesh& input, const Output& o, bool input_self_intersects,
-                  double against_fraction = 0.025)
+                  Against_input allowed = paper_mode_against)
 {
   // No fold that the input does not have (150 degrees, the engine's bound).
-  // The engine keeps each face within 90 degrees of the input face it stands
-  // for; a large output face may still point against another input face under
-  // it (the nearest to its centroid): measured at most 2 % of the faces on
-  // these meshes, or 4 faces on the coarse outputs of level 1, and 7 of 282
-  // (2.5 %) on triceratops in the error-driven mode, where faces span its
-  // horns (the benchmark counts them for every method). Below the coarsest
-  // skeleton, where the error-driven mode releases it, the caller gives a
-  // larger fraction.
   // Where the input has sharper folds, they may be kept but not sharpened.
   const double input_fold = largest_fold(input);
   CHECK(largest_fold(o.mesh) <= (std::max)(150.0, input_fold) + 1e-3);
   const std::size_t against = faces_against_input(input, o.mesh);
   INFO(against << " of " << num_faces(o.mesh) << " output faces point against the nearest input face");
-  CHECK(double(against) <= (std::max)(4.0, against_fraction * num_faces(o.mesh)));
+  CHECK(double(against) <= (std::max)(double(allowed.faces), allowed.fraction * num_faces(o.mesh)));
 
   CHECK(o.valid);
   CHECK(num_faces(o.mesh) == o.triangles.size());
@@ -593,7 +606,7 @@ TEST_CASE("The error-driven mode reaches the vertex count and keeps the surface"
       // of the elephant: measured 7 of 116 faces (6.0 %) at 54 vertices and
       // 9 of 174 at 83, where meshoptimizer has 10 of 107 and 11 of 167 at
       // about the same counts.
-      check_output(input, r.output, self_intersects, r.skeleton_released ? 0.08 : 0.025);
+      check_output(input, r.output, self_intersects, r.skeleton_released ? released_against : error_driven_against);
       std::set<std::size_t> present;
       for(SM_vertex v : r.output.anchor_vertices)
         present.insert(v.idx());
@@ -638,7 +651,7 @@ TEST_CASE("The flips lower the distance to the input vertices and raise no maxim
       const double h_flipped = hausdorff(input, flipped.output.mesh), h_unflipped = hausdorff(input, unflipped.output.mesh);
       INFO(name << " at " << target << " vertices: mean " << mean_unflipped << " -> " << mean_flipped << ", max "
                 << max_unflipped << " -> " << max_flipped << ", Hausdorff " << h_unflipped << " -> " << h_flipped);
-      check_output(input, flipped.output, self_intersects, flipped.skeleton_released ? 0.08 : 0.025);
+      check_output(input, flipped.output, self_intersects, flipped.skeleton_released ? released_against : error_driven_against);
       CHECK(flipped.output.anchors == unflipped.output.anchors);
       CHECK(flipped.output.triangles != unflipped.output.triangles);  // some flip was made
       CHECK(mean_flipped < mean_unflipped);
@@ -674,14 +687,14 @@ TEST_CASE("The error-driven mode: a target below the skeleton, an error bound, b
   for(SM_vertex v : few.output.anchor_vertices)
     present.insert(v.idx());
   CHECK(std::includes(present.begin(), present.end(), skeleton.begin(), skeleton.end()));
-  check_output(input, few.output, false);
+  check_output(input, few.output, false, error_driven_against);
   // Without it, the skeleton is released and the collapses go below it.
   const std::size_t below = skeleton_anchors(input, 4).size() / 2;
   const Run released = approximate_with(input, params::target_number_of_vertices(below));
   CHECK(released.skeleton_released);
   CHECK(released.target_reached);
   CHECK(released.output.anchors.size() == below);
-  check_output(input, released.output, false);
+  check_output(input, released.output, false, released_against);
   // The error bound alone: a tighter one keeps more vertices.
   const double d = diagonal(input);
   const Run loose = approximate_with(input, params::max_error(0.01 * d));
@@ -691,7 +704,7 @@ TEST_CASE("The error-driven mode: a target below the skeleton, an error bound, b
   CHECK(loose.target_reached);
   CHECK(tight.target_reached);
   CHECK(loose.output.anchors.size() < tight.output.anchors.size());
-  check_output(input, tight.output, false);
+  check_output(input, tight.output, false, error_driven_against);
   CHECK_THROWS_AS(GSS::approximate_triangle_mesh(input, params::target_number_of_vertices(0)), std::invalid_argument);
   CHECK_THROWS_AS(GSS::approximate_triangle_mesh(input, params::max_error(-1.0)), std::invalid_argument);
 }

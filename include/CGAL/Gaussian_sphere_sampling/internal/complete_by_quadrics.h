@@ -373,8 +373,14 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
   // may be released, which must not release those.
   const char repair_mark = settings.release_skeleton ? kept_by_repair : in_skeleton;
   double seconds_collapses = 0;
+  // No test against the input surface (Input_surface.h, for the paper
+  // mode's contractions, its skeleton's among them, and the flips): the
+  // collapses keep each face within 45 degrees of its reference normal, short
+  // of the engine's 60-degree suspects, and keeping the cells of a face found
+  // against the input after them kept whole regions, the cells of quadric
+  // collapses being large (triceratops to 28 vertices stopped at 1604).
   const std::size_t rounds = contract_without_new_intersections<ConcurrencyTag>(
-    m, locked, bounds,
+    m, locked, bounds, static_cast<const Input_surface<Point>*>(nullptr),
     [&](Collapse_engine<Point>& engine) {
       timer.reset();
       timer.start();

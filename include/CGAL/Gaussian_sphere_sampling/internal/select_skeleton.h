@@ -81,7 +81,11 @@ Skeleton_statistics select_skeleton(const Working_mesh<Point>& input, const Skel
     for(std::size_t i = 1; i <= settings.max_iterations && w.number_of_faces() > 0; ++i) {
       if(i > 1)
         sphere.set_random_rotation(rng);
-      stats.last = approximate_once<ConcurrencyTag>(w, sphere, options);
+      // Without the test of faces against the input: only the vertices of
+      // these iterations are kept, and with the test the error-driven mode
+      // stopped far above its target (elephant to 28 vertices at 475
+      // instead of 54, its skeleton released).
+      stats.last = approximate_once<ConcurrencyTag>(w, sphere, options, static_cast<const Input_surface<Point>*>(nullptr));
       ++stats.iterations;
       const std::size_t before = live;
       live = w.number_of_vertices();
