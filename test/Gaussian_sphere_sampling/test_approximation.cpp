@@ -309,11 +309,22 @@ TEST_CASE("Approximation is deterministic for a seed and generic over the mesh t
   REQUIRE(GSS::approximate_triangle_mesh_into(sm, out, params::random_seed(5).gauss_sphere_level(2)));
   CHECK(num_vertices(out) == a.anchors.size());
   CHECK(num_faces(out) == a.triangles.size());
-  // the parallel classification changes nothing
+  // the parallel classification and flips change nothing, in both modes
   std::vector<Point_3> pp;
+  std::vector<std::array<std::size_t, 3>> tp;
   REQUIRE(GSS::approximate_triangle_mesh<CGAL::Parallel_tag>(
-    sm, params::random_seed(5).gauss_sphere_level(2).anchors(std::back_inserter(pp))));
+    sm, params::random_seed(5).gauss_sphere_level(2).anchors(std::back_inserter(pp)).triangles(std::back_inserter(tp))));
   CHECK(pp == a.anchors);
+  CHECK(tp == a.triangles);
+  std::vector<Point_3> ps, pq;
+  std::vector<std::array<std::size_t, 3>> ts, tq;
+  GSS::approximate_triangle_mesh<CGAL::Sequential_tag>(
+    sm, params::target_number_of_vertices(200).anchors(std::back_inserter(ps)).triangles(std::back_inserter(ts)));
+  GSS::approximate_triangle_mesh<CGAL::Parallel_tag>(
+    sm, params::target_number_of_vertices(200).anchors(std::back_inserter(pq)).triangles(std::back_inserter(tq)));
+  CHECK(ps.size() == 200);
+  CHECK(pq == ps);
+  CHECK(tq == ts);
 }
 
 TEST_CASE("max_normal_deviation picks the coarsest level meeting it", "[approximation][parameters]")
