@@ -78,7 +78,7 @@ template <typename Point>
 class Collapse_engine
 {
   typedef typename Kernel_traits<Point>::Kernel K;
-  typedef std::array<double, 3> Vec;
+  typedef Vec3 Vec;
 
 public:
   // `surface`: the input, which no new face far from its reference normal
@@ -203,12 +203,12 @@ public:
       Around r{c, f, normal(v, a, b), normal(u, a, b), 0, false};
       const double nb = norm(r.old_normal), na = norm(r.new_normal);
       r.new_norm = na;
-      if(!(dot(r.old_normal, r.new_normal) > change_cosine_ * nb * na))
+      if(!(dot3(r.old_normal, r.new_normal) > change_cosine_ * nb * na))
         return false;
       const auto& ref = m_.reference_normal[f];
       const Vec reference{{ref[0], ref[1], ref[2]}};
-      const double along = dot(reference, r.new_normal);
-      if(dot(reference, reference) > 0 && !(along > reference_cosine_ * na))
+      const double along = dot3(reference, r.new_normal);
+      if(dot3(reference, reference) > 0 && !(along > reference_cosine_ * na))
         return false;
       r.suspect = surface_ != nullptr && !(along > suspect_cosine * na);
       const Point& pa = m_.point[a];
@@ -234,10 +234,7 @@ public:
     // Last, the costliest test, on the few faces that turned far from their
     // reference normal: whether they point against the input under them.
     for(const Around& a : around_)
-      if(a.suspect && surface_->points_against(to_vec3(pu), to_vec3(m_.point[m_.target(a.corner)]),
-                                               to_vec3(m_.point[m_.vertex(prev_corner(a.corner))]),
-                                               {Index(m_.input[u]), Index(m_.input[m_.target(a.corner)]),
-                                                Index(m_.input[m_.vertex(prev_corner(a.corner))])}))
+      if(a.suspect && surface_->points_against(m_, u, m_.target(a.corner), m_.vertex(prev_corner(a.corner))))
         return false;
     return true;
   }
@@ -322,8 +319,7 @@ private:
     Vec old_normal, new_normal;
   };
 
-  static double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-  static double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
+  static double norm(const Vec& a) { return std::sqrt(dot3(a, a)); }
   double sq(const Point& a, const Point& b) const { return CGAL::to_double(CGAL::squared_distance(a, b)); }
 
   Vec normal(Index a, Index b, Index c) const
@@ -372,9 +368,9 @@ private:
       return;
     auto cosine = [](const Vec& p, const Vec& q) {
       const double l = norm(p) * norm(q);
-      return l > 0 ? dot(p, q) / l : 1.0;
+      return l > 0 ? dot3(p, q) / l : 1.0;
     };
-    const double d = dot(a.new_normal, n.new_normal);
+    const double d = dot3(a.new_normal, n.new_normal);
     // With d >= 0 the cosine after is 1 or d over a positive length, at
     // least zero or NaN, so it is below no bound <= 0: the usual case, decided
     // without its two square roots (the full test below gives the same).

@@ -92,6 +92,24 @@ Vec3 to_vec3(const P& p)
   return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
 }
 
+// The input as the flip pass and the test of faces against the input
+// (below) read it, taken from the working mesh before the first
+// collapse: its points and connectivity. The arrays that only the collapses
+// read (input numbers, features, reference normals) are left out: the whole
+// copy lives through the call and, on 4.8 million faces, was a quarter of its
+// peak memory.
+template <typename Point>
+Working_mesh<Point> input_reference(const Working_mesh<Point>& w)
+{
+  Working_mesh<Point> r;
+  r.point = w.point;
+  r.vertex_corner = w.vertex_corner;
+  r.corner_vertex = w.corner_vertex;
+  r.opposite = w.opposite;
+  r.face_removed = w.face_removed;
+  return r;
+}
+
 // The input working mesh (numbered by input number), asked which way the
 // input faces near a point face.
 template <typename Point>
@@ -161,6 +179,14 @@ public:
     in_.for_each_corner_around(v, visit);
     in_.for_each_neighbor(v, [&](Index w, Index) { in_.for_each_corner_around(w, visit); });
     return against;
+  }
+
+  // The same for the face (x, y, z) of a working mesh w made from the input,
+  // whose vertices are input vertices (w.input).
+  bool points_against(const Working_mesh<Point>& w, Index x, Index y, Index z) const
+  {
+    return points_against(to_vec3(w.point[x]), to_vec3(w.point[y]), to_vec3(w.point[z]),
+                          {Index(w.input[x]), Index(w.input[y]), Index(w.input[z])});
   }
 
 private:

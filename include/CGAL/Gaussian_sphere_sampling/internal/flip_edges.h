@@ -61,7 +61,7 @@ public:
     fold_cosine_ = std::cos(bounds.max_fold_degrees * 3.14159265358979323846 / 180);
     min_sine_ = bounds.min_sine;
     for(const Point& p : m_.point)
-      point_.push_back(vec(p));
+      point_.push_back(to_vec3(p));
     assign(in);
   }
 
@@ -103,13 +103,8 @@ public:
   }
 
 private:
-  template <typename P>
-  static Vec3 vec(const P& p)
-  {
-    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-  }
   const Vec3& P(Index v) const { return point_[v]; }
-  Vec3 input_point(Index i) const { return vec(in_.point[i]); }
+  Vec3 input_point(Index i) const { return to_vec3(in_.point[i]); }
   // The input sample i: vertex i, or for i >= n_ the centroid of face i - n_.
   // Computed where it is read rather than stored: an array of the samples
   // was, on 4.8 million faces, the largest allocation of the whole call.
@@ -454,8 +449,7 @@ private:
     // No new face against the input under it, as the contractions keep
     // (Input_surface.h): last, since it is the costliest test and few flips
     // reach it.
-    const Index I_a = Index(m_.input[a]), I_b = Index(m_.input[b]), I_c = Index(m_.input[c]), I_d = Index(m_.input[d]);
-    if(surface_.points_against(A, D, C, {I_a, I_d, I_c}) || surface_.points_against(B, C, D, {I_b, I_c, I_d}))
+    if(surface_.points_against(m_, a, d, c) || surface_.points_against(m_, b, c, d))
       return false;
 
     const Index A_ = m_.opposite[n1], C_ = m_.opposite[n2];
@@ -506,24 +500,6 @@ private:
   std::vector<Moved> moved_;
   double fold_cosine_, min_sine_;
 };
-
-// The input as the flip pass and the test of faces against the input
-// (Input_surface.h) read it, taken from the working mesh before the first
-// collapse: its points and connectivity. The arrays that only the collapses
-// read (input numbers, features, reference normals) are left out: the whole
-// copy lives through the call and, on 4.8 million faces, was a quarter of its
-// peak memory.
-template <typename Point>
-Working_mesh<Point> input_reference(const Working_mesh<Point>& w)
-{
-  Working_mesh<Point> r;
-  r.point = w.point;
-  r.vertex_corner = w.vertex_corner;
-  r.corner_vertex = w.corner_vertex;
-  r.opposite = w.opposite;
-  r.face_removed = w.face_removed;
-  return r;
-}
 
 // The flip pass on `out`, the output working mesh, against `in`, the input
 // one; where flips made the output intersect itself, the vertices of the

@@ -141,8 +141,7 @@ void add_vertices_of_faces_against_input(const Collapse_engine<Point>& engine, c
     if(w.face_removed[f] || !engine.changed(f))
       continue;
     const Index* c = &w.corner_vertex[3 * f];
-    if(surface.points_against(to_vec3(w.point[c[0]]), to_vec3(w.point[c[1]]), to_vec3(w.point[c[2]]),
-                              {Index(w.input[c[0]]), Index(w.input[c[1]]), Index(w.input[c[2]])}))
+    if(surface.points_against(w, c[0], c[1], c[2]))
       corners.insert(corners.end(), c, c + 3);
   }
 }
