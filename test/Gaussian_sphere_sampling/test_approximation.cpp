@@ -149,29 +149,13 @@ std::size_t faces_against_input(const Surface_mesh& input, const Surface_mesh& o
   return against;
 }
 
-// How many output faces may point against the input face nearest to their
-// centroid: at most `faces`, or `fraction` of the output's faces.
-struct Against_input
-{
-  std::size_t faces;
-  double fraction;
-};
-// The paper's mode repairs them (Input_surface.h): none is left but, at
-// level 1, faces across a thin part whose other sheet is nearer than the
-// walk from their corners reaches. Measured on fandisk, triceratops and
-// bunny00 at levels 1 to 4 and seeds 0 to 2: 2 faces in 36 outputs, from 109
-// before the repair (triceratops at level 1, seed 1: 14); on the 8 meshes
-// below at seed 1, none but 2 of 1534 on armadillo at level 1.
-const Against_input paper_mode_against{2, 0};
-// The error-driven mode keeps each face within 45 degrees of the input face
-// it stands for and repairs none after its collapses: measured 7 of 282
-// faces (2.5 %) on triceratops, where faces span its horns; below the
-// coarsest skeleton, where it is released, 7 of 116 and 9 of 174 on elephant.
-const Against_input error_driven_against{4, 0.025};
-const Against_input released_against{4, 0.08};
-
-void check_output(const Surface_mesh& input, const Output& o, bool input_self_intersects,
-                  Against_input allowed = paper_mode_against)
+// No output face may point against the input face nearest to its centroid:
+// both modes repair them (Input_surface.h, which finds the nearest input face
+// across thin parts too). With a walk on the input alone, 25 of 100 outputs
+// on fandisk, triceratops, elephant and armadillo (levels 0 to 4, seeds 1 to
+// 4, the error-driven mode's targets) kept such faces, at levels 0 and 1 and
+// in the error-driven mode.
+void check_output(const Surface_mesh& input, const Output& o, bool input_self_intersects)
 {
   // No fold that the input does not have (150 degrees, the engine's bound).
   // Where the input has sharper folds, they may be kept but not sharpened.
@@ -179,7 +163,7 @@ void check_output(const Surface_mesh& input, const Output& o, bool input_self_in
   CHECK(largest_fold(o.mesh) <= (std::max)(150.0, input_fold) + 1e-3);
   const std::size_t against = faces_against_input(input, o.mesh);
   INFO(against << " of " << num_faces(o.mesh) << " output faces point against the nearest input face");
-  CHECK(double(against) <= (std::max)(double(allowed.faces), allowed.fraction * num_faces(o.mesh)));
+  CHECK(against == 0);
 
   CHECK(o.valid);
   CHECK(num_faces(o.mesh) == o.triangles.size());
@@ -617,7 +601,7 @@ TEST_CASE("The error-driven mode reaches the vertex count and keeps the surface"
       // of the elephant: measured 7 of 116 faces (6.0 %) at 54 vertices and
       // 9 of 174 at 83, where meshoptimizer has 10 of 107 and 11 of 167 at
       // about the same counts.
-      check_output(input, r.output, self_intersects, r.skeleton_released ? released_against : error_driven_against);
+      check_output(input, r.output, self_intersects);
       std::set<std::size_t> present;
       for(SM_vertex v : r.output.anchor_vertices)
         present.insert(v.idx());
@@ -662,7 +646,7 @@ TEST_CASE("The flips lower the distance to the input vertices and raise no maxim
       const double h_flipped = hausdorff(input, flipped.output.mesh), h_unflipped = hausdorff(input, unflipped.output.mesh);
       INFO(name << " at " << target << " vertices: mean " << mean_unflipped << " -> " << mean_flipped << ", max "
                 << max_unflipped << " -> " << max_flipped << ", Hausdorff " << h_unflipped << " -> " << h_flipped);
-      check_output(input, flipped.output, self_intersects, flipped.skeleton_released ? released_against : error_driven_against);
+      check_output(input, flipped.output, self_intersects);
       CHECK(flipped.output.anchors == unflipped.output.anchors);
       CHECK(flipped.output.triangles != unflipped.output.triangles);  // some flip was made
       CHECK(mean_flipped < mean_unflipped);
@@ -698,14 +682,14 @@ TEST_CASE("The error-driven mode: a target below the skeleton, an error bound, b
   for(SM_vertex v : few.output.anchor_vertices)
     present.insert(v.idx());
   CHECK(std::includes(present.begin(), present.end(), skeleton.begin(), skeleton.end()));
-  check_output(input, few.output, false, error_driven_against);
+  check_output(input, few.output, false);
   // Without it, the skeleton is released and the collapses go below it.
   const std::size_t below = skeleton_anchors(input, 4).size() / 2;
   const Run released = approximate_with(input, params::target_number_of_vertices(below));
   CHECK(released.skeleton_released);
   CHECK(released.target_reached);
   CHECK(released.output.anchors.size() == below);
-  check_output(input, released.output, false, released_against);
+  check_output(input, released.output, false);
   // The error bound alone: a tighter one keeps more vertices.
   const double d = diagonal(input);
   const Run loose = approximate_with(input, params::max_error(0.01 * d));
@@ -715,7 +699,7 @@ TEST_CASE("The error-driven mode: a target below the skeleton, an error bound, b
   CHECK(loose.target_reached);
   CHECK(tight.target_reached);
   CHECK(loose.output.anchors.size() < tight.output.anchors.size());
-  check_output(input, tight.output, false, error_driven_against);
+  check_output(input, tight.output, false);
   CHECK_THROWS_AS(GSS::approximate_triangle_mesh(input, params::target_number_of_vertices(0)), std::invalid_argument);
   CHECK_THROWS_AS(GSS::approximate_triangle_mesh(input, params::max_error(-1.0)), std::invalid_argument);
 }

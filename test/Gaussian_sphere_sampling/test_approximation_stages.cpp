@@ -3,6 +3,7 @@
 #include "test_meshes.h"
 
 #include <CGAL/Gaussian_sphere_sampling/internal/classify_working_mesh.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/partition_faces.h>
 
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -309,4 +310,81 @@ TEST_CASE("Contraction: a flat square with four corner anchors becomes two trian
   CHECK(border == 4);
   std::set<std::size_t> kept(g.mesh.input.begin(), g.mesh.input.end());
   CHECK(kept == std::set<std::size_t>{grid_vertex(0, 0), grid_vertex(0, 8), grid_vertex(8, 0), grid_vertex(8, 8)});
+}
+
+namespace {
+
+// A slab [0,10] x [0,10] x [0,t], its top and bottom sheets 10 x 10 grids.
+GSS::internal::Working_mesh<Point_3> slab(double t, std::vector<SM_vertex>& input)
+{
+  Surface_mesh m = to_mesh<Surface_mesh>(subdivided_cube(10));
+  for(SM_vertex v : vertices(m)) {
+    const Point_3 p = m.point(v);
+    m.point(v) = Point_3(p.x(), p.y(), p.z() * t / 10);
+  }
+  GSS::internal::Working_mesh<Point_3> w;
+  GSS::internal::make_working_mesh(m, get(CGAL::vertex_point, m), w, input);
+  return w;
+}
+
+} // namespace
+
+TEST_CASE("Face grid: the faces near a point, each once", "[stages][input_surface]")
+{
+  std::vector<SM_vertex> input;
+  for(const double t : {10.0, 0.1}) {
+    const GSS::internal::Working_mesh<Point_3> w = slab(t, input);
+    const GSS::internal::Face_grid<Point_3> grid(w);
+    CGAL::Random rng(7);
+    for(int trial = 0; trial < 200; ++trial) {
+      const std::array<double, 3> p{{rng.get_double(-2, 12), rng.get_double(-2, 12), rng.get_double(-2, 12)}};
+      const double r = trial < 100 ? rng.get_double(0, 1.5) : rng.get_double(0, 20);
+      std::vector<Index> visited;
+      grid.for_each_face_near(p, r, [&](Index f) { visited.push_back(f); });
+      std::vector<Index> expected;  // the faces whose bounding box is within r of p
+      for(Index f = 0; f < w.number_of_faces(); ++f) {
+        CGAL::Bbox_3 b;
+        for(int k = 0; k < 3; ++k)
+          b += w.point[w.corner_vertex[3 * f + k]].bbox();
+        double squared = 0;
+        for(int k = 0; k < 3; ++k) {
+          const double gap = p[k] < b.min(k) ? b.min(k) - p[k] : (p[k] > b.max(k) ? p[k] - b.max(k) : 0);
+          squared += gap * gap;
+        }
+        if(squared <= r * r)
+          expected.push_back(f);
+      }
+      std::sort(visited.begin(), visited.end());
+      INFO("t " << t << ", trial " << trial << ", r " << r);
+      CHECK(std::adjacent_find(visited.begin(), visited.end()) == visited.end());  // each once
+      CHECK(visited == expected);
+    }
+  }
+}
+
+TEST_CASE("Input surface: a face across a thin part points against the other sheet", "[stages][input_surface]")
+{
+  // A triangle with one corner on the slab's top sheet and two on its
+  // bottom: its centroid is a third of the thickness above the bottom sheet,
+  // whose normal points down, and the top corner is the corner nearest to
+  // it, from which a walk on the input reaches only top faces.
+  const double t = 0.1;
+  std::vector<SM_vertex> input;
+  const GSS::internal::Working_mesh<Point_3> w = slab(t, input);
+  auto vertex_at = [&](double x, double y, double z) {
+    for(Index v = 0; v < w.number_of_vertices(); ++v)
+      if(w.point[v] == Point_3(x, y, z))
+        return v;
+    FAIL("no vertex at " << x << ' ' << y << ' ' << z);
+    return GSS::internal::nil;
+  };
+  const Index top = vertex_at(5, 5, t), left = vertex_at(2, 8, 0), right = vertex_at(8, 8, 0);
+  const GSS::internal::Working_mesh<Point_3> reference = GSS::internal::input_reference(w);
+  const GSS::internal::Input_surface<Point_3> surface(reference);
+  // (top, right, left) faces up, against the bottom sheet below its centroid
+  CHECK(surface.points_against(w, top, right, left));
+  CHECK_FALSE(surface.points_against(w, top, left, right));
+  // a face lying on the top sheet, and the same face reversed
+  CHECK_FALSE(surface.points_against(w, vertex_at(4, 4, t), vertex_at(6, 4, t), vertex_at(6, 6, t)));
+  CHECK(surface.points_against(w, vertex_at(4, 4, t), vertex_at(6, 6, t), vertex_at(6, 4, t)));
 }

@@ -195,7 +195,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
   const Input_surface<typename Geom_traits::Point_3> surface(input_mesh);
   auto flip_pass = [&]() {
     if(flip)
-      flip_edges<ConcurrencyTag>(result.mesh, input_mesh);
+      flip_edges<ConcurrencyTag>(result.mesh, surface);
   };
 
   Iteration_options options;
@@ -221,7 +221,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     // A user who gave the level asked for its skeleton; otherwise the target
     // comes first, even below the coarsest skeleton.
     settings.release_skeleton = !level_given;
-    const Completion_statistics c = complete_by_quadrics<ConcurrencyTag>(result.mesh, std::move(locked), settings);
+    const Completion_statistics c = complete_by_quadrics<ConcurrencyTag>(result.mesh, std::move(locked), settings, &surface);
     flip_pass();
     const Iteration_statistics& s = skeleton.last;
     const Approximation_iteration report{1, result.mesh.number_of_vertices(), result.mesh.number_of_faces(),
@@ -319,8 +319,8 @@ smallest angle below \f$ 10^{-6} \f$) or fold two adjacent faces by more than
 kept; where the output of an iteration intersects itself, or has a face
 whose normal is at more than 90 degrees from that of the input face nearest
 to its centroid (that face found by a walk on the input from the face's
-corners: the thin parts of the input, where another sheet is nearer, may
-escape it), the vertices around those faces are kept and the iteration's
+corners, and across the thin parts of the input by a search of a grid of its
+faces), the vertices around those faces are kept and the iteration's
 triangulation is redone. The flips make no such face either.
 
 <b>Two modes.</b> With `gauss_sphere_level` or `max_normal_deviation` alone
@@ -339,7 +339,9 @@ that held back the collapses of the smooth regions between them and raised
 the Hausdorff distance (see the manual). The collapses stop
 at `target_number_of_vertices` vertices or when every collapse left would
 exceed `max_error` or break the surface. Besides the checks of the paper's mode, no face may
-turn by more than 45 degrees from the input face it descends from. The
+turn by more than 45 degrees from the input face it descends from; where a face points
+against the input after the collapses, the input vertex of its region nearest to its
+centroid is kept and the collapses are redone, which may leave more vertices than asked. The
 visitor is called once, with `Approximation_iteration::target_reached`
 telling whether the count was met: it is not when the skeleton and the
 validity of the surface leave more vertices. In both modes, the edges of the

@@ -11,7 +11,9 @@
 //
 // The input surface under an output face: the input face nearest to the
 // face's centroid, found by walking the input from the face's corners, which
-// are input vertices. No face may point against it. The collapse engine's own
+// are input vertices, and, where another sheet of a thin part may be nearer,
+// by a search of a grid of the input faces (Face_grid.h). No face may point
+// against it. The collapse engine's own
 // bound, the input face that a face slot stood for (its reference normal),
 // says little of the input under a face that collapses have stretched far
 // from that slot: triceratops kept 10 to 14 faces of a few hundred pointing
@@ -24,6 +26,7 @@
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_INPUT_SURFACE_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_INPUT_SURFACE_H
 
+#include <CGAL/Gaussian_sphere_sampling/internal/Face_grid.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 
 #include <CGAL/number_utils.h>
@@ -116,23 +119,23 @@ template <typename Point>
 class Input_surface
 {
 public:
-  explicit Input_surface(const Working_mesh<Point>& input) : in_(input) {}
+  explicit Input_surface(const Working_mesh<Point>& input) : in_(input), grid_(input) {}
 
   const Working_mesh<Point>& mesh() const { return in_; }
 
   // Whether the triangle (a, b, c) points against the input near its
-  // centroid: the nearest input face found from the input vertices `starts`
-  // (its corners) has a normal at more than 90 degrees from its own. The
-  // nearest face is looked for around the vertex that a descent from the
-  // start nearest to the centroid ends at, the vertex nearest to the
-  // centroid that no neighbour improves on, among the faces of its two
-  // rings: the nearest face of the whole input but where a thin part brings
-  // another sheet nearer than any face the descent reaches (descents from
-  // all three corners were 1.5 times slower on the subdivided bunny, for the
-  // same outputs on triceratops, fandisk and the bunny). Faces at the least
-  // distance up to rounding (the two faces of the edge nearest to the
-  // centroid, across a crease) all count: the one nearest for another
-  // measure may be either.
+  // centroid: the input face nearest to the centroid has a normal at more
+  // than 90 degrees from its own. The search starts at the vertex that a
+  // descent from the start nearest to the centroid (among `starts`, its
+  // corners) ends at, the vertex nearest to the centroid that no neighbour
+  // improves on, and measures the faces of its two rings: the nearest face of
+  // the whole input but where a thin part brings another sheet nearer than
+  // any face the descent reaches. Their least distance then bounds a search
+  // of the grid (Face_grid.h), which finds such a sheet. (Descents from all
+  // three corners were 1.5 times slower on the subdivided bunny, and missed
+  // the other sheet as well.) Faces at the least distance up to rounding
+  // (the two faces of the edge nearest to the centroid, across a crease) all
+  // count: the one nearest for another measure may be either.
   bool points_against(const Vec3& a, const Vec3& b, const Vec3& c, std::initializer_list<Index> starts) const
   {
     const Vec3 n = cross3(sub3(b, a), sub3(c, a));
@@ -140,27 +143,19 @@ public:
       return false;  // a degenerate face has no side
     const Vec3 p{{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3}};
     Index start = nil;
-    double nearest = (std::numeric_limits<double>::infinity)();
+    double start_distance = (std::numeric_limits<double>::infinity)();
     for(Index s : starts)
-      if(s != nil && in_.vertex_corner[s] != nil && squared_distance(p, s) < nearest) {
+      if(s != nil && in_.vertex_corner[s] != nil && squared_distance(p, s) < start_distance) {
         start = s;
-        nearest = squared_distance(p, s);
+        start_distance = squared_distance(p, s);
       }
     if(start == nil)
       return false;
     const Index v = descend(p, start);
     double best = (std::numeric_limits<double>::infinity)(), tie = 0;
     bool against = false;
-    // The faces already measured: a face of the second ring is around two or
-    // three of the ring's vertices.
-    std::array<Index, 64> seen;
-    std::size_t seen_count = 0;
-    auto visit = [&](Index corner) {
-      const Index g = face_of(corner);
-      if(std::find(seen.begin(), seen.begin() + seen_count, g) != seen.begin() + seen_count)
-        return;
-      if(seen_count < seen.size())
-        seen[seen_count++] = g;
+    // Measuring a face twice changes nothing: it ties with itself.
+    auto measure = [&](Index g) {
       const Vec3 x = point(in_.corner_vertex[3 * g]), y = point(in_.corner_vertex[3 * g + 1]),
                  z = point(in_.corner_vertex[3 * g + 2]);
       const double d = point_triangle_distance(p, x, y, z);
@@ -176,8 +171,37 @@ public:
         tie = (std::max)(tie, margin);
       }
     };
+    // The faces already measured: a face of the second ring is around two or
+    // three of the ring's vertices.
+    std::array<Index, 64> seen;
+    std::size_t seen_count = 0;
+    auto visit = [&](Index corner) {
+      const Index g = face_of(corner);
+      if(std::find(seen.begin(), seen.begin() + seen_count, g) != seen.begin() + seen_count)
+        return;
+      if(seen_count < seen.size())
+        seen[seen_count++] = g;
+      measure(g);
+    };
     in_.for_each_corner_around(v, visit);
     in_.for_each_neighbor(v, [&](Index w, Index) { in_.for_each_corner_around(w, visit); });
+    if(!against) {
+      // Most faces lie over one sheet of the input, whose faces all face
+      // their way: only the cells that may hold a face against them are
+      // searched for one nearer than the faces of the walk.
+      const double length = std::sqrt(dot3(n, n));
+      const Vec3 facing{{n[0] / length, n[1] / length, n[2] / length}};
+      bool nearer = false;
+      grid_.for_each_face_near(p, best + tie, [&](Index g) {
+        const Vec3 x = point(in_.corner_vertex[3 * g]), y = point(in_.corner_vertex[3 * g + 1]),
+                   z = point(in_.corner_vertex[3 * g + 2]);
+        nearer = nearer || (dot3(n, cross3(sub3(y, x), sub3(z, x))) < 0 &&
+                            point_triangle_distance(p, x, y, z) <= best + tie);
+      }, &facing);
+      if(!nearer)
+        return false;
+    }
+    grid_.for_each_face_near(p, best + tie, measure);
     return against;
   }
 
@@ -221,6 +245,7 @@ private:
   }
 
   const Working_mesh<Point>& in_;
+  Face_grid<Point> grid_;
 };
 
 } // namespace internal

@@ -357,11 +357,14 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
 
 // The whole error-driven pass on m, the input working mesh, with the
 // skeleton's vertices in `locked`: collapses, then, where the result
-// intersects itself, the cells of the faces involved are kept and the
-// collapses redone from the input; compacts m at the end.
+// intersects itself, the cells of the faces involved are kept, and where a
+// face points against `surface` (the input; no test when null) the vertex of
+// their cells nearest to it, and the collapses are redone from the input;
+// compacts m at the end.
 template <typename ConcurrencyTag, typename Point>
 Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<char> locked,
-                                           const Completion_settings& settings)
+                                           const Completion_settings& settings,
+                                           const Input_surface<Point>* surface = nullptr)
 {
   CGAL::Real_timer timer;
   const std::vector<Quadric> q = vertex_quadrics(m);
@@ -373,21 +376,23 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
   // may be released, which must not release those.
   const char repair_mark = settings.release_skeleton ? kept_by_repair : in_skeleton;
   double seconds_collapses = 0;
-  // No test against the input surface (Input_surface.h, for the paper
-  // mode's contractions, its skeleton's among them, and the flips): the
-  // collapses keep each face within 45 degrees of its reference normal, short
-  // of the engine's 60-degree suspects, and keeping the cells of a face found
-  // against the input after them kept whole regions, the cells of quadric
-  // collapses being large (triceratops to 28 vertices stopped at 1604).
+  // A face against the input surface (Input_surface.h) keeps one vertex
+  // under it, not the cells of its corners: these are large after quadric
+  // collapses, and keeping them held triceratops to 28 vertices at 1604.
+  // Measured on fandisk, triceratops, elephant and armadillo at the targets
+  // of levels 1 to 3 and of 1, 3 and 10 % (24 outputs): faces against the
+  // input in 12 of 24 outputs before, none after; the counts unchanged but
+  // triceratops at 1 % (36 -> 57 vertices) and elephant at 1 and 3 % (54 and
+  // 83 -> 96), where the kept vertices leave no valid collapse.
   const std::size_t rounds = contract_without_new_intersections<ConcurrencyTag>(
-    m, locked, bounds, static_cast<const Input_surface<Point>*>(nullptr),
+    m, locked, bounds, surface,
     [&](Collapse_engine<Point>& engine) {
       timer.reset();
       timer.start();
       stats = collapse_by_quadrics(engine, q, locked, settings);
       seconds_collapses += timer.time();
     },
-    seconds_repair, repair_mark);
+    seconds_repair, repair_mark, Against_input_repair::keep_nearest_vertex);
   stats.seconds_collapses = seconds_collapses;
   stats.repair_rounds = rounds;
   stats.seconds_repair = seconds_repair;

@@ -53,16 +53,16 @@ class Edge_flipper
 {
 public:
   // `out` is the output working mesh (out.input[v] is the input number of its
-  // vertex v), `in` the input working mesh, numbered by input number.
-  Edge_flipper(Working_mesh<Point>& out, const Working_mesh<Point>& in, const std::vector<char>& frozen,
+  // vertex v), `surface` the input working mesh, numbered by input number.
+  Edge_flipper(Working_mesh<Point>& out, const Input_surface<Point>& surface, const std::vector<char>& frozen,
                const Collapse_bounds& bounds = Collapse_bounds())
-    : m_(out), in_(in), surface_(in), frozen_(frozen), n_(Index(in.number_of_vertices()))
+    : m_(out), in_(surface.mesh()), surface_(surface), frozen_(frozen), n_(Index(in_.number_of_vertices()))
   {
     fold_cosine_ = std::cos(bounds.max_fold_degrees * 3.14159265358979323846 / 180);
     min_sine_ = bounds.min_sine;
     for(const Point& p : m_.point)
       point_.push_back(to_vec3(p));
-    assign(in);
+    assign(in_);
   }
 
   const std::vector<char>& changed() const { return changed_; }
@@ -490,7 +490,7 @@ private:
 
   Working_mesh<Point>& m_;
   const Working_mesh<Point>& in_;
-  Input_surface<Point> surface_;
+  const Input_surface<Point>& surface_;
   const std::vector<char>& frozen_;
   const Index n_;  // the number of input vertices
   std::vector<Vec3> point_;
@@ -505,7 +505,7 @@ private:
 // one; where flips made the output intersect itself, the vertices of the
 // faces involved are frozen and the pass redone from the unflipped mesh.
 template <typename ConcurrencyTag, typename Point>
-Flip_statistics flip_edges(Working_mesh<Point>& out, const Working_mesh<Point>& in)
+Flip_statistics flip_edges(Working_mesh<Point>& out, const Input_surface<Point>& in)
 {
   const Working_mesh<Point> unflipped = out;
   std::vector<char> frozen(out.number_of_vertices(), 0);

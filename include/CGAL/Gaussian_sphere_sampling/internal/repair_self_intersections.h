@@ -30,6 +30,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -168,6 +169,54 @@ inline std::size_t keep_cells(const std::vector<Index>& collapsed_into, const st
   return added;
 }
 
+// For each face of w given by its three corners in `corners` (three by
+// three), marks with `mark` the vertex of the cells of its corners nearest to
+// its centroid among those whose mark is lower: the input vertex that,
+// kept, splits the face where it strays most. Returns how many were marked.
+template <typename Point>
+std::size_t keep_nearest_of_cells(const Working_mesh<Point>& w, const std::vector<Index>& collapsed_into,
+                                  const std::vector<Index>& corners, std::vector<char>& keep, char mark)
+{
+  const std::size_t faces = corners.size() / 3;
+  // The faces at each corner, as linked lists.
+  std::vector<Index> head(keep.size(), nil), next(corners.size(), nil);
+  std::vector<Vec3> centroid(faces, Vec3{{0, 0, 0}});
+  for(Index i = 0; i < corners.size(); ++i) {
+    const Index v = corners[i];
+    next[i] = head[v];
+    head[v] = i;
+    const Vec3 p = to_vec3(w.point[v]);
+    for(int k = 0; k < 3; ++k)
+      centroid[i / 3][k] += p[k] / 3;
+  }
+  std::vector<double> least(faces, (std::numeric_limits<double>::infinity)());
+  std::vector<Index> nearest(faces, nil);
+  for(Index v = 0; v < keep.size(); ++v) {
+    if(keep[v] >= mark)
+      continue;
+    Index r = v;
+    while(collapsed_into[r] != nil)
+      r = collapsed_into[r];
+    if(head[r] == nil)
+      continue;
+    const Vec3 p = to_vec3(w.point[v]);
+    for(Index i = head[r]; i != nil; i = next[i]) {
+      const Vec3 d = sub3(p, centroid[i / 3]);
+      if(dot3(d, d) < least[i / 3]) {
+        least[i / 3] = dot3(d, d);
+        nearest[i / 3] = v;
+      }
+    }
+  }
+  std::size_t added = 0;
+  for(Index v : nearest)
+    if(v != nil && keep[v] < mark) {
+      keep[v] = mark;
+      ++added;
+    }
+  return added;
+}
+
 // What collapses change of the working mesh: its connectivity, never the
 // points, the input numbers nor the reference normals. Keeping only this to
 // redo a contraction copies half as much on a mesh most of which the
@@ -193,33 +242,51 @@ struct Working_mesh_connectivity
   }
 };
 
+// How the repair loop keeps vertices where a face points against the input:
+// the cells of its corners, or their vertex nearest to it alone. The
+// paper's contraction keeps cells, its policy's unit; the quadric collapses
+// keep the vertex, their cells being large (keeping the cells of such faces,
+// triceratops to 28 vertices stopped at 1604), and the other collapses reach
+// the target all the same.
+enum class Against_input_repair { keep_cells, keep_nearest_vertex };
+
 // The repair loop of both ordering policies: runs `contract(engine)` on w,
 // then tests the faces it changed; where two intersect, or where one points
 // against the input surface under it (`surface`, the input; no such test
 // when null), the cells of their corners are kept (marked in `keep` with
-// `mark`, the policy's anchors or locked vertices) and the contraction is
-// redone from w as it was, until no such face is left or no vertex is left
-// to keep (the input itself intersects there). `contract` changes w only
-// through the engine's collapses. Returns the number of rounds that found
-// such faces; `seconds_test` receives the time of the tests.
+// `mark`, the policy's anchors or locked vertices; for a face against the
+// input, as `repair` says) and the contraction is redone from w as it was,
+// until no such face is left or no vertex is left to keep (the input itself
+// intersects there). `contract` changes w only through the engine's
+// collapses. Returns the number of rounds that found such faces;
+// `seconds_test` receives the time of the tests.
 template <typename ConcurrencyTag, typename Point, typename Contract>
 std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vector<char>& keep,
                                                const Collapse_bounds& bounds, const Input_surface<Point>* surface,
-                                               const Contract& contract, double& seconds_test, char mark = 1)
+                                               const Contract& contract, double& seconds_test, char mark = 1,
+                                               Against_input_repair repair = Against_input_repair::keep_cells)
 {
   const Working_mesh_connectivity<Point> before(w);
   std::size_t rounds = 0;
   CGAL::Real_timer timer;
+  // The engine tests the faces it makes against the input only in the
+  // paper's contraction, whose faces stray from their reference normals.
+  const Input_surface<Point>* engine_surface = repair == Against_input_repair::keep_cells ? surface : nullptr;
+  std::vector<Index> against;
   for(;;) {
-    Collapse_engine<Point> engine(w, bounds, surface);
+    Collapse_engine<Point> engine(w, bounds, engine_surface);
     contract(engine);
     timer.start();
     std::vector<Index> corners = vertices_of_new_intersections<ConcurrencyTag>(engine);
+    against.clear();
     if(surface != nullptr)
-      add_vertices_of_faces_against_input(engine, *surface, corners);
-    const std::size_t added = corners.empty() ? 0 : keep_cells(engine.collapsed_into(), corners, keep, mark);
+      add_vertices_of_faces_against_input(engine, *surface,
+                                          repair == Against_input_repair::keep_cells ? corners : against);
+    std::size_t added = corners.empty() ? 0 : keep_cells(engine.collapsed_into(), corners, keep, mark);
+    if(!against.empty())
+      added += keep_nearest_of_cells(w, engine.collapsed_into(), against, keep, mark);
     timer.stop();
-    if(corners.empty())
+    if(corners.empty() && against.empty())
       break;
     ++rounds;
     if(added == 0)

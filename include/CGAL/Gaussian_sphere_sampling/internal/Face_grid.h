@@ -1,0 +1,386 @@
+// Copyright (c) 2026 The Gaussian_sphere_sampling authors.
+// All rights reserved.
+//
+// This file is part of the Gaussian_sphere_sampling package, proposed for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Gaussian_sphere_sampling authors
+//
+// The faces of the input near a point, from a uniform grid of cells hashed
+// by their coordinates: which faces may lie within a distance r of p. The
+// test of faces against the input (Input_surface.h) walks the input from a
+// face's corners, which finds the nearest input face of the corners' own
+// sheet; where a thin part brings another sheet nearer, only a search in
+// space finds it. The walk's distance bounds the search, so that its cost
+// follows how far a face is from the input, small for most faces.
+//
+// Why a grid and not CGAL's AABB tree: the grid is built in one linear pass
+// over the faces (an AABB tree sorts them, and on the 1.2 million faces of
+// the subdivided bunny its construction alone would be a tenth of the call),
+// and it needs no kernel beyond the points' coordinates.
+
+#ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FACE_GRID_H
+#define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FACE_GRID_H
+
+#include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
+
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Gaussian_sphere_sampling {
+namespace internal {
+
+template <typename Point>
+class Face_grid
+{
+public:
+  typedef std::array<double, 3> Coordinates;
+
+  // The live faces of m, each in every cell that its bounding box meets.
+  explicit Face_grid(const Working_mesh<Point>& m) : m_(m)
+  {
+    // The bounding box of the points (those of removed vertices too: they
+    // only widen it), and the mean edge length of every eighth face.
+    for(int k = 0; k < 3; ++k) {
+      low_[k] = (std::numeric_limits<double>::infinity)();
+      high_[k] = -(std::numeric_limits<double>::infinity)();
+    }
+    for(const Point& q : m.point) {
+      const Coordinates x{{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
+      for(int k = 0; k < 3; ++k) {
+        low_[k] = (std::min)(low_[k], x[k]);
+        high_[k] = (std::max)(high_[k], x[k]);
+      }
+    }
+    std::size_t faces = 0, sampled = 0;
+    double edges = 0;
+    for(Index f = 0; f < m.number_of_faces(); ++f) {
+      if(m.face_removed[f])
+        continue;
+      if(faces++ % 8 != 0)
+        continue;
+      ++sampled;
+      const std::array<Coordinates, 3> t = triangle(f);
+      for(int i = 0; i < 3; ++i) {
+        const Coordinates& a = t[i];
+        const Coordinates& b = t[(i + 1) % 3];
+        edges += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      }
+    }
+    if(faces == 0)
+      return;
+    double extent = 0;
+    for(int k = 0; k < 3; ++k)
+      extent = (std::max)(extent, high_[k] - low_[k]);
+    // Cells of four times the mean edge: a face meets about two of them. On
+    // the subdivided bunny (1.2 million faces, level 2), cells of twice the
+    // mean edge made the grid 0.45 s instead of 0.29 s, of eight times
+    // 0.22 s but the searches slower by more. Long faces among short ones
+    // would meet many cells: the cells grow until the entries are at most six
+    // per face. At most 2^20 cells a side, so that three coordinates fit a key.
+    double size = 4 * edges / (3 * double(sampled));
+    size = (std::max)({size, extent / double(1 << 20), (std::numeric_limits<double>::min)()});
+    for(;;) {
+      inverse_size_ = 1 / size;
+      std::size_t entries = 0;
+      for(Index f = 0; f < m.number_of_faces() && entries <= 6 * faces; ++f)
+        if(!m.face_removed[f]) {
+          const Box b = cells_of_face(f);
+          entries += std::size_t(b.high[0] - b.low[0] + 1) * std::size_t(b.high[1] - b.low[1] + 1) *
+                     std::size_t(b.high[2] - b.low[2] + 1);
+        }
+      if(entries <= 6 * faces || size >= extent)
+        break;
+      size *= 2;
+    }
+    // Two passes: count the faces of each cell, then place them.
+    std::vector<Index> count;
+    for(Index f = 0; f < m.number_of_faces(); ++f)
+      if(!m.face_removed[f])
+        for_each_cell(cells_of_face(f), [&](const Cell& c) {
+          const Index id = number(c, true);
+          if(id == count.size())
+            count.push_back(0);
+          ++count[id];
+        });
+    begin_.assign(count.size() + 1, 0);
+    for(std::size_t i = 0; i < count.size(); ++i)
+      begin_[i + 1] = begin_[i] + count[i];
+    faces_.resize(begin_.back());
+    std::vector<Index> next(begin_.begin(), begin_.end() - 1);
+    normals_.assign(count.size(), Normal_box());
+    for(Index f = 0; f < m.number_of_faces(); ++f)
+      if(!m.face_removed[f]) {
+        const std::array<Coordinates, 3> t = triangle(f);
+        const Coordinates u{{t[1][0] - t[0][0], t[1][1] - t[0][1], t[1][2] - t[0][2]}};
+        const Coordinates v{{t[2][0] - t[0][0], t[2][1] - t[0][1], t[2][2] - t[0][2]}};
+        Coordinates n{{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]}};
+        const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        for(int k = 0; k < 3; ++k)
+          n[k] = length > 0 ? n[k] / length : 0;
+        for_each_cell(cells_of_face(f), [&](const Cell& c) {
+          const Index id = number(c, false);
+          faces_[next[id]++] = f;
+          normals_[id].add(n);
+        });
+      }
+  }
+
+  // Calls visit(f) once for each live face f whose bounding box is within r
+  // of p (every face within r of p among them), from the cells that meet the
+  // ball of radius r around p.
+  // With `facing` (a unit vector), the cells none of whose faces may face
+  // against it (their normals at less than 90 degrees from it, as far as the
+  // cell's box of normals tells) are left out: the faces that may point
+  // against `facing` are among those visited.
+  template <typename Visit>
+  void for_each_face_near(const Coordinates& p, double r, const Visit& visit,
+                          const Coordinates* facing = nullptr) const
+  {
+    if(begin_.empty() || !(r >= 0))
+      return;
+    Box query;
+    for(int k = 0; k < 3; ++k) {
+      query.low[k] = coordinate(p[k] - r, k);
+      query.high[k] = coordinate(p[k] + r, k);
+    }
+    auto in_cell = [&](const Cell& c, Index id) {
+      for(Index i = begin_[id]; i < begin_[id + 1]; ++i) {
+        const Index f = faces_[i];
+        const std::array<Coordinates, 3> t = triangle(f);
+        double squared = 0;
+        bool own_cell = true;
+        for(int k = 0; k < 3; ++k) {
+          const double lo = (std::min)({t[0][k], t[1][k], t[2][k]});
+          const double hi = (std::max)({t[0][k], t[1][k], t[2][k]});
+          const double gap = p[k] < lo ? lo - p[k] : (p[k] > hi ? p[k] - hi : 0);
+          squared += gap * gap;
+          // A face met in several cells is visited in one of them: the cell
+          // of the point of its box nearest to p, which is within r of p when
+          // the box is, so that the cell is one that the query visits.
+          own_cell = own_cell && c[k] == coordinate((std::min)((std::max)(p[k], lo), hi), k);
+        }
+        if(own_cell && squared <= r * r)
+          visit(f);
+      }
+    };
+    const std::size_t cells = std::size_t(query.high[0] - query.low[0] + 1) *
+                              std::size_t(query.high[1] - query.low[1] + 1) *
+                              std::size_t(query.high[2] - query.low[2] + 1);
+    // Only the cells that meet the ball: where the input passes at about r
+    // from p, as under a face well off the input, they are a thin shell of
+    // the query's box.
+    const double size = 1 / inverse_size_;
+    auto meets_ball = [&](const Cell& c) {
+      double squared = 0;
+      for(int k = 0; k < 3; ++k) {
+        const double lo = low_[k] + double(c[k]) * size, hi = lo + size;
+        const double gap = p[k] < lo ? lo - p[k] : (p[k] > hi ? p[k] - hi : 0);
+        squared += gap * gap;
+      }
+      // with a margin for the rounding of the cell's bounds: the cell of a
+      // face's nearest point (above) must meet the ball whenever the face does
+      return squared <= r * r * (1 + 1e-9);
+    };
+    if(cells <= begin_.size()) {
+      for_each_cell(query, [&](const Cell& c) {
+        if(!meets_ball(c))
+          return;
+        const Index id = cell_number(c);
+        if(id != nil && (facing == nullptr || !normals_[id].all_facing(*facing)))
+          in_cell(c, id);
+      });
+      return;
+    }
+    // A query larger than the grid: every cell that has faces, once.
+    for(std::size_t s = 0; s < keys_.size(); ++s)
+      if(keys_[s] != empty_key) {
+        const Cell b = cell_of_key(keys_[s]);
+        for(Index i = 0; i < block_cells; ++i) {
+          const Index id = cell_ids_[block_cells * ids_[s] + i];
+          const Cell c{{4 * b[0] + (i & 3), 4 * b[1] + ((i >> 2) & 3), 4 * b[2] + (i >> 4)}};
+          if(id != nil && (facing == nullptr || !normals_[id].all_facing(*facing)) && c[0] >= query.low[0] && c[0] <= query.high[0] && c[1] >= query.low[1] &&
+             c[1] <= query.high[1] && c[2] >= query.low[2] && c[2] <= query.high[2] && meets_ball(c))
+            in_cell(c, id);
+        }
+      }
+  }
+
+private:
+  typedef std::array<std::int64_t, 3> Cell;
+  // The box of the unit normals of a cell's faces (zero for a degenerate
+  // face), in floats: a margin in all_facing() covers their rounding.
+  struct Normal_box
+  {
+    std::array<float, 3> low{{2, 2, 2}}, high{{-2, -2, -2}};
+    void add(const Coordinates& n)
+    {
+      for(int k = 0; k < 3; ++k) {
+        low[k] = (std::min)(low[k], float(n[k]));
+        high[k] = (std::max)(high[k], float(n[k]));
+      }
+    }
+    // Whether every normal in the box is at less than 90 degrees from d, a
+    // unit vector.
+    bool all_facing(const Coordinates& d) const
+    {
+      double least = 0;
+      for(int k = 0; k < 3; ++k)
+        least += d[k] * (d[k] > 0 ? double(low[k]) : double(high[k]));
+      return least > 1e-5;
+    }
+  };
+  struct Box
+  {
+    Cell low, high;
+  };
+  static constexpr std::uint64_t empty_key = ~std::uint64_t(0);
+
+  std::array<Coordinates, 3> triangle(Index f) const
+  {
+    std::array<Coordinates, 3> t;
+    for(int i = 0; i < 3; ++i) {
+      const Point& q = m_.point[m_.corner_vertex[3 * f + i]];
+      t[i] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
+    }
+    return t;
+  }
+  // The cell coordinate of x along axis k, clamped to the grid.
+  std::int64_t coordinate(double x, int k) const
+  {
+    const double c = std::floor((x - low_[k]) * inverse_size_);
+    return c <= 0 ? 0 : (c >= double(1 << 20) ? (1 << 20) : std::int64_t(c));
+  }
+  Box cells_of_face(Index f) const
+  {
+    const std::array<Coordinates, 3> t = triangle(f);
+    Box b;
+    for(int k = 0; k < 3; ++k) {
+      b.low[k] = coordinate((std::min)({t[0][k], t[1][k], t[2][k]}), k);
+      b.high[k] = coordinate((std::max)({t[0][k], t[1][k], t[2][k]}), k);
+    }
+    return b;
+  }
+  template <typename F>
+  static void for_each_cell(const Box& b, const F& f)
+  {
+    Cell c;
+    for(c[0] = b.low[0]; c[0] <= b.high[0]; ++c[0])
+      for(c[1] = b.low[1]; c[1] <= b.high[1]; ++c[1])
+        for(c[2] = b.low[2]; c[2] <= b.high[2]; ++c[2])
+          f(c);
+  }
+
+  static std::uint64_t key(const Cell& c)
+  {
+    return std::uint64_t(c[0]) | (std::uint64_t(c[1]) << 21) | (std::uint64_t(c[2]) << 42);
+  }
+  static Cell cell_of_key(std::uint64_t k)
+  {
+    const std::uint64_t mask = (std::uint64_t(1) << 21) - 1;
+    return {{std::int64_t(k & mask), std::int64_t((k >> 21) & mask), std::int64_t(k >> 42)}};
+  }
+  std::size_t slot(std::uint64_t k) const
+  {
+    k ^= k >> 31;  // a multiplicative mix: neighbouring cells spread over the table
+    k *= 0x9e3779b97f4a7c15ULL;
+    return std::size_t(k >> 17) & (keys_.size() - 1);
+  }
+  // The cell's number; if it has no face, nil, or with `make` a new number
+  // (the number of cells so far).
+  Index number(const Cell& c, bool make)
+  {
+    const Cell b{{c[0] >> 2, c[1] >> 2, c[2] >> 2}};
+    Index block = find_block(key(b));
+    if(block == nil) {
+      if(!make)
+        return nil;
+      block = insert_block(key(b));
+    }
+    Index& id = cell_ids_[block_cells * block + Index((c[0] & 3) | ((c[1] & 3) << 2) | ((c[2] & 3) << 4))];
+    if(id == nil && make)
+      id = Index(cells_++);
+    return id;
+  }
+  Index cell_number(const Cell& c) const
+  {
+    const Index block = find_block(key({{c[0] >> 2, c[1] >> 2, c[2] >> 2}}));
+    return block == nil ? nil
+                        : cell_ids_[block_cells * block + Index((c[0] & 3) | ((c[1] & 3) << 2) | ((c[2] & 3) << 4))];
+  }
+  Index find_block(std::uint64_t k) const
+  {
+    if(keys_.empty())
+      return nil;
+    for(std::size_t s = slot(k);; s = (s + 1) & (keys_.size() - 1)) {
+      if(keys_[s] == k)
+        return ids_[s];
+      if(keys_[s] == empty_key)
+        return nil;
+    }
+  }
+  Index insert_block(std::uint64_t k)
+  {
+    if(2 * (blocks_ + 1) > keys_.size())
+      grow();
+    for(std::size_t s = slot(k);; s = (s + 1) & (keys_.size() - 1))
+      if(keys_[s] == empty_key) {
+        keys_[s] = k;
+        ids_[s] = Index(blocks_);
+        cell_ids_.resize(cell_ids_.size() + block_cells, nil);
+        return Index(blocks_++);
+      }
+  }
+  void grow()
+  {
+    std::vector<std::uint64_t> keys(keys_.empty() ? 1024 : 2 * keys_.size(), empty_key);
+    std::vector<Index> ids(keys.size(), nil);
+    keys.swap(keys_);
+    ids.swap(ids_);
+    for(std::size_t s = 0; s < keys.size(); ++s)
+      if(keys[s] != empty_key)
+        for(std::size_t t = slot(keys[s]);; t = (t + 1) & (keys_.size() - 1))
+          if(keys_[t] == empty_key) {
+            keys_[t] = keys[s];
+            ids_[t] = ids[s];
+            break;
+          }
+  }
+
+  const Working_mesh<Point>& m_;
+  Coordinates low_, high_;
+  double inverse_size_ = 1;
+  // The cells are numbered in blocks of 4 x 4 x 4, so that the cells of
+  // neighbouring faces are near in memory whatever the order of the faces
+  // (with a hash table of cells, the look-ups missed the cache for half of
+  // the faces of the subdivided bunny and made most of the grid's time).
+  // The hash table of the blocks that have faces: key and block number by
+  // slot; the numbers of a block's cells (nil without a face) follow each
+  // other in cell_ids_.
+  static constexpr Index block_cells = 64;
+  std::vector<std::uint64_t> keys_;
+  std::vector<Index> ids_;
+  std::vector<Index> cell_ids_;
+  std::size_t blocks_ = 0, cells_ = 0;
+  // The faces of cell i are faces_[begin_[i]] to faces_[begin_[i + 1] - 1],
+  // their normals in normals_[i].
+  std::vector<Index> begin_, faces_;
+  std::vector<Normal_box> normals_;
+};
+
+} // namespace internal
+} // namespace Gaussian_sphere_sampling
+} // namespace CGAL
+
+#endif // CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FACE_GRID_H
