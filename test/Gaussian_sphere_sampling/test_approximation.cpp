@@ -403,6 +403,19 @@ TEST_CASE("Meshes the algorithm cannot approximate are refused clearly", "[appro
   pinched.collect_garbage();
   REQUIRE(num_vertices(pinched) == 7);
   CHECK_THROWS_AS(GSS::approximate_triangle_mesh(pinched), std::invalid_argument);
+  // Broken connectivity: one halfedge pointed at another vertex, so that its
+  // edge's two halfedges join different vertices, or its face has one vertex
+  // twice.
+  for(int broken = 0; broken < 2; ++broken) {
+    Surface_mesh m = to_mesh<Surface_mesh>(subdivided_cube(2));
+    const SM_halfedge h = *std::next(halfedges(m).begin(), 7);
+    const SM_vertex elsewhere = broken == 0 ? *std::next(vertices(m).begin(), 11) : source(h, m);
+    REQUIRE(elsewhere != target(h, m));
+    m.set_target(h, elsewhere);
+    REQUIRE_FALSE(CGAL::is_valid_polygon_mesh(m));
+    CHECK_THROWS_MATCHES(GSS::approximate_triangle_mesh(m), std::invalid_argument,
+                         Catch::Matchers::Message("approximate_triangle_mesh: the input is not a valid polygon mesh"));
+  }
 }
 
 TEST_CASE("A flat sheet keeps its corners: a grid becomes two triangles, a strip keeps its ends", "[approximation][synthetic]")

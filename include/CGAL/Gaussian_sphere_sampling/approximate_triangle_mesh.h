@@ -125,6 +125,31 @@ std::size_t approximation_level(const NamedParameters& np)
   }
 }
 
+// Validity of the input, checked on the working mesh's arrays, in one linear
+// pass: each face has three distinct vertices, and the corners of each edge
+// between two faces are each other's opposite, along the same two vertices in
+// opposite directions (a consistent orientation). This is what the working
+// mesh is built from and what its walks around vertices need to end;
+// CGAL::is_valid_polygon_mesh(), which checks every halfedge pointer, took
+// 0.4 s of the 3.6 s of the 1.2 million face bunny at level 2.
+template <typename Point>
+bool has_consistent_faces(const Working_mesh<Point>& w)
+{
+  const std::size_t n = w.number_of_vertices(), corners = w.corner_vertex.size();
+  for(Index f = 0; f < w.number_of_faces(); ++f) {
+    const Index* v = &w.corner_vertex[3 * f];
+    if(v[0] >= n || v[1] >= n || v[2] >= n || v[0] == v[1] || v[1] == v[2] || v[2] == v[0])
+      return false;
+  }
+  for(Index c = 0; c < corners; ++c) {
+    const Index o = w.opposite[c];
+    if(o != nil && (o >= corners || face_of(o) == face_of(c) || w.opposite[o] != c || w.vertex(o) != w.target(c) ||
+                    w.target(o) != w.vertex(c)))
+      return false;
+  }
+  return true;
+}
+
 // Validity of the input, checked on the working mesh's arrays: no vertex where
 // two fans meet (the corners around it do not all connect).
 template <typename Point>
@@ -180,11 +205,11 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
 
-  if(!CGAL::is_valid_polygon_mesh(tm))
-    throw std::invalid_argument("approximate_triangle_mesh: the input is not a valid polygon mesh");
   check_finite_points(tm, vpm, "approximate_triangle_mesh");
   Approximation<TriangleMesh, Geom_traits> result;
   make_working_mesh(tm, vpm, result.mesh, result.input_vertices);
+  if(!has_consistent_faces(result.mesh))
+    throw std::invalid_argument("approximate_triangle_mesh: the input is not a valid polygon mesh");
   if(has_pinched_vertex(result.mesh))
     throw std::invalid_argument("approximate_triangle_mesh: the input has non-manifold vertices");
 
@@ -528,7 +553,10 @@ with no non-manifold vertex; `false` otherwise (the outputs are written all the
 same).
 
 \throws std::invalid_argument if `tm` has no face, is not a triangle mesh, is
-not a valid polygon mesh, has a non-manifold vertex or a non-finite
+not a valid polygon mesh (checked where the function reads it: each face has
+three distinct vertices, each edge between two faces is met in opposite
+directions, the faces' vertices are among `vertices(tm)`; the halfedges of the
+vertices and of the border are not read, nor checked), has a non-manifold vertex or a non-finite
 coordinate, if `gauss_sphere_level` exceeds 8, if `max_normal_deviation` is not
 positive, if `target_number_of_vertices` is 0 or if `max_error` is negative.
 

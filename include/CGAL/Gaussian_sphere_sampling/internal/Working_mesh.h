@@ -225,8 +225,11 @@ void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
       put(halfedge_corner, h, c);
       const Index v = get(vertex_number, source(h, tm));
-      w.corner_vertex.push_back(v);
-      w.vertex_corner[v] = c;
+      // a halfedge from a vertex that vertices(tm) does not list: the mesh is
+      // invalid, which the caller tells from the corner's vertex
+      if(v < n)
+        w.vertex_corner[v] = c;
+      w.corner_vertex.push_back(v < n ? v : nil);
       ++c;
     }
     CGAL_assertion(c % 3 == 0);
@@ -240,6 +243,8 @@ void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<
   std::vector<std::array<double, 3>> normal(c / 3, {{0, 0, 0}});
   std::vector<char> has_normal(c / 3, 0);
   for(Index f = 0; f < c / 3; ++f) {
+    if(w.corner_vertex[3 * f] == nil || w.corner_vertex[3 * f + 1] == nil || w.corner_vertex[3 * f + 2] == nil)
+      continue;
     const Point& p = w.point[w.corner_vertex[3 * f]];
     const auto n = CGAL::cross_product(w.point[w.corner_vertex[3 * f + 1]] - p, w.point[w.corner_vertex[3 * f + 2]] - p);
     const double l = std::sqrt(CGAL::to_double(n * n));
@@ -257,7 +262,7 @@ void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<
     }
   for(Index k = 0; k < c; ++k) {
     const Index o = w.opposite[k];
-    if(o == nil || o < k || !has_normal[face_of(k)] || !has_normal[face_of(o)])
+    if(o == nil || o >= c || o < k || !has_normal[face_of(k)] || !has_normal[face_of(o)])
       continue;
     const auto& a = normal[face_of(k)];
     const auto& b = normal[face_of(o)];
