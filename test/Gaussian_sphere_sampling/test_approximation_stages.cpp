@@ -314,13 +314,13 @@ TEST_CASE("Contraction: a flat square with four corner anchors becomes two trian
 
 namespace {
 
-// A slab [0,10] x [0,10] x [0,t], its top and bottom sheets 10 x 10 grids.
-GSS::internal::Working_mesh<Point_3> slab(double t, std::vector<SM_vertex>& input)
+// A slab [0,10] x [0,10] x [0,t], its top and bottom sheets n x n grids.
+GSS::internal::Working_mesh<Point_3> slab(double t, std::vector<SM_vertex>& input, int n = 10)
 {
-  Surface_mesh m = to_mesh<Surface_mesh>(subdivided_cube(10));
+  Surface_mesh m = to_mesh<Surface_mesh>(subdivided_cube(n));
   for(SM_vertex v : vertices(m)) {
     const Point_3 p = m.point(v);
-    m.point(v) = Point_3(p.x(), p.y(), p.z() * t / 10);
+    m.point(v) = Point_3(p.x() * 10 / n, p.y() * 10 / n, p.z() * t / n);
   }
   GSS::internal::Working_mesh<Point_3> w;
   GSS::internal::make_working_mesh(m, get(CGAL::vertex_point, m), w, input);
@@ -332,8 +332,11 @@ GSS::internal::Working_mesh<Point_3> slab(double t, std::vector<SM_vertex>& inpu
 TEST_CASE("Face grid: the faces near a point, each once", "[stages][input_surface]")
 {
   std::vector<SM_vertex> input;
-  for(const double t : {10.0, 0.1}) {
-    const GSS::internal::Working_mesh<Point_3> w = slab(t, input);
+  // The fine cube's grid has more cells than faces meet (it is hollow): the
+  // largest searches read the occupied cells instead of the search's box.
+  for(const auto& shape : {std::make_pair(10.0, 10), std::make_pair(0.1, 10), std::make_pair(10.0, 30)}) {
+    const double t = shape.first;
+    const GSS::internal::Working_mesh<Point_3> w = slab(t, input, shape.second);
     const GSS::internal::Face_grid<Point_3> grid(w);
     CGAL::Random rng(7);
     for(int trial = 0; trial < 200; ++trial) {
@@ -355,7 +358,7 @@ TEST_CASE("Face grid: the faces near a point, each once", "[stages][input_surfac
           expected.push_back(f);
       }
       std::sort(visited.begin(), visited.end());
-      INFO("t " << t << ", trial " << trial << ", r " << r);
+      INFO("t " << t << ", n " << shape.second << ", trial " << trial << ", r " << r);
       CHECK(std::adjacent_find(visited.begin(), visited.end()) == visited.end());  // each once
       CHECK(visited == expected);
     }
