@@ -416,6 +416,38 @@ TEST_CASE("Meshes the algorithm cannot approximate are refused clearly", "[appro
     CHECK_THROWS_MATCHES(GSS::approximate_triangle_mesh(m), std::invalid_argument,
                          Catch::Matchers::Message("approximate_triangle_mesh: the input is not a valid polygon mesh"));
   }
+  // A face of one halfedge that is its own next, which passes
+  // CGAL::is_triangle_mesh() (next(next(next(h))) == h).
+  {
+    Surface_mesh m = to_mesh<Surface_mesh>(subdivided_cube(2));
+    const SM_face f = m.add_face();
+    const SM_halfedge h = m.add_edge();
+    m.set_target(h, *vertices(m).begin());
+    m.set_target(m.opposite(h), *std::next(vertices(m).begin()));
+    m.set_next(h, h);
+    m.set_face(h, f);
+    m.set_halfedge(f, h);
+    REQUIRE(CGAL::is_triangle_mesh(m));
+    CHECK_THROWS_MATCHES(GSS::approximate_triangle_mesh(m), std::invalid_argument,
+                         Catch::Matchers::Message("approximate_triangle_mesh: the input is not a valid polygon mesh"));
+  }
+  // A face on a removed vertex (whose number in a property map defaults to
+  // that of the first vertex), the first vertex isolated.
+  {
+    Surface_mesh m;
+    const SM_vertex isolated = m.add_vertex(Point_3(5, 5, 5));
+    const SM_vertex a = m.add_vertex(Point_3(0, 0, 0)), b = m.add_vertex(Point_3(1, 0, 0)),
+                    c = m.add_vertex(Point_3(0, 1, 0)), d = m.add_vertex(Point_3(0, 0, 1));
+    m.add_face(a, c, b);
+    m.add_face(a, b, d);
+    m.add_face(a, d, c);
+    m.add_face(b, c, d);
+    REQUIRE(isolated != d);
+    m.remove_vertex(d);  // its halfedges still point to it
+    REQUIRE_FALSE(CGAL::is_valid_polygon_mesh(m));
+    CHECK_THROWS_MATCHES(GSS::approximate_triangle_mesh(m), std::invalid_argument,
+                         Catch::Matchers::Message("approximate_triangle_mesh: the input is not a valid polygon mesh"));
+  }
 }
 
 TEST_CASE("A flat sheet keeps its corners: a grid becomes two triangles, a strip keeps its ends", "[approximation][synthetic]")

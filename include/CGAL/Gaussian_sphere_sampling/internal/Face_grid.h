@@ -91,16 +91,18 @@ public:
     // per face. At most 2^20 cells a side, so that three coordinates fit a key.
     double size = 4 * edges / (3 * double(sampled));
     size = (std::max)({size, extent / double(1 << 20), (std::numeric_limits<double>::min)()});
+    // The entries and the cells are numbered in 32 bits: at most 2^31.
+    const std::size_t most_entries = (std::min)(6 * faces, std::size_t(1) << 31);
     for(;;) {
       inverse_size_ = 1 / size;
       std::size_t entries = 0;
-      for(Index f = 0; f < m.number_of_faces() && entries <= 6 * faces; ++f)
+      for(Index f = 0; f < m.number_of_faces() && entries <= most_entries; ++f)
         if(!m.face_removed[f]) {
           const Box b = cells_of_face(f);
           entries += std::size_t(b.high[0] - b.low[0] + 1) * std::size_t(b.high[1] - b.low[1] + 1) *
                      std::size_t(b.high[2] - b.low[2] + 1);
         }
-      if(entries <= 6 * faces || size >= extent)
+      if(entries <= most_entries || size >= extent)
         break;
       size *= 2;
     }
@@ -185,13 +187,16 @@ public:
     auto meets_ball = [&](const Cell& c) {
       double squared = 0;
       for(int k = 0; k < 3; ++k) {
+        // The cell's bounds widened by more than their rounding: the cell of
+        // a face's nearest point (above), where the face is visited, must
+        // meet the ball whenever the face does, a point that coordinate()
+        // puts in the cell being possibly just outside the bounds computed.
         const double lo = low_[k] + double(c[k]) * size, hi = lo + size;
-        const double gap = p[k] < lo ? lo - p[k] : (p[k] > hi ? p[k] - hi : 0);
+        const double slack = 1e-9 * (size + std::abs(lo) + std::abs(hi));
+        const double gap = p[k] < lo - slack ? lo - slack - p[k] : (p[k] > hi + slack ? p[k] - hi - slack : 0);
         squared += gap * gap;
       }
-      // with a margin for the rounding of the cell's bounds: the cell of a
-      // face's nearest point (above) must meet the ball whenever the face does
-      return squared <= r * r * (1 + 1e-9);
+      return squared <= r * r;
     };
     if(cells <= begin_.size()) {
       for_each_cell(query, [&](const Cell& c) {
@@ -208,7 +213,7 @@ public:
       if(keys_[s] != empty_key) {
         const Cell b = cell_of_key(keys_[s]);
         for(Index i = 0; i < block_cells; ++i) {
-          const Index id = cell_ids_[block_cells * ids_[s] + i];
+          const Index id = cell_ids_[std::size_t(block_cells) * ids_[s] + i];
           const Cell c{{4 * b[0] + (i & 3), 4 * b[1] + ((i >> 2) & 3), 4 * b[2] + (i >> 4)}};
           if(id != nil && (facing == nullptr || !normals_[id].all_facing(*facing)) && c[0] >= query.low[0] && c[0] <= query.high[0] && c[1] >= query.low[1] &&
              c[1] <= query.high[1] && c[2] >= query.low[2] && c[2] <= query.high[2] && meets_ball(c))
@@ -308,7 +313,7 @@ private:
         return nil;
       block = insert_block(key(b));
     }
-    Index& id = cell_ids_[block_cells * block + Index((c[0] & 3) | ((c[1] & 3) << 2) | ((c[2] & 3) << 4))];
+    Index& id = cell_ids_[std::size_t(block_cells) * block + Index((c[0] & 3) | ((c[1] & 3) << 2) | ((c[2] & 3) << 4))];
     if(id == nil && make)
       id = Index(cells_++);
     return id;
@@ -317,7 +322,7 @@ private:
   {
     const Index block = find_block(key({{c[0] >> 2, c[1] >> 2, c[2] >> 2}}));
     return block == nil ? nil
-                        : cell_ids_[block_cells * block + Index((c[0] & 3) | ((c[1] & 3) << 2) | ((c[2] & 3) << 4))];
+                        : cell_ids_[std::size_t(block_cells) * block + Index((c[0] & 3) | ((c[1] & 3) << 2) | ((c[2] & 3) << 4))];
   }
   Index find_block(std::uint64_t k) const
   {

@@ -196,6 +196,7 @@ void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
   if(3 * std::size_t(faces(tm).size()) >= std::size_t(nil) || std::size_t(vertices(tm).size()) >= std::size_t(nil))
     throw std::invalid_argument("approximate_triangle_mesh: the mesh is too large for 32-bit indices");
 
@@ -209,8 +210,10 @@ void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<
   vertex_of_input.reserve(vertices(tm).size());
   w.point.reserve(vertices(tm).size());
   w.corner_vertex.reserve(3 * std::size_t(faces(tm).size()));
+  // Numbers from 1, so that the map's default, 0, tells a vertex that
+  // vertices(tm) does not list.
   for(auto v : vertices(tm)) {
-    put(vertex_number, v, Index(vertex_of_input.size()));
+    put(vertex_number, v, Index(vertex_of_input.size() + 1));
     vertex_of_input.push_back(v);
     w.point.push_back(get(vpm, v));
   }
@@ -222,17 +225,25 @@ void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<
 
   Index c = 0;
   for(auto f : faces(tm)) {
-    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
+    // Exactly three halfedges: is_triangle_mesh() tests next(next(next(h)))
+    // == h only, which a halfedge that is its own next passes too.
+    const halfedge_descriptor h0 = halfedge(f, tm), h1 = next(h0, tm), h2 = next(h1, tm);
+    if(h1 == h0 || h2 == h0 || h2 == h1 || next(h2, tm) != h0)
+      throw std::invalid_argument("approximate_triangle_mesh: the input is not a valid polygon mesh");
+    for(halfedge_descriptor h : {h0, h1, h2}) {
       put(halfedge_corner, h, c);
-      const Index v = get(vertex_number, source(h, tm));
-      // a halfedge from a vertex that vertices(tm) does not list: the mesh is
-      // invalid, which the caller tells from the corner's vertex
-      if(v < n)
+      const vertex_descriptor s = source(h, tm);
+      if(s == GT::null_vertex())
+        throw std::invalid_argument("approximate_triangle_mesh: the input is not a valid polygon mesh");
+      // 0: a halfedge from a vertex that vertices(tm) does not list; the
+      // mesh is invalid, which the caller tells from the corner's vertex
+      const Index number = get(vertex_number, s);
+      const Index v = number == 0 || number > n ? nil : number - 1;
+      if(v != nil)
         w.vertex_corner[v] = c;
-      w.corner_vertex.push_back(v < n ? v : nil);
+      w.corner_vertex.push_back(v);
       ++c;
     }
-    CGAL_assertion(c % 3 == 0);
   }
   w.opposite.assign(c, nil);
   w.feature.assign(c, 0);
