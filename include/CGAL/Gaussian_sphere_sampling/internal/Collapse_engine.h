@@ -21,6 +21,7 @@
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COLLAPSE_ENGINE_H
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Vec3.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 
 #include <CGAL/assertions.h>

@@ -25,6 +25,7 @@
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FACE_GRID_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FACE_GRID_H
 
+#include <CGAL/Gaussian_sphere_sampling/internal/Vec3.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 
 #include <CGAL/number_utils.h>
@@ -45,7 +46,6 @@ template <typename Point>
 class Face_grid
 {
 public:
-  typedef std::array<double, 3> Coordinates;
 
   // The live faces of m, each in every cell that its bounding box meets.
   explicit Face_grid(const Working_mesh<Point>& m) : m_(m)
@@ -57,7 +57,7 @@ public:
       high_[k] = -(std::numeric_limits<double>::infinity)();
     }
     for(const Point& q : m.point) {
-      const Coordinates x{{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
+      const Vec3 x = to_vec3(q);
       for(int k = 0; k < 3; ++k) {
         low_[k] = (std::min)(low_[k], x[k]);
         high_[k] = (std::max)(high_[k], x[k]);
@@ -71,11 +71,10 @@ public:
       if(faces++ % 8 != 0)
         continue;
       ++sampled;
-      const std::array<Coordinates, 3> t = triangle(f);
+      const std::array<Vec3, 3> t = triangle(f);
       for(int i = 0; i < 3; ++i) {
-        const Coordinates& a = t[i];
-        const Coordinates& b = t[(i + 1) % 3];
-        edges += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+        const Vec3 e = sub3(t[(i + 1) % 3], t[i]);
+        edges += std::sqrt(dot3(e, e));
       }
     }
     if(faces == 0)
@@ -124,14 +123,12 @@ public:
     normals_.assign(count.size(), Normal_box());
     for(Index f = 0; f < m.number_of_faces(); ++f)
       if(!m.face_removed[f]) {
-        const std::array<Coordinates, 3> t = triangle(f);
-        const Coordinates u{{t[1][0] - t[0][0], t[1][1] - t[0][1], t[1][2] - t[0][2]}};
-        const Coordinates v{{t[2][0] - t[0][0], t[2][1] - t[0][1], t[2][2] - t[0][2]}};
-        Coordinates n{{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]}};
-        const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        const std::array<Vec3, 3> t = triangle(f);
+        Vec3 n = cross3(sub3(t[1], t[0]), sub3(t[2], t[0]));
+        const double length = std::sqrt(dot3(n, n));
         for(int k = 0; k < 3; ++k)
           n[k] = length > 0 ? n[k] / length : 0;
-        for_each_cell(cells_of_face(f), [&](const Cell& c) {
+        for_each_cell(cells_of_triangle(t), [&](const Cell& c) {
           const Index id = number(c, false);
           faces_[next[id]++] = f;
           normals_[id].add(n);
@@ -147,8 +144,8 @@ public:
   // cell's box of normals tells) are left out: the faces that may point
   // against `facing` are among those visited.
   template <typename Visit>
-  void for_each_face_near(const Coordinates& p, double r, const Visit& visit,
-                          const Coordinates* facing = nullptr) const
+  void for_each_face_near(const Vec3& p, double r, const Visit& visit,
+                          const Vec3* facing = nullptr) const
   {
     if(begin_.empty() || !(r >= 0))
       return;
@@ -160,7 +157,7 @@ public:
     auto in_cell = [&](const Cell& c, Index id) {
       for(Index i = begin_[id]; i < begin_[id + 1]; ++i) {
         const Index f = faces_[i];
-        const std::array<Coordinates, 3> t = triangle(f);
+        const std::array<Vec3, 3> t = triangle(f);
         double squared = 0;
         bool own_cell = true;
         for(int k = 0; k < 3; ++k) {
@@ -229,7 +226,7 @@ private:
   struct Normal_box
   {
     std::array<float, 3> low{{2, 2, 2}}, high{{-2, -2, -2}};
-    void add(const Coordinates& n)
+    void add(const Vec3& n)
     {
       for(int k = 0; k < 3; ++k) {
         low[k] = (std::min)(low[k], float(n[k]));
@@ -238,7 +235,7 @@ private:
     }
     // Whether every normal in the box is at less than 90 degrees from d, a
     // unit vector.
-    bool all_facing(const Coordinates& d) const
+    bool all_facing(const Vec3& d) const
     {
       double least = 0;
       for(int k = 0; k < 3; ++k)
@@ -252,13 +249,11 @@ private:
   };
   static constexpr std::uint64_t empty_key = ~std::uint64_t(0);
 
-  std::array<Coordinates, 3> triangle(Index f) const
+  std::array<Vec3, 3> triangle(Index f) const
   {
-    std::array<Coordinates, 3> t;
-    for(int i = 0; i < 3; ++i) {
-      const Point& q = m_.point[m_.corner_vertex[3 * f + i]];
-      t[i] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
-    }
+    std::array<Vec3, 3> t;
+    for(int i = 0; i < 3; ++i)
+      t[i] = to_vec3(m_.point[m_.corner_vertex[3 * f + i]]);
     return t;
   }
   // The cell coordinate of x along axis k, clamped to the grid.
@@ -267,9 +262,9 @@ private:
     const double c = std::floor((x - low_[k]) * inverse_size_);
     return c <= 0 ? 0 : (c >= double(1 << 20) ? (1 << 20) : std::int64_t(c));
   }
-  Box cells_of_face(Index f) const
+  Box cells_of_face(Index f) const { return cells_of_triangle(triangle(f)); }
+  Box cells_of_triangle(const std::array<Vec3, 3>& t) const
   {
-    const std::array<Coordinates, 3> t = triangle(f);
     Box b;
     for(int k = 0; k < 3; ++k) {
       b.low[k] = coordinate((std::min)({t[0][k], t[1][k], t[2][k]}), k);
@@ -364,7 +359,7 @@ private:
   }
 
   const Working_mesh<Point>& m_;
-  Coordinates low_, high_;
+  Vec3 low_, high_;
   double inverse_size_ = 1;
   // The cells are numbered in blocks of 4 x 4 x 4, so that the cells of
   // neighbouring faces are near in memory whatever the order of the faces

@@ -27,6 +27,7 @@
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_INPUT_SURFACE_H
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Face_grid.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Vec3.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 
 #include <CGAL/number_utils.h>
@@ -41,15 +42,6 @@
 namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
-
-typedef std::array<double, 3> Vec3;
-
-inline Vec3 sub3(const Vec3& a, const Vec3& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
-inline double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline Vec3 cross3(const Vec3& a, const Vec3& b)
-{
-  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
-}
 
 // The distance from p to the triangle (a, b, c), by the regions of Ericson's
 // Real-Time Collision Detection, 5.1.5.
@@ -87,12 +79,6 @@ inline double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& 
   if(!(denominator > 0))  // a degenerate triangle: its nearest corner
     return (std::min)({at(0, 0), at(1, 0), at(0, 1)});
   return at(vb / denominator, vc / denominator);
-}
-
-template <typename P>
-Vec3 to_vec3(const P& p)
-{
-  return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
 }
 
 // The input as the flip pass and the test of faces against the input
@@ -156,8 +142,7 @@ public:
     bool against = false;
     // Measuring a face twice changes nothing: it ties with itself.
     auto measure = [&](Index g) {
-      const Vec3 x = point(in_.corner_vertex[3 * g]), y = point(in_.corner_vertex[3 * g + 1]),
-                 z = point(in_.corner_vertex[3 * g + 2]);
+      const Vec3 x = corner_point(g, 0), y = corner_point(g, 1), z = corner_point(g, 2);
       const double d = point_triangle_distance(p, x, y, z);
       const bool opposed = dot3(n, cross3(sub3(y, x), sub3(z, x))) < 0;
       // the margin covers the rounding of the distances of a shared edge
@@ -193,8 +178,7 @@ public:
       const Vec3 facing{{n[0] / length, n[1] / length, n[2] / length}};
       bool nearer = false;
       grid_.for_each_face_near(p, best + tie, [&](Index g) {
-        const Vec3 x = point(in_.corner_vertex[3 * g]), y = point(in_.corner_vertex[3 * g + 1]),
-                   z = point(in_.corner_vertex[3 * g + 2]);
+        const Vec3 x = corner_point(g, 0), y = corner_point(g, 1), z = corner_point(g, 2);
         nearer = nearer || (dot3(n, cross3(sub3(y, x), sub3(z, x))) < 0 &&
                             point_triangle_distance(p, x, y, z) <= best + tie);
       }, &facing);
@@ -215,6 +199,7 @@ public:
 
 private:
   Vec3 point(Index v) const { return to_vec3(in_.point[v]); }
+  Vec3 corner_point(Index face, Index k) const { return point(in_.corner_vertex[3 * face + k]); }
   double squared_distance(const Vec3& p, Index v) const
   {
     const Vec3 d = sub3(point(v), p);

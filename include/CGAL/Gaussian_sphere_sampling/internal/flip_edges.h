@@ -24,6 +24,7 @@
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Vec3.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/parallel_for.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/repair_self_intersections.h>
