@@ -656,6 +656,25 @@ TEST_CASE("The error-driven mode reaches the vertex count and keeps the surface"
   }
 }
 
+TEST_CASE("The error-driven mode's repair keeps a vertex per bad face, not its cells", "[approximation][error_driven]")
+{
+  // At 1 % of their vertices, the outputs of knot1 and camel intersect
+  // themselves before the repair. Keeping the cells of the faces involved,
+  // knot1 stopped at 2480 of its 3200 vertices (more than at 3 %) and camel
+  // at 806 of 9770; keeping one vertex per face, 80 and 151.
+  for(const char* name : {"knot1.off", "camel.off"}) {
+    const Surface_mesh input = read_data_mesh<Surface_mesh>(name);
+    const std::size_t n = num_vertices(input);
+    const Run one = approximate_with(input, params::target_number_of_vertices(n / 100));
+    const Run three = approximate_with(input, params::target_number_of_vertices(3 * n / 100));
+    INFO(name << ": " << one.output.anchors.size() << " vertices at " << n / 100 << ", "
+              << three.output.anchors.size() << " at " << 3 * n / 100);
+    CHECK(one.output.anchors.size() <= 3 * n / 100);
+    CHECK(one.output.anchors.size() <= three.output.anchors.size());
+    check_output(input, one.output, PMP::does_self_intersect(input));
+  }
+}
+
 TEST_CASE("The error-driven mode is closer to the input than the paper's at the same count",
           "[approximation][error_driven]")
 {

@@ -3,6 +3,7 @@
 #include "test_meshes.h"
 
 #include <CGAL/Gaussian_sphere_sampling/internal/classify_working_mesh.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/complete_by_quadrics.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/partition_faces.h>
 
@@ -390,4 +391,65 @@ TEST_CASE("Input surface: a face across a thin part points against the other she
   // a face lying on the top sheet, and the same face reversed
   CHECK_FALSE(surface.points_against(w, vertex_at(4, 4, t), vertex_at(6, 4, t), vertex_at(6, 6, t)));
   CHECK(surface.points_against(w, vertex_at(4, 4, t), vertex_at(6, 6, t), vertex_at(6, 4, t)));
+}
+
+TEST_CASE("Quadric collapses: each vertex moves to its cell's vertex of least error", "[stages][error_driven]")
+{
+  const Surface_mesh fandisk = read_data_mesh<Surface_mesh>("fandisk.off");
+  GSS::internal::Working_mesh<Point_3> w;
+  std::vector<SM_vertex> input;
+  GSS::internal::make_working_mesh(fandisk, get(CGAL::vertex_point, fandisk), w, input);
+  const std::vector<Point_3> points = w.point;
+  std::vector<GSS::internal::Quadric> cells = GSS::internal::vertex_quadrics(w);
+  GSS::internal::Collapse_bounds bounds;
+  bounds.max_reference_deviation_degrees = 45;
+  GSS::internal::Collapse_engine<Point_3> engine(w, bounds);
+  GSS::internal::Completion_settings settings;
+  settings.target_vertices = 200;
+  const std::vector<char> locked(w.number_of_vertices(), 0);
+  const auto stats = GSS::internal::collapse_by_quadrics(engine, cells, locked, settings);
+  REQUIRE(stats.vertices == 200);
+  const std::size_t faces_before = w.number_of_faces() - std::count(w.face_removed.begin(), w.face_removed.end(), 1);
+  std::vector<Index> live;
+  std::vector<double> cost;
+  for(Index v = 0; v < w.number_of_vertices(); ++v)
+    if(w.vertex_corner[v] != GSS::internal::nil) {
+      live.push_back(v);
+      cost.push_back(GSS::internal::quadric_cost(cells[v], w.point[v]));
+    }
+  const std::size_t moved = GSS::internal::move_to_best_cell_vertices(engine, cells, [](Index) { return true; });
+  INFO(moved << " of 200 vertices moved");
+  CHECK(moved > 0);
+  CHECK(moved < 200);
+  const std::vector<Index>& into = engine.collapsed_into();
+  std::size_t seen_moves = 0;
+  for(std::size_t k = 0; k < live.size(); ++k) {
+    const Index u = live[k];
+    if(w.vertex_corner[u] != GSS::internal::nil)
+      continue;  // stayed
+    // moved to a vertex of its cell, which is live now, at a lower error
+    const Index to = into[u];
+    REQUIRE(to != GSS::internal::nil);
+    CHECK(w.vertex_corner[to] != GSS::internal::nil);
+    CHECK(GSS::internal::quadric_cost(cells[u], w.point[to]) < cost[k]);
+    ++seen_moves;
+  }
+  CHECK(seen_moves == moved);
+  // every removed vertex still leads to a live one, without a cycle
+  for(Index v = 0; v < w.number_of_vertices(); ++v) {
+    Index r = v;
+    std::size_t steps = 0;
+    while(into[r] != GSS::internal::nil && steps <= w.number_of_vertices()) {
+      r = into[r];
+      ++steps;
+    }
+    CHECK(w.vertex_corner[r] != GSS::internal::nil);
+  }
+  // the same surface's connectivity, on input vertices with their points
+  w.compact();
+  CHECK(w.number_of_vertices() == 200);
+  CHECK(w.number_of_faces() == faces_before);
+  CHECK(GSS::internal::has_consistent_faces(w));
+  for(Index v = 0; v < w.number_of_vertices(); ++v)
+    CHECK(w.point[v] == points[w.input[v]]);
 }

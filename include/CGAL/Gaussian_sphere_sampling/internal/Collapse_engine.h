@@ -250,6 +250,35 @@ public:
     return true;
   }
 
+  // The move of the live vertex u onto w, a vertex that a collapse removed
+  // (most often into u): the faces around u take w in u's place, with w's
+  // point, so that the vertices stay input vertices; w is then the vertex
+  // that u and the vertices collapsed into it went to. Geometrically a
+  // collapse u -> w that removes no face, and tested as one; the topology
+  // does not change.
+  bool try_move(Index u, Index w)
+  {
+    CGAL_precondition(m_.vertex_corner[u] != nil && m_.vertex_corner[w] == nil);
+    Edge_faces e;
+    e.v = u;
+    e.u = w;
+    ring_.clear();
+    m_.for_each_corner_around(u, [&](Index c) { ring_.push_back(c); });
+    if(!is_collapse_geometrically_valid(e))
+      return false;
+    for(Index c : ring_) {
+      m_.corner_vertex[c] = w;
+      changed_[face_of(c)] = 1;
+    }
+    m_.vertex_corner[w] = m_.vertex_corner[u];
+    m_.vertex_corner[u] = nil;
+    // The vertices whose chain ran through w stop at it; the others reach it
+    // through u.
+    collapsed_into_[w] = nil;
+    collapsed_into_[u] = w;
+    return true;
+  }
+
   // The collapse itself, after edge_faces(v, u). The two edges of each
   // collapsed face merge into one: a feature edge if either was.
   void collapse(const Edge_faces& e)

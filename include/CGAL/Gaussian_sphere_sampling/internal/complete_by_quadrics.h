@@ -162,6 +162,7 @@ struct Completion_settings
 struct Completion_statistics
 {
   std::size_t collapses = 0;
+  std::size_t moved = 0;           // by move_to_best_cell_vertices()
   std::size_t vertices = 0;        // after the completion
   std::size_t repair_rounds = 0;
   bool target_reached = true;
@@ -178,9 +179,11 @@ enum Lock : char { unlocked = 0, in_skeleton = 1, kept_by_repair = 2 };
 // quadric_error() is within settings.max_error; with
 // settings.release_skeleton, a stop above the target unlocks the skeleton
 // (not the vertices kept by the repair) and the collapses go on.
-// Works on m in place and does not compact it.
+// Works on m in place and does not compact it; q, the vertices' quadrics,
+// becomes that of the cells (each live vertex's, gathered from the vertices
+// collapsed into it).
 template <typename Point>
-Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::vector<Quadric> q,
+Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::vector<Quadric>& q,
                                            const std::vector<char>& locked, const Completion_settings& settings)
 {
   Working_mesh<Point>& m = engine.mesh();
@@ -355,12 +358,73 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
   return stats;
 }
 
+// After the collapses, each output vertex stands for a cell: itself and the
+// input vertices collapsed into it, directly or not, whose quadrics its own
+// has gathered. The collapses kept the endpoint of each edge that the order
+// reached first, not the cell's best; as Garland and Heckbert place a vertex
+// at the minimum of its quadric, each vertex off the boundary that `movable`
+// allows moves to the vertex of its cell where the cell's quadric is least,
+// or to the next best ones if the engine's predicates refuse it (at most
+// `tries` of them), so that the output vertices stay input vertices. One pass
+// in the vertices' order; q holds the cells' quadrics (as
+// collapse_by_quadrics() leaves them). Returns the number of vertices moved.
+// Measured on CGAL's 11 meshes at the targets of levels 2 and 3 and of 1, 3
+// and 10 % (49 outputs of the same count with and without, flips after
+// both): Hausdorff distance lower in 15, higher in 6 (by up to 1.34x,
+// triceratops at 85 vertices), 0.97x in geometric mean; mean distance 0.97x;
+// median Hausdorff distance over Garland and Heckbert's 1.45 -> 1.27, over
+// meshoptimizer's 0.95 -> 0.96 (its geometric mean 0.94 -> 0.92).
+template <typename Point, typename Movable>
+std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const std::vector<Quadric>& q,
+                                       const Movable& movable, std::size_t tries = 3)
+{
+  const Working_mesh<Point>& m = engine.mesh();
+  const std::size_t n = m.number_of_vertices();
+  // The cells as lists, by the live vertex they end in.
+  std::vector<Index> root(n, nil), head(n, nil), next(n, nil);
+  const std::vector<Index>& into = engine.collapsed_into();
+  for(Index v = 0; v < n; ++v) {
+    if(m.vertex_corner[v] != nil || into[v] == nil)
+      continue;
+    Index r = v;
+    while(into[r] != nil && root[r] == nil)
+      r = into[r];
+    if(root[r] != nil)
+      r = root[r];
+    for(Index x = v; x != r && root[x] == nil; x = into[x])
+      root[x] = r;  // the chain, compressed
+    next[v] = head[r];
+    head[r] = v;
+  }
+  std::size_t moved = 0;
+  std::vector<std::pair<double, Index>> candidates;
+  for(Index u = 0; u < n; ++u) {
+    if(head[u] == nil || m.vertex_corner[u] == nil || !movable(u) || m.is_border_vertex(u))
+      continue;
+    const double here = quadric_cost(q[u], m.point[u]);
+    candidates.clear();
+    for(Index w = head[u]; w != nil; w = next[w]) {
+      const double cost = quadric_cost(q[u], m.point[w]);
+      if(cost < here)
+        candidates.emplace_back(cost, w);
+    }
+    const std::size_t k = (std::min)(tries, candidates.size());
+    std::partial_sort(candidates.begin(), candidates.begin() + k, candidates.end());
+    for(std::size_t i = 0; i < k; ++i)
+      if(engine.try_move(u, candidates[i].second)) {
+        ++moved;
+        break;
+      }
+  }
+  return moved;
+}
+
 // The whole error-driven pass on m, the input working mesh, with the
-// skeleton's vertices in `locked`: collapses, then, where the result
-// intersects itself, the cells of the faces involved are kept, and where a
-// face points against `surface` (the input; no test when null) the vertex of
-// their cells nearest to it, and the collapses are redone from the input;
-// compacts m at the end.
+// skeleton's vertices in `locked`: collapses and moves, then, where two faces
+// of the result intersect or one points against `surface` (the input; no
+// such test when null), the vertex of the cells of its corners nearest to the
+// face is kept, and the collapses are redone from the input; compacts m at
+// the end.
 template <typename ConcurrencyTag, typename Point>
 Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<char> locked,
                                            const Completion_settings& settings,
@@ -376,23 +440,29 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
   // may be released, which must not release those.
   const char repair_mark = settings.release_skeleton ? kept_by_repair : in_skeleton;
   double seconds_collapses = 0;
-  // A face against the input surface (Input_surface.h) keeps one vertex
-  // under it, not the cells of its corners: these are large after quadric
-  // collapses, and keeping them held triceratops to 28 vertices at 1604.
-  // Measured on fandisk, triceratops, elephant and armadillo at the targets
-  // of levels 1 to 3 and of 1, 3 and 10 % (24 outputs): faces against the
-  // input in 12 of 24 outputs before, none after; the counts unchanged but
-  // triceratops at 1 % (36 -> 57 vertices) and elephant at 1 and 3 % (54 and
-  // 83 -> 96), where the kept vertices leave no valid collapse.
+  // A face against the input surface (Input_surface.h) or across another
+  // keeps one vertex under it, not the cells of its corners: these are large
+  // after quadric collapses, and keeping them held triceratops to 28 vertices
+  // at 1604 (faces against the input) and knot1 to 32 vertices at 2480, more
+  // than at 96 (intersections). With the vertex, on CGAL's 11 meshes at the
+  // targets of levels 2 and 3 and of 1, 3 and 10 % (with the moves below):
+  // knot1 at 32 gives 80 vertices, camel at 98 gives 151 (from 806),
+  // triceratops at 28 gives 43 (from 57); no output intersects itself more
+  // than its input or has a face against the input.
   const std::size_t rounds = contract_without_new_intersections<ConcurrencyTag>(
     m, locked, bounds, surface,
     [&](Collapse_engine<Point>& engine) {
       timer.reset();
       timer.start();
-      stats = collapse_by_quadrics(engine, q, locked, settings);
+      std::vector<Quadric> cells = q;
+      stats = collapse_by_quadrics(engine, cells, locked, settings);
+      const bool released = stats.skeleton_released;
+      stats.moved = move_to_best_cell_vertices(engine, cells, [&](Index v) {
+        return locked[v] == unlocked || (released && locked[v] == in_skeleton);
+      });
       seconds_collapses += timer.time();
     },
-    seconds_repair, repair_mark, Against_input_repair::keep_nearest_vertex);
+    seconds_repair, repair_mark, Repair_unit::nearest_vertex);
   stats.seconds_collapses = seconds_collapses;
   stats.repair_rounds = rounds;
   stats.seconds_repair = seconds_repair;

@@ -14,7 +14,8 @@
 // only which of them are joined, so a flip that brings the surface closer to
 // the input it covers is a free gain. The input is sampled at its vertices and
 // face centroids; each sample is given to one output face, the nearest among
-// the faces around the output vertex nearest to it along the input's edges. A
+// the faces around the output vertex nearest to it along the input's edges
+// (and the farthest sample of each face to the nearest face in space). A
 // flip is made when the samples of its two faces get a lower sum of distances
 // and no higher maximum, and its new diagonal is no farther from the input,
 // until no flip improves.
@@ -23,6 +24,7 @@
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FLIP_EDGES_H
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Face_grid.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Vec3.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
@@ -307,6 +309,72 @@ private:
     for(Index i = 0; i < n + faces; ++i)
       if(chosen[i] != nil)
         face_points_[chosen[i]].push_back(i);
+    verify_maxima();
+  }
+
+  // Where the input's edges lead a sample to an output vertex away from it
+  // (long thin input faces, as fandisk's), the rings miss its nearest face,
+  // and its distance is too large. The largest distance of each face is what
+  // a flip may not raise: too large, it let flips take the other samples of
+  // the face as far (fandisk at 10 % of its vertices: Hausdorff 0.14 -> 1.06 %
+  // of the diagonal, after moves that changed which samples go where). So
+  // the farthest sample of each face is searched for in space, within its
+  // distance, and goes to the nearest face found (the lowest numbered among
+  // the nearest; the face stays on a tie), until the farthest one of each
+  // face is where it belongs. On the subdivided bunny (1.2 million faces,
+  // level 2) this costs about 0.15 s of a 3.5 s call; a search for every
+  // sample found 3 % of them nearer elsewhere and added 5 s.
+  void verify_maxima()
+  {
+    const Face_grid<Point> grid(m_);
+    std::vector<char> moved(distance_.size(), 0);
+    std::vector<double> local;
+    for(Index f = 0; f < m_.number_of_faces(); ++f) {
+      std::vector<Index>& points = face_points_[f];
+      bool any_moved = false;
+      // The distances read once, in order: a face may lose many samples, and
+      // each loss makes a new search for the farthest.
+      local.clear();
+      for(Index k : points)
+        local.push_back(distance_[k]);
+      for(;;) {
+        // the farthest sample still here, the first of the list among equals
+        std::size_t at = 0;
+        for(std::size_t k = 1; k < local.size(); ++k)
+          if(local[k] > local[at])
+            at = k;
+        if(local.empty() || local[at] < 0)
+          break;
+        const Index i = points[at];
+        local[at] = -1;  // taken
+        double best = distance_[i];
+        Index g = f;
+        grid.for_each_face_near(sample(i), best, [&](Index h) {
+          if(h == f)
+            return;
+          const double d = distance_to_face(i, h);
+          if(d < best || (d == best && g != f && h < g)) {
+            best = d;
+            g = h;
+          }
+        });
+        if(g == f)
+          break;
+        // The face it goes to has its farthest sample where it belongs
+        // already, or it is checked later: this one is at its nearest face.
+        distance_[i] = best;
+        face_points_[g].push_back(i);
+        moved[i] = 1;
+        any_moved = true;
+      }
+      if(any_moved)
+        points.erase(std::remove_if(points.begin(), points.end(), [&](Index i) {
+          if(!moved[i])
+            return false;
+          moved[i] = 0;
+          return true;
+        }), points.end());
+    }
   }
 
   // The distance from p to the input faces around the input vertices of

@@ -91,7 +91,8 @@ bool faces_intersect(const Working_mesh<Point>& w, Index f, Index g)
 constexpr std::ptrdiff_t box_cutoff = 1000;
 
 // The vertices of the faces that intersect, where at least one of the two
-// faces is changed (changed(f), for a face f of w).
+// faces is changed (changed(f), for a face f of w), three by three, face by
+// face.
 template <typename ConcurrencyTag, typename Point, typename Changed>
 std::vector<Index> vertices_of_new_intersections(const Working_mesh<Point>& w, const Changed& changed_face)
 {
@@ -112,10 +113,9 @@ std::vector<Index> vertices_of_new_intersections(const Working_mesh<Point>& w, c
     // A pair of two changed faces comes twice: keep one.
     if(f == g || (changed_face(g) && g < f) || !faces_intersect(w, f, g))
       return;
-    for(Index k = 0; k < 3; ++k) {
-      result.push_back(w.corner_vertex[3 * f + k]);
-      result.push_back(w.corner_vertex[3 * g + k]);
-    }
+    // face by face, as keep_nearest_of_cells() reads them
+    result.insert(result.end(), &w.corner_vertex[3 * f], &w.corner_vertex[3 * f] + 3);
+    result.insert(result.end(), &w.corner_vertex[3 * g], &w.corner_vertex[3 * g] + 3);
   };
   if(!changed.empty())
     CGAL::box_intersection_d(changed.begin(), changed.end(), all.begin(), all.end(), report, box_cutoff);
@@ -192,7 +192,9 @@ std::size_t keep_nearest_of_cells(const Working_mesh<Point>& w, const std::vecto
   std::vector<double> least(faces, (std::numeric_limits<double>::infinity)());
   std::vector<Index> nearest(faces, nil);
   for(Index v = 0; v < keep.size(); ++v) {
-    if(keep[v] >= mark)
+    // A corner itself is no candidate: it is in the result already, and
+    // keeping it would redo the same collapses.
+    if(keep[v] >= mark || collapsed_into[v] == nil)
       continue;
     Index r = v;
     while(collapsed_into[r] != nil)
@@ -242,51 +244,50 @@ struct Working_mesh_connectivity
   }
 };
 
-// How the repair loop keeps vertices where a face points against the input:
-// the cells of its corners, or their vertex nearest to it alone. The
-// paper's contraction keeps cells, its policy's unit; the quadric collapses
-// keep the vertex, their cells being large (keeping the cells of such faces,
-// triceratops to 28 vertices stopped at 1604), and the other collapses reach
-// the target all the same.
-enum class Against_input_repair { keep_cells, keep_nearest_vertex };
+// What the repair loop keeps of a face that intersects another or points
+// against the input: the cells of its corners (the paper's contraction, whose
+// unit the cell is), or the vertex of those cells nearest to the face (the
+// quadric collapses, whose cells are large: keeping the cells of the faces
+// against the input held triceratops to 28 vertices at 1604, and those of the
+// intersecting faces knot1 to 32 vertices at 2480, more than at 96).
+enum class Repair_unit { cells, nearest_vertex };
 
 // The repair loop of both ordering policies: runs `contract(engine)` on w,
 // then tests the faces it changed; where two intersect, or where one points
 // against the input surface under it (`surface`, the input; no such test
-// when null), the cells of their corners are kept (marked in `keep` with
-// `mark`, the policy's anchors or locked vertices; for a face against the
-// input, as `repair` says) and the contraction is redone from w as it was,
-// until no such face is left or no vertex is left to keep (the input itself
-// intersects there). `contract` changes w only through the engine's
+// when null), what `repair` says is kept (marked in `keep` with `mark`, the
+// policy's anchors or locked vertices) and the contraction is redone from w
+// as it was, until no such face is left or no vertex is left to keep (the
+// input itself intersects there). `contract` changes w only through the engine's
 // collapses. Returns the number of rounds that found such faces;
 // `seconds_test` receives the time of the tests.
 template <typename ConcurrencyTag, typename Point, typename Contract>
 std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vector<char>& keep,
                                                const Collapse_bounds& bounds, const Input_surface<Point>* surface,
                                                const Contract& contract, double& seconds_test, char mark = 1,
-                                               Against_input_repair repair = Against_input_repair::keep_cells)
+                                               Repair_unit repair = Repair_unit::cells)
 {
   const Working_mesh_connectivity<Point> before(w);
   std::size_t rounds = 0;
   CGAL::Real_timer timer;
   // The engine tests the faces it makes against the input only in the
   // paper's contraction, whose faces stray from their reference normals.
-  const Input_surface<Point>* engine_surface = repair == Against_input_repair::keep_cells ? surface : nullptr;
-  std::vector<Index> against;
+  const Input_surface<Point>* engine_surface = repair == Repair_unit::cells ? surface : nullptr;
   for(;;) {
     Collapse_engine<Point> engine(w, bounds, engine_surface);
     contract(engine);
     timer.start();
     std::vector<Index> corners = vertices_of_new_intersections<ConcurrencyTag>(engine);
-    against.clear();
     if(surface != nullptr)
-      add_vertices_of_faces_against_input(engine, *surface,
-                                          repair == Against_input_repair::keep_cells ? corners : against);
-    std::size_t added = corners.empty() ? 0 : keep_cells(engine.collapsed_into(), corners, keep, mark);
-    if(!against.empty())
-      added += keep_nearest_of_cells(w, engine.collapsed_into(), against, keep, mark);
+      add_vertices_of_faces_against_input(engine, *surface, corners);
+    const bool found = !corners.empty();
+    std::size_t added = 0;
+    if(found)
+      added = repair == Repair_unit::nearest_vertex
+                ? keep_nearest_of_cells(w, engine.collapsed_into(), corners, keep, mark)
+                : keep_cells(engine.collapsed_into(), corners, keep, mark);
     timer.stop();
-    if(corners.empty() && against.empty())
+    if(!found)
       break;
     ++rounds;
     if(added == 0)
