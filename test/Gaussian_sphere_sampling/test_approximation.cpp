@@ -661,7 +661,7 @@ TEST_CASE("The error-driven mode's repair keeps a vertex per bad face, not its c
   // At 1 % of their vertices, the outputs of knot1 and camel intersect
   // themselves before the repair. Keeping the cells of the faces involved,
   // knot1 stopped at 2480 of its 3200 vertices (more than at 3 %) and camel
-  // at 806 of 9770; keeping one vertex per face, 80 and 151.
+  // at 806 of 9770; keeping one vertex per face, 85 and 160.
   for(const char* name : {"knot1.off", "camel.off"}) {
     const Surface_mesh input = read_data_mesh<Surface_mesh>(name);
     const std::size_t n = num_vertices(input);

@@ -15,7 +15,9 @@
 // Surface_mesh_simplification, whether a collapse may be made is two named
 // predicates, and the order in which collapses are tried is the caller's
 // policy (contract_partitions.h for the paper's flooding order,
-// complete_by_quadrics.h for the error-driven order).
+// complete_by_quadrics.h for the error-driven order). The error-driven mode
+// also moves a vertex onto one that was collapsed into it, tested by the same
+// geometric predicate.
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COLLAPSE_ENGINE_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COLLAPSE_ENGINE_H

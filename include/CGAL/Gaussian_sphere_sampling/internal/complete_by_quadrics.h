@@ -20,6 +20,8 @@
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_COMPLETE_BY_QUADRICS_H
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Vec3.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Vertex_heap.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/repair_self_intersections.h>
@@ -370,10 +372,9 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
 // collapse_by_quadrics() leaves them). Returns the number of vertices moved.
 // Measured on CGAL's 11 meshes at the targets of levels 2 and 3 and of 1, 3
 // and 10 % (49 outputs of the same count with and without, flips after
-// both): Hausdorff distance lower in 15, higher in 6 (by up to 1.34x,
-// triceratops at 85 vertices), 0.97x in geometric mean; mean distance 0.97x;
-// median Hausdorff distance over Garland and Heckbert's 1.45 -> 1.27, over
-// meshoptimizer's 0.95 -> 0.96 (its geometric mean 0.94 -> 0.92).
+// both): Hausdorff distance lower in 17, higher in 2 (by at most 1.04x),
+// 0.965x in geometric mean; mean distance 0.96x; median Hausdorff distance
+// over meshoptimizer's 0.95 -> 0.90, over Garland and Heckbert's 1.45 -> 1.24.
 template <typename Point, typename Movable>
 std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const std::vector<Quadric>& q,
                                        const Movable& movable, std::size_t tries = 3)
@@ -398,6 +399,22 @@ std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const std
   }
   std::size_t moved = 0;
   std::vector<std::pair<double, Index>> candidates;
+  std::vector<std::array<Index, 2>> ring;  // the other two corners of each face at u
+  // The largest distance from the vertices of u's cell (u among them) to the
+  // faces at u, were u at x.
+  auto farthest = [&](Index u, const Vec3& x) {
+    auto distance = [&](Index v) {
+      const Vec3 p = to_vec3(m.point[v]);
+      double nearest = (std::numeric_limits<double>::infinity)();
+      for(const auto& r : ring)
+        nearest = (std::min)(nearest, point_triangle_distance(p, x, to_vec3(m.point[r[0]]), to_vec3(m.point[r[1]])));
+      return nearest;
+    };
+    double largest = distance(u);
+    for(Index v = head[u]; v != nil; v = next[v])
+      largest = (std::max)(largest, distance(v));
+    return largest;
+  };
   for(Index u = 0; u < n; ++u) {
     if(head[u] == nil || m.vertex_corner[u] == nil || !movable(u) || m.is_border_vertex(u))
       continue;
@@ -409,12 +426,27 @@ std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const std
         candidates.emplace_back(cost, w);
     }
     const std::size_t k = (std::min)(tries, candidates.size());
+    if(k == 0)
+      continue;
     std::partial_sort(candidates.begin(), candidates.begin() + k, candidates.end());
-    for(std::size_t i = 0; i < k; ++i)
-      if(engine.try_move(u, candidates[i].second)) {
+    ring.clear();
+    m.for_each_corner_around(u, [&](Index c) { ring.push_back({{m.target(c), m.vertex(prev_corner(c))}}); });
+    // The quadric's least is where the planes of the cell are nearest on the
+    // whole, not where its farthest vertex is: on a cell that spans a leg of
+    // elephant at 1 % of its vertices, it lies on the leg's side and the move
+    // cut the leg's tip off (Hausdorff distance 6.5 -> 15.3 % of the
+    // diagonal). So no move takes the faces at u farther from the farthest
+    // vertex of u's cell. (The same test on the cells of u's neighbours too,
+    // whose vertices the faces at u also cover, measured worse: Hausdorff
+    // distance higher in 12 of 51 outputs, lower in 5.)
+    const double before = farthest(u, to_vec3(m.point[u]));
+    for(std::size_t i = 0; i < k; ++i) {
+      const Index w = candidates[i].second;
+      if(farthest(u, to_vec3(m.point[w])) <= before && engine.try_move(u, w)) {
         ++moved;
         break;
       }
+    }
   }
   return moved;
 }
@@ -446,8 +478,8 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
   // at 1604 (faces against the input) and knot1 to 32 vertices at 2480, more
   // than at 96 (intersections). With the vertex, on CGAL's 11 meshes at the
   // targets of levels 2 and 3 and of 1, 3 and 10 % (with the moves below):
-  // knot1 at 32 gives 80 vertices, camel at 98 gives 151 (from 806),
-  // triceratops at 28 gives 43 (from 57); no output intersects itself more
+  // knot1 at 32 gives 85 vertices, camel at 98 gives 147 (from 806),
+  // triceratops at 28 gives 49 (from 57); no output intersects itself more
   // than its input or has a face against the input.
   const std::size_t rounds = contract_without_new_intersections<ConcurrencyTag>(
     m, locked, bounds, surface,
