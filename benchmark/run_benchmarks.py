@@ -81,7 +81,7 @@ ERROR_DRIVEN = Error_driven(["L1", "L2", "L3", "L4", "1%", "3%", "10%"], ["0.3",
 
 class Mode:
     def __init__(self, meshes, levels, paper_meshes, deviations, vsa_tries, scaled, process_meshes,
-                 programs, pictures, seeds, error_driven):
+                 programs, pictures, seeds, error_driven, methods=None):
         self.meshes = meshes                  # CGAL's meshes, every method at every level
         self.levels = levels
         self.paper_meshes = paper_meshes      # Figures 8 (over the seeds), 9 and 10 on these
@@ -93,6 +93,7 @@ class Mode:
         self.pictures = pictures
         self.seeds = seeds                    # further random seeds of ours on the paper meshes (Figure 8)
         self.error_driven = error_driven      # on self.meshes, when the build has the mode
+        self.methods = methods                # the peers of the levels study (None: all of them)
 
 
 # The 1.2 million face bunny of the time summary and the parallel run.
@@ -116,6 +117,13 @@ MODES = {
                   Scaled("bunny00", 2, "gh,lt,meshopt,openmesh", "2,3", "", "3", "1%", "meshopt"),
                   Scaled("bunny00", 3, "gh,lt,meshopt,openmesh", "2", "3", "", "", "")],
                  ALL_MESHES + SCALING, True, True, [1, 2, 3, 4], ERROR_DRIVEN),
+    # The error-driven mode on all of CGAL's meshes against meshoptimizer and
+    # Garland-Heckbert, the accuracy targets' measure, in minutes instead of
+    # the full mode's hour: the targets of levels 2 and 3 and 1, 3 and 10 %
+    # of the input's vertices; the levels study (which gives the counts of
+    # levels 2 and 3) with meshoptimizer only.
+    "error-driven": Mode(ALL_MESHES, [2, 3], [], [], 1, [], [], False, False, [],
+                         Error_driven(["L2", "L3", "1%", "3%", "10%"], [], [], "gh,meshopt"), methods=["meshopt"]),
 }
 
 
@@ -203,6 +211,8 @@ def measure_meshes(args, mode, can, out, work):
                    "--vsa-tries", str(mode.vsa_tries), "--outputs", os.path.join(work, "outputs")]
         if "--levels" not in extra:
             command += ["--levels", ",".join(str(l) for l in mode.levels)]
+            if mode.methods is not None:
+                command += ["--methods", ",".join(mode.methods)]
         try:
             run(command + extra)
         except subprocess.CalledProcessError as e:
@@ -927,7 +937,9 @@ def error_driven_section(rows):
                 "`max_error` and `flip_edges`)."), []
     md, headline = [], []
     body = []
-    classes = [("paper-mode counts (L1-L4)", lambda r: r["setting"].startswith("L")),
+    levels = sorted({r["setting"] for r in rows if r["study"] == "target" and r["setting"].startswith("L")})
+    level_names = f"{levels[0]}-{levels[-1]}" if levels else "-"
+    classes = [(f"paper-mode counts ({level_names})", lambda r: r["setting"].startswith("L")),
                ("1, 3, 10 % of the input's vertices", lambda r: r["setting"].endswith("%")),
                ("all", lambda r: True)]
     for name, keep in classes:
@@ -942,8 +954,8 @@ def error_driven_section(rows):
                 headline.append(f"error-driven, CGAL's meshes: median Hausdorff ours / {peer} {median(c.hausdorff)}, "
                                 f"mean distance ours / {peer} {median(c.mean)}, ours lower / tie / {peer} lower "
                                 f"{c.wins} / {c.ties} / {c.losses}")
-    md.append("`target_number_of_vertices` at our paper-mode counts of levels 1-4 and at 1, 3 and 10 % of the input's "
-              "vertices, on CGAL's meshes; each peer driven to the vertex count ours reached:\n\n" + table(
+    md.append(f"`target_number_of_vertices` at our paper-mode counts of levels {level_names.replace('L', '')} and at "
+              "1, 3 and 10 % of the input's vertices, on CGAL's meshes; each peer driven to the vertex count ours reached:\n\n" + table(
                   ["targets", "peer", "pairs", "left out", "Hausdorff ours / peer: median",
                    "mean distance ours / peer: median", "ours lower", "tie", "peer lower", "seconds ours / peer"],
                   [":---", ":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:"], body))
@@ -1122,7 +1134,8 @@ def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports
 
 def expected_runs(mode, can):
     """(mesh, study, setting, methods, seed) that the mode measures with what the build can."""
-    runs = [(mesh, "levels", str(level), METHODS, 0) for mesh in mode.meshes for level in mode.levels]
+    peers = METHODS if mode.methods is None else ["ours"] + mode.methods
+    runs = [(mesh, "levels", str(level), peers, 0) for mesh in mode.meshes for level in mode.levels]
     runs += [(mesh, "seeds", str(level), ["ours"], seed) for mesh in mode.paper_meshes for seed in mode.seeds
              for level in FIGURE_8_LEVELS]
     for sc in mode.scaled:
