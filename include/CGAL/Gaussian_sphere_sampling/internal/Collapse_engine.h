@@ -101,6 +101,25 @@ public:
   const Working_mesh<Point>& mesh() const { return m_; }
   // The vertex each removed vertex was collapsed into; nil for the others.
   const std::vector<Index>& collapsed_into() const { return collapsed_into_; }
+  // The cell of each vertex: the vertex that it went to in the end, through
+  // collapsed_into(), a live one (itself for a vertex never removed). Linear,
+  // each chain walked once.
+  std::vector<Index> cell_roots() const
+  {
+    const std::size_t n = collapsed_into_.size();
+    std::vector<Index> root(n, nil);
+    for(Index v = 0; v < n; ++v) {
+      Index r = v;
+      while(root[r] == nil && collapsed_into_[r] != nil)
+        r = collapsed_into_[r];
+      if(root[r] == nil)
+        root[r] = r;
+      r = root[r];
+      for(Index x = v; root[x] == nil; x = collapsed_into_[x])
+        root[x] = r;
+    }
+    return root;
+  }
   // Faces whose vertices a collapse changed.
   bool changed(Index f) const { return changed_[f] != 0; }
   std::size_t collapses() const { return collapses_; }

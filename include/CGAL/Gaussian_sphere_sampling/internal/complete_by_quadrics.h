@@ -382,24 +382,16 @@ std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const std
   const Working_mesh<Point>& m = engine.mesh();
   const std::size_t n = m.number_of_vertices();
   // The cells as lists, by the live vertex they end in.
-  std::vector<Index> root(n, nil), head(n, nil), next(n, nil);
-  const std::vector<Index>& into = engine.collapsed_into();
-  for(Index v = 0; v < n; ++v) {
-    if(m.vertex_corner[v] != nil || into[v] == nil)
-      continue;
-    Index r = v;
-    while(into[r] != nil && root[r] == nil)
-      r = into[r];
-    if(root[r] != nil)
-      r = root[r];
-    for(Index x = v; x != r && root[x] == nil; x = into[x])
-      root[x] = r;  // the chain, compressed
-    next[v] = head[r];
-    head[r] = v;
-  }
+  const std::vector<Index> cell = engine.cell_roots();
+  std::vector<Index> head(n, nil), next(n, nil);
+  for(Index v = 0; v < n; ++v)
+    if(cell[v] != v) {
+      next[v] = head[cell[v]];
+      head[cell[v]] = v;
+    }
   std::size_t moved = 0;
   std::vector<std::pair<double, Index>> candidates;
-  std::vector<std::array<Index, 2>> ring;  // the other two corners of each face at u
+  std::vector<std::array<Vec3, 2>> ring;  // the points of the other two corners of each face at u
   // The largest distance from the vertices of u's cell (u among them) to the
   // faces at u, were u at x.
   auto farthest = [&](Index u, const Vec3& x) {
@@ -407,7 +399,7 @@ std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const std
       const Vec3 p = to_vec3(m.point[v]);
       double nearest = (std::numeric_limits<double>::infinity)();
       for(const auto& r : ring)
-        nearest = (std::min)(nearest, point_triangle_distance(p, x, to_vec3(m.point[r[0]]), to_vec3(m.point[r[1]])));
+        nearest = (std::min)(nearest, point_triangle_distance(p, x, r[0], r[1]));
       return nearest;
     };
     double largest = distance(u);
@@ -430,7 +422,9 @@ std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const std
       continue;
     std::partial_sort(candidates.begin(), candidates.begin() + k, candidates.end());
     ring.clear();
-    m.for_each_corner_around(u, [&](Index c) { ring.push_back({{m.target(c), m.vertex(prev_corner(c))}}); });
+    m.for_each_corner_around(u, [&](Index c) {
+      ring.push_back({{to_vec3(m.point[m.target(c)]), to_vec3(m.point[m.vertex(prev_corner(c))])}});
+    });
     // The quadric's least is where the planes of the cell are nearest on the
     // whole, not where its farthest vertex is: on a cell that spans a leg of
     // elephant at 1 % of its vertices, it lies on the leg's side and the move

@@ -148,9 +148,10 @@ void add_vertices_of_faces_against_input(const Collapse_engine<Point>& engine, c
 }
 
 // Marks as anchors (with `mark`) every vertex of the cells of `corners` (the
-// vertices that were collapsed into them, directly or not) whose mark is
-// lower. Returns how many were marked.
-inline std::size_t keep_cells(const std::vector<Index>& collapsed_into, const std::vector<Index>& corners,
+// vertices that were collapsed into them, directly or not: `cell`, as
+// Collapse_engine::cell_roots() gives it) whose mark is lower. Returns how
+// many were marked.
+inline std::size_t keep_cells(const std::vector<Index>& cell, const std::vector<Index>& corners,
                               std::vector<char>& is_anchor, char mark = 1)
 {
   std::vector<char> corner(is_anchor.size(), 0);
@@ -158,10 +159,7 @@ inline std::size_t keep_cells(const std::vector<Index>& collapsed_into, const st
     corner[v] = 1;
   std::size_t added = 0;
   for(Index v = 0; v < is_anchor.size(); ++v) {
-    Index r = v;
-    while(collapsed_into[r] != nil)
-      r = collapsed_into[r];
-    if(corner[r] && is_anchor[v] < mark) {
+    if(corner[cell[v]] && is_anchor[v] < mark) {
       is_anchor[v] = mark;
       ++added;
     }
@@ -174,7 +172,7 @@ inline std::size_t keep_cells(const std::vector<Index>& collapsed_into, const st
 // its centroid among those whose mark is lower: the input vertex that,
 // kept, splits the face where it strays most. Returns how many were marked.
 template <typename Point>
-std::size_t keep_nearest_of_cells(const Working_mesh<Point>& w, const std::vector<Index>& collapsed_into,
+std::size_t keep_nearest_of_cells(const Working_mesh<Point>& w, const std::vector<Index>& cell,
                                   const std::vector<Index>& corners, std::vector<char>& keep, char mark)
 {
   const std::size_t faces = corners.size() / 3;
@@ -194,11 +192,9 @@ std::size_t keep_nearest_of_cells(const Working_mesh<Point>& w, const std::vecto
   for(Index v = 0; v < keep.size(); ++v) {
     // A corner itself is no candidate: it is in the result already, and
     // keeping it would redo the same collapses.
-    if(keep[v] >= mark || collapsed_into[v] == nil)
+    const Index r = cell[v];
+    if(keep[v] >= mark || r == v)
       continue;
-    Index r = v;
-    while(collapsed_into[r] != nil)
-      r = collapsed_into[r];
     if(head[r] == nil)
       continue;
     const Vec3 p = to_vec3(w.point[v]);
@@ -284,8 +280,8 @@ std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vect
     std::size_t added = 0;
     if(found)
       added = repair == Repair_unit::nearest_vertex
-                ? keep_nearest_of_cells(w, engine.collapsed_into(), corners, keep, mark)
-                : keep_cells(engine.collapsed_into(), corners, keep, mark);
+                ? keep_nearest_of_cells(w, engine.cell_roots(), corners, keep, mark)
+                : keep_cells(engine.cell_roots(), corners, keep, mark);
     timer.stop();
     if(!found)
       break;
