@@ -16,6 +16,7 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Random.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/generators.h>
@@ -496,6 +497,52 @@ TEST_CASE("Removed elements in the input change nothing", "[approximation][garba
   CHECK(with_garbage.triangles == collected.triangles);
 }
 
+TEST_CASE("The output does not depend on how the input numbers its vertices", "[approximation][generic]")
+{
+  // fandisk again, its vertices added in a shuffled order, its faces in the
+  // same order from the same corners: the working mesh renumbers the
+  // vertices by their places in space (sort_spatially()), so that both modes
+  // give the same output, point for point and face for face.
+  const Surface_mesh m = read_data_mesh<Surface_mesh>("fandisk.off");
+  std::vector<SM_vertex> order(m.vertices().begin(), m.vertices().end());
+  CGAL::Random rng(3);
+  for(std::size_t i = order.size(); i > 1; --i)
+    std::swap(order[i - 1], order[rng.get_int(0, int(i))]);
+  Surface_mesh shuffled;
+  std::map<SM_vertex, SM_vertex> to;
+  for(SM_vertex v : order)
+    to[v] = shuffled.add_vertex(m.point(v));
+  for(SM_face f : faces(m)) {
+    std::vector<SM_vertex> corners;
+    for(SM_vertex v : vertices_around_face(halfedge(f, m), m))
+      corners.push_back(to[v]);
+    REQUIRE(shuffled.add_face(corners) != Surface_mesh::null_face());
+  }
+  REQUIRE(std::equal(order.begin(), order.end(), m.vertices().begin()) == false);
+  auto run = [](const Surface_mesh& mesh, bool error_driven) {
+    std::vector<Point_3> points;
+    std::vector<std::array<std::size_t, 3>> triangles;
+    auto np = params::anchors(std::back_inserter(points)).triangles(std::back_inserter(triangles)).random_seed(5);
+    const bool valid = error_driven ? GSS::approximate_triangle_mesh(mesh, np.target_number_of_vertices(300))
+                                    : GSS::approximate_triangle_mesh(mesh, np.gauss_sphere_level(2));
+    REQUIRE(valid);
+    std::set<std::array<Point_3, 3>> faces;
+    for(const auto& t : triangles) {
+      std::array<Point_3, 3> f{{points[t[0]], points[t[1]], points[t[2]]}};
+      std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());  // the same face from its least corner
+      faces.insert(f);
+    }
+    return std::make_pair(points, faces);
+  };
+  for(bool error_driven : {false, true}) {
+    const auto a = run(m, error_driven), b = run(shuffled, error_driven);
+    if(error_driven)
+      CHECK(a.first.size() == 300);
+    CHECK(a.first == b.first);
+    CHECK(a.second == b.second);
+  }
+}
+
 TEST_CASE("The iterations say whether the vertex set converged", "[approximation][convergence]")
 {
   const Surface_mesh m = read_data_mesh<Surface_mesh>("triceratops.off");
@@ -603,6 +650,7 @@ std::set<std::size_t> skeleton_anchors(const Surface_mesh& m, std::size_t target
   W w;
   std::vector<SM_vertex> vertex_of_input;
   GSS::internal::make_working_mesh(m, get(CGAL::vertex_point, m), w, vertex_of_input);
+  GSS::internal::sort_spatially(w, vertex_of_input);  // as approximate_triangle_mesh() numbers them
   std::vector<char> is_anchor;
   GSS::internal::Skeleton_settings settings;
   settings.target_vertices = target;

@@ -212,6 +212,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     throw std::invalid_argument("approximate_triangle_mesh: the input is not a valid polygon mesh");
   if(has_pinched_vertex(result.mesh))
     throw std::invalid_argument("approximate_triangle_mesh: the input has non-manifold vertices");
+  sort_spatially(result.mesh, result.input_vertices);
 
   const bool flip = choose_parameter(get_parameter(np, internal_np::flip_edges), true);
   // The input, numbered by input number, against which the flips measure and

@@ -281,10 +281,10 @@ cmp -s v300.off v300_noflip.off && fail "--no-flip changed nothing" || pass
 "$gsa" approximate "$data/triceratops.off" few.off --vertices 10 --level 2 2> few.err
 grep -q "not the 10 asked for" few.err && pass || fail "no notice when the target is below the skeleton"
 # without --level, the skeleton is released below what level 0 allows
-"$gsa" approximate in.off v16.off --vertices 16 --stats v16.json 2> v16.err >/dev/null
-grep -q "its vertices were released" v16.err && pass || fail "no notice when the skeleton is released ('$(cat v16.err)')"
-[ "$(counts v16.off)" -eq 16 ] && pass || fail "--vertices 16 gave $(counts v16.off) vertices"
-grep -q '"skeleton_released": true' v16.json && pass || fail "--stats does not say the skeleton was released"
+"$gsa" approximate in.off v20.off --vertices 20 --stats v20.json 2> v20.err >/dev/null
+grep -q "its vertices were released" v20.err && pass || fail "no notice when the skeleton is released ('$(cat v20.err)')"
+[ "$(counts v20.off)" -eq 20 ] && pass || fail "--vertices 20 gave $(counts v20.off) vertices"
+grep -q '"skeleton_released": true' v20.json && pass || fail "--stats does not say the skeleton was released"
 ok "$gsa" approximate in.off err.off --max-error 0.01 --quiet
 expect 1 "--vertices" o.off -- "$gsa" approximate in.off o.off --vertices 2
 expect 1 "--max-error" o.off -- "$gsa" approximate in.off o.off --max-error -1

@@ -22,6 +22,7 @@
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace CGAL {
@@ -94,7 +95,18 @@ private:
     double cost;
     Index v;
   };
-  static bool less(const Entry& a, const Entry& b) { return a.cost < b.cost || (a.cost == b.cost && a.v < b.v); }
+  // Equal costs (zero all over a flat region) are ordered by a scrambling
+  // of the vertex number, a bijection, rather than by the number itself:
+  // the vertices are numbered along a Morton curve (sort_spatially()), and
+  // in that order the collapses of a flat region swept it from one side,
+  // which measured worse on CGAL's 11 meshes (median Hausdorff distance over
+  // meshoptimizer's at the same count 0.95 against 0.93, geometric mean 0.93
+  // against 0.87).
+  static std::uint32_t scrambled(Index v) { return std::uint32_t(v) * 2654435761u; }
+  static bool less(const Entry& a, const Entry& b)
+  {
+    return a.cost < b.cost || (a.cost == b.cost && scrambled(a.v) < scrambled(b.v));
+  }
   void place(Index i, const Entry& e)
   {
     heap_[i] = e;

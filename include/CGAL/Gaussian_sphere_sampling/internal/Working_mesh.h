@@ -31,12 +31,14 @@
 #include <CGAL/number_utils.h>
 #include <CGAL/squared_distance_3.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -70,7 +72,7 @@ struct Working_mesh
 
   // By vertex.
   std::vector<Point> point;            // the input vertex's point, as the input has it
-  std::vector<std::size_t> input;      // the input vertex number (the order of vertices(tm))
+  std::vector<std::size_t> input;      // the input vertex number (its place in the first working mesh)
   std::vector<Index> vertex_corner;    // a corner of a live face at the vertex; nil once removed
   // By corner.
   std::vector<Index> corner_vertex;
@@ -186,6 +188,126 @@ struct Working_mesh
       vertex_corner[corner_vertex[c]] = c;
   }
 };
+
+// Renumbers the vertices of w, a working mesh before any collapse, along a
+// Morton curve of their points, and its faces by their first vertex in that
+// order, so that what is near on the surface is near in memory. The
+// flooding, the collapses and the flips visit the neighbours of each vertex
+// in arrays far larger than the cache; in the order of a subdivision or of a
+// scan, most of those visits were cache misses. The input numbers (w.input)
+// follow the new order, and `vertex_of_input` with them; vertices of equal
+// codes keep the input's order, so that the order depends on the input alone.
+template <typename Point, typename VertexDescriptor>
+void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& vertex_of_input)
+{
+  const std::size_t n = w.number_of_vertices(), faces = w.number_of_faces();
+  if(n < 2)
+    return;
+  double lo[3], hi[3];
+  for(int k = 0; k < 3; ++k) {
+    lo[k] = (std::numeric_limits<double>::infinity)();
+    hi[k] = -(std::numeric_limits<double>::infinity)();
+  }
+  auto coordinate = [&](Index v, int k) {
+    const Point& p = w.point[v];
+    return CGAL::to_double(k == 0 ? p.x() : k == 1 ? p.y() : p.z());
+  };
+  for(Index v = 0; v < n; ++v)
+    for(int k = 0; k < 3; ++k) {
+      const double x = coordinate(v, k);
+      lo[k] = (std::min)(lo[k], x);
+      hi[k] = (std::max)(hi[k], x);
+    }
+  // 10 bits per coordinate, interleaved into 30: a cell of the grid holds
+  // about one vertex of a mesh of a billion, and three passes of a radix
+  // sort order them (std::sort of 64-bit codes took a third of the
+  // working mesh's set-up on 1.2 million faces).
+  auto spread = [](std::uint32_t x) {
+    x &= 0x3ff;
+    x = (x | x << 16) & 0x30000ff;
+    x = (x | x << 8) & 0x300f00f;
+    x = (x | x << 4) & 0x30c30c3;
+    x = (x | x << 2) & 0x9249249;
+    return x;
+  };
+  std::vector<std::uint32_t> code(n);
+  for(Index v = 0; v < n; ++v) {
+    std::uint32_t c = 0;
+    for(int k = 0; k < 3; ++k) {
+      const double extent = hi[k] - lo[k];
+      const double t = extent > 0 ? (coordinate(v, k) - lo[k]) / extent : 0;
+      c |= spread(std::uint32_t((std::min)((std::max)(t, 0.0), 1.0) * 1023.0)) << k;
+    }
+    code[v] = c;
+  }
+  // Least significant digit first, each pass stable: equal codes keep the
+  // input's order.
+  std::vector<Index> order(n), sorted(n);
+  for(Index v = 0; v < n; ++v)
+    order[v] = v;
+  for(int shift = 0; shift < 30; shift += 10) {
+    std::vector<Index> count(1025, 0);
+    for(Index v : order)
+      ++count[((code[v] >> shift) & 0x3ff) + 1];
+    for(std::size_t i = 0; i < 1024; ++i)
+      count[i + 1] += count[i];
+    for(Index v : order)
+      sorted[count[(code[v] >> shift) & 0x3ff]++] = v;
+    order.swap(sorted);
+  }
+  std::vector<Index> new_vertex(n);
+  for(Index i = 0; i < n; ++i)
+    new_vertex[order[i]] = i;
+  // The faces by the new number of their first corner's vertex (a stable
+  // counting sort; a face with a corner at no vertex, which the caller
+  // refuses, last).
+  std::vector<Index> start(n + 2, 0);
+  auto bucket = [&](Index f) {
+    const Index v = w.corner_vertex[3 * f];
+    return v == nil ? Index(n) : new_vertex[v];
+  };
+  for(Index f = 0; f < faces; ++f)
+    ++start[bucket(f) + 1];
+  for(std::size_t i = 0; i <= n; ++i)
+    start[i + 1] += start[i];
+  std::vector<Index> new_face(faces);
+  for(Index f = 0; f < faces; ++f)
+    new_face[f] = start[bucket(f)]++;
+  auto new_corner = [&](Index c) { return c == nil ? nil : 3 * new_face[face_of(c)] + c % 3; };
+
+  Working_mesh<Point> r;
+  r.point.resize(n);
+  r.input.resize(n);
+  r.vertex_corner.resize(n);
+  std::vector<VertexDescriptor> descriptor(n);
+  for(Index v = 0; v < n; ++v) {
+    const Index i = new_vertex[v];
+    r.point[i] = w.point[v];
+    r.input[i] = i;
+    r.vertex_corner[i] = new_corner(w.vertex_corner[v]);
+    descriptor[i] = vertex_of_input[v];
+  }
+  const std::size_t corners = w.corner_vertex.size();
+  r.corner_vertex.resize(corners);
+  r.opposite.resize(corners);
+  r.feature.resize(corners);
+  r.face_removed.resize(faces);
+  r.reference_normal.resize(faces);
+  for(Index f = 0; f < faces; ++f) {
+    const Index g = new_face[f];
+    r.face_removed[g] = w.face_removed[f];
+    r.reference_normal[g] = w.reference_normal[f];
+    for(Index k = 0; k < 3; ++k) {
+      const Index v = w.corner_vertex[3 * f + k];
+      r.corner_vertex[3 * g + k] = v == nil ? nil : new_vertex[v];
+      r.opposite[3 * g + k] = new_corner(w.opposite[3 * f + k]);
+      r.feature[3 * g + k] = w.feature[3 * f + k];
+    }
+  }
+  r.input_fold_cosine = w.input_fold_cosine;
+  w = std::move(r);
+  vertex_of_input.swap(descriptor);
+}
 
 // Builds the working mesh of `tm`, a triangle mesh; `vertex_of_input[i]`
 // receives the input vertex of input number i. Works on meshes with removed

@@ -229,8 +229,13 @@ private:
     // (numbered n + g): with the vertices alone, the flips of the outputs
     // that keep most of the input vertices, whose faces cover one input
     // vertex or none, raised the Hausdorff distance (armadillo at 80 % of
-    // its vertices: 0.062 -> 0.070 % of the diagonal).
-    const std::size_t faces = in.number_of_faces();
+    // its vertices: 0.062 -> 0.070 % of the diagonal). The centroids are
+    // left out of the outputs of fewer than a twentieth of the input's
+    // vertices, whose faces cover dozens of input vertices each: on CGAL's 11
+    // meshes, none of the 22 outputs at 1 and 3 % changed without them, where
+    // camel's at 18 % did (Hausdorff distance 0.21 -> 0.32 %); on the
+    // subdivided bunny to 1 % the flips took 0.27 s instead of 0.6 s.
+    const std::size_t faces = 20 * m_.number_of_live_vertices() > n ? in.number_of_faces() : 0;
     source.resize(n + faces, nil);
     for(Index g = 0; g < faces; ++g)
       if(!in.face_removed[g])
