@@ -38,6 +38,7 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -275,38 +276,30 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
     new_face[f] = start[bucket(f)]++;
   auto new_corner = [&](Index c) { return c == nil ? nil : 3 * new_face[face_of(c)] + c % 3; };
 
-  Working_mesh<Point> r;
-  r.point.resize(n);
-  r.input.resize(n);
-  r.vertex_corner.resize(n);
-  std::vector<VertexDescriptor> descriptor(n);
-  for(Index v = 0; v < n; ++v) {
-    const Index i = new_vertex[v];
-    r.point[i] = w.point[v];
-    r.input[i] = i;
-    r.vertex_corner[i] = new_corner(w.vertex_corner[v]);
-    descriptor[i] = vertex_of_input[v];
-  }
-  const std::size_t corners = w.corner_vertex.size();
-  r.corner_vertex.resize(corners);
-  r.opposite.resize(corners);
-  r.feature.resize(corners);
-  r.face_removed.resize(faces);
-  r.reference_normal.resize(faces);
-  for(Index f = 0; f < faces; ++f) {
-    const Index g = new_face[f];
-    r.face_removed[g] = w.face_removed[f];
-    r.reference_normal[g] = w.reference_normal[f];
-    for(Index k = 0; k < 3; ++k) {
-      const Index v = w.corner_vertex[3 * f + k];
-      r.corner_vertex[3 * g + k] = v == nil ? nil : new_vertex[v];
-      r.opposite[3 * g + k] = new_corner(w.opposite[3 * f + k]);
-      r.feature[3 * g + k] = w.feature[3 * f + k];
-    }
-  }
-  r.input_fold_cosine = w.input_fold_cosine;
-  w = std::move(r);
-  vertex_of_input.swap(descriptor);
+  // Each array in turn, so that no more than one is held twice.
+  auto by_vertex = [&](auto& array, auto&& value) {
+    std::remove_reference_t<decltype(array)> sorted(n);
+    for(Index v = 0; v < n; ++v)
+      sorted[new_vertex[v]] = value(v);
+    array.swap(sorted);
+  };
+  by_vertex(w.point, [&](Index v) { return w.point[v]; });
+  by_vertex(w.vertex_corner, [&](Index v) { return new_corner(w.vertex_corner[v]); });
+  by_vertex(vertex_of_input, [&](Index v) { return vertex_of_input[v]; });
+  for(Index i = 0; i < n; ++i)
+    w.input[i] = i;
+  auto by_face = [&](auto& array, std::size_t per_face, auto&& value) {
+    std::remove_reference_t<decltype(array)> sorted(array.size());
+    for(Index f = 0; f < faces; ++f)
+      for(Index k = 0; k < per_face; ++k)
+        sorted[per_face * new_face[f] + k] = value(Index(per_face * f + k));
+    array.swap(sorted);
+  };
+  by_face(w.corner_vertex, 3, [&](Index c) { const Index v = w.corner_vertex[c]; return v == nil ? nil : new_vertex[v]; });
+  by_face(w.opposite, 3, [&](Index c) { return new_corner(w.opposite[c]); });
+  by_face(w.feature, 3, [&](Index c) { return w.feature[c]; });
+  by_face(w.face_removed, 1, [&](Index f) { return w.face_removed[f]; });
+  by_face(w.reference_normal, 1, [&](Index f) { return w.reference_normal[f]; });
 }
 
 // Builds the working mesh of `tm`, a triangle mesh; `vertex_of_input[i]`
