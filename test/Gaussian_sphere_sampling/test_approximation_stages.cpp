@@ -9,6 +9,8 @@
 
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
+#include <algorithm>
+#include <map>
 #include <set>
 
 using namespace gss_test;
@@ -452,4 +454,61 @@ TEST_CASE("Quadric collapses: each vertex moves to its cell's vertex of least er
   CHECK(GSS::internal::has_consistent_faces(w));
   for(Index v = 0; v < w.number_of_vertices(); ++v)
     CHECK(w.point[v] == points[w.input[v]]);
+}
+
+TEST_CASE("Working mesh: the Morton numbering keeps the mesh and brings neighbours near in memory", "[stages][working_mesh]")
+{
+  typedef GSS::internal::Index Index;
+  const Surface_mesh bunny = read_data_mesh<Surface_mesh>("bunny00.off");
+  GSS::internal::Working_mesh<Point_3> before, w;
+  std::vector<SM_vertex> input_before, input;
+  GSS::internal::make_working_mesh(bunny, get(CGAL::vertex_point, bunny), before, input_before);
+  GSS::internal::make_working_mesh(bunny, get(CGAL::vertex_point, bunny), w, input);
+  GSS::internal::sort_spatially(w, input);
+  REQUIRE(w.number_of_vertices() == before.number_of_vertices());
+  REQUIRE(w.number_of_faces() == before.number_of_faces());
+  CHECK(GSS::internal::has_consistent_faces(w));
+  // Each vertex is an input vertex once, with its point, and is its own input number.
+  std::set<SM_vertex> seen;
+  for(Index v = 0; v < w.number_of_vertices(); ++v) {
+    CHECK(w.input[v] == v);
+    CHECK(w.point[v] == bunny.point(input[v]));
+    CHECK(w.corner_vertex[w.vertex_corner[v]] == v);
+    seen.insert(input[v]);
+  }
+  CHECK(seen.size() == num_vertices(bunny));
+  // The same faces on the same input vertices, the same turn, the same
+  // reference normals; twins joined as before.
+  typedef std::array<SM_vertex, 3> Face;
+  auto key = [](Face f) {
+    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+    return f;
+  };
+  std::map<Face, std::array<float, 3>> faces_before;
+  for(Index f = 0; f < before.number_of_faces(); ++f)
+    faces_before[key({{input_before[before.corner_vertex[3 * f]], input_before[before.corner_vertex[3 * f + 1]],
+                       input_before[before.corner_vertex[3 * f + 2]]}})] = before.reference_normal[f];
+  for(Index f = 0; f < w.number_of_faces(); ++f) {
+    const auto found = faces_before.find(
+      key({{input[w.corner_vertex[3 * f]], input[w.corner_vertex[3 * f + 1]], input[w.corner_vertex[3 * f + 2]]}}));
+    REQUIRE(found != faces_before.end());
+    CHECK(found->second == w.reference_normal[f]);
+  }
+  for(Index c = 0; c < w.corner_vertex.size(); ++c)
+    if(w.opposite[c] != GSS::internal::nil)
+      CHECK((w.opposite[w.opposite[c]] == c && w.vertex(w.opposite[c]) == w.target(c)));
+  CHECK(w.input_fold_cosine == before.input_fold_cosine);
+  // Why it is done: the numbers of the two ends of an edge are closer.
+  auto median_gap = [](const GSS::internal::Working_mesh<Point_3>& m) {
+    std::vector<Index> gaps;
+    for(Index c = 0; c < m.corner_vertex.size(); ++c) {
+      const Index a = m.vertex(c), b = m.target(c);
+      gaps.push_back(a > b ? a - b : b - a);
+    }
+    std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+    return gaps[gaps.size() / 2];
+  };
+  INFO("median gap between the ends of an edge: " << median_gap(before) << " before, " << median_gap(w) << " after");
+  CHECK(median_gap(w) < median_gap(before));
+  CHECK(median_gap(w) < 64);  // 5 on bunny00, whose scan order gives 8687
 }
