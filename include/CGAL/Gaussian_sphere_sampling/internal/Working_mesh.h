@@ -202,7 +202,7 @@ template <typename Point, typename VertexDescriptor>
 void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& vertex_of_input)
 {
   const std::size_t n = w.number_of_vertices(), faces = w.number_of_faces();
-  if(n < 2)
+  if(n < 2 || faces == 0)
     return;
   double lo[3], hi[3];
   for(int k = 0; k < 3; ++k) {
@@ -276,30 +276,34 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
     new_face[f] = start[bucket(f)]++;
   auto new_corner = [&](Index c) { return c == nil ? nil : 3 * new_face[face_of(c)] + c % 3; };
 
-  // Each array in turn, so that no more than one is held twice.
-  auto by_vertex = [&](auto& array, auto&& value) {
+  // Each array in turn, so that no more than one is held twice; `map` turns
+  // an old value into the new one (a vertex or corner number).
+  const auto same = [](const auto& x) { return x; };
+  const auto to_vertex = [&](Index v) { return v == nil ? nil : new_vertex[v]; };
+  auto by_vertex = [&](auto& array, const auto& map) {
     std::remove_reference_t<decltype(array)> sorted(n);
     for(Index v = 0; v < n; ++v)
-      sorted[new_vertex[v]] = value(v);
+      sorted[new_vertex[v]] = map(array[v]);
     array.swap(sorted);
   };
-  by_vertex(w.point, [&](Index v) { return w.point[v]; });
-  by_vertex(w.vertex_corner, [&](Index v) { return new_corner(w.vertex_corner[v]); });
-  by_vertex(vertex_of_input, [&](Index v) { return vertex_of_input[v]; });
-  for(Index i = 0; i < n; ++i)
-    w.input[i] = i;
-  auto by_face = [&](auto& array, std::size_t per_face, auto&& value) {
+  auto by_face = [&](auto& array, const auto& map) {
+    const std::size_t per_face = array.size() / faces;  // 3 for corners, 1 for faces
     std::remove_reference_t<decltype(array)> sorted(array.size());
     for(Index f = 0; f < faces; ++f)
-      for(Index k = 0; k < per_face; ++k)
-        sorted[per_face * new_face[f] + k] = value(Index(per_face * f + k));
+      for(std::size_t k = 0; k < per_face; ++k)
+        sorted[per_face * new_face[f] + k] = map(array[per_face * f + k]);
     array.swap(sorted);
   };
-  by_face(w.corner_vertex, 3, [&](Index c) { const Index v = w.corner_vertex[c]; return v == nil ? nil : new_vertex[v]; });
-  by_face(w.opposite, 3, [&](Index c) { return new_corner(w.opposite[c]); });
-  by_face(w.feature, 3, [&](Index c) { return w.feature[c]; });
-  by_face(w.face_removed, 1, [&](Index f) { return w.face_removed[f]; });
-  by_face(w.reference_normal, 1, [&](Index f) { return w.reference_normal[f]; });
+  by_vertex(w.point, same);
+  by_vertex(w.vertex_corner, new_corner);
+  by_vertex(vertex_of_input, same);
+  for(Index i = 0; i < n; ++i)
+    w.input[i] = i;
+  by_face(w.corner_vertex, to_vertex);
+  by_face(w.opposite, new_corner);
+  by_face(w.feature, same);
+  by_face(w.face_removed, same);
+  by_face(w.reference_normal, same);
 }
 
 // Builds the working mesh of `tm`, a triangle mesh; `vertex_of_input[i]`
