@@ -658,7 +658,9 @@ std::set<std::size_t> skeleton_anchors(const Surface_mesh& m, std::size_t target
     settings.level = std::size_t(level);
     settings.level_given = true;
   }
-  GSS::internal::select_skeleton<CGAL::Sequential_tag, K>(w, settings, GSS::internal::Iteration_options(), is_anchor);
+  const W reference = GSS::internal::input_reference(w);
+  GSS::internal::select_skeleton<CGAL::Sequential_tag, K>(w, reference, settings, GSS::internal::Iteration_options(),
+                                                          is_anchor);
   std::set<std::size_t> s;
   for(std::size_t v = 0; v < is_anchor.size(); ++v)
     if(is_anchor[v])

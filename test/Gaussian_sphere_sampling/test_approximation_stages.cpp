@@ -22,7 +22,7 @@ struct Classified
 {
   GSS::internal::Working_mesh<Point_3> mesh;
   std::vector<SM_vertex> input;
-  std::vector<std::size_t> partition;
+  std::vector<GSS::internal::Index> partition;
   std::size_t partitions;
   std::vector<std::size_t> pierced;
 };
@@ -34,8 +34,7 @@ Classified classify(const Surface_mesh& m, std::size_t level, unsigned seed)
   CGAL::Random rng(seed);
   const GSS::Gauss_sphere<K> sphere(level, rng);
   GSS::internal::classify_working_mesh<CGAL::Sequential_tag>(c.mesh, sphere);
-  GSS::internal::classify_faces<CGAL::Sequential_tag>(
-    GSS::internal::working_face_normals<CGAL::Sequential_tag, K>(c.mesh), sphere, c.pierced);
+  GSS::internal::pierced_triangles<CGAL::Sequential_tag>(c.mesh, sphere, c.pierced);
   c.partitions = GSS::internal::partition_faces(c.mesh, c.partition);
   return c;
 }

@@ -207,12 +207,16 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
 
   check_finite_points(tm, vpm, "approximate_triangle_mesh");
   Approximation<TriangleMesh, Geom_traits> result;
-  make_working_mesh(tm, vpm, result.mesh, result.input_vertices);
+  read_working_mesh(tm, vpm, result.mesh, result.input_vertices);
+  // The checks and the normals read the neighbours of each face and vertex:
+  // in Morton order they are near in memory (sort_spatially() needs no
+  // valid mesh, and keeps an invalid one invalid).
+  sort_spatially(result.mesh, result.input_vertices);
   if(!has_consistent_faces(result.mesh))
     throw std::invalid_argument("approximate_triangle_mesh: the input is not a valid polygon mesh");
   if(has_pinched_vertex(result.mesh))
     throw std::invalid_argument("approximate_triangle_mesh: the input has non-manifold vertices");
-  sort_spatially(result.mesh, result.input_vertices);
+  set_reference_normals(result.mesh);
 
   const bool flip = choose_parameter(get_parameter(np, internal_np::flip_edges), true);
   // The input, numbered by input number, against which the flips measure and
@@ -239,7 +243,8 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     skeleton_settings.seed = random_seed(np);
     std::vector<char> locked;
     const Skeleton_statistics skeleton =
-      select_skeleton<ConcurrencyTag, Geom_traits>(result.mesh, skeleton_settings, options, locked);
+      select_skeleton<ConcurrencyTag, Geom_traits>(result.mesh, input_mesh, skeleton_settings, options, locked);
+    restore_input(result.mesh, input_mesh);
     const double seconds_skeleton = timer.time();
     Completion_settings settings;
     settings.target_vertices = target;
@@ -274,7 +279,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     CGAL::Real_timer timer;
     timer.start();
     const std::size_t before = live_vertices;
-    const Iteration_statistics s = approximate_once<ConcurrencyTag>(result.mesh, sphere, options, &surface);
+    const Iteration_statistics s = approximate_once<ConcurrencyTag>(result.mesh, sphere, options, &surface, &input_mesh);
     live_vertices = result.mesh.number_of_vertices();
     const bool converged = has_converged(before, live_vertices, min_removed);
     const bool last = converged || i == max_iterations;

@@ -21,6 +21,8 @@
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/classify_faces.h>
 
+#include <boost/range/irange.hpp>
+
 #include <cstddef>
 #include <vector>
 
@@ -110,16 +112,14 @@ struct Feature_graph
   }
 };
 
-// All corners of live faces: the start set that visits every boundary cycle.
+// All corners, the start set that visits every boundary cycle (the corners
+// of removed faces are skipped by for_each_boundary_cycle()): a range of
+// numbers rather than an array of them, 4 bytes a corner less at the peak
+// of an iteration.
 template <typename Point>
-std::vector<Index> all_corners(const Working_mesh<Point>& m)
+boost::integer_range<Index> all_corners(const Working_mesh<Point>& m)
 {
-  std::vector<Index> corners;
-  corners.reserve(m.corner_vertex.size());
-  for(Index c = 0; c < m.corner_vertex.size(); ++c)
-    if(!m.face_removed[face_of(c)])
-      corners.push_back(c);
-  return corners;
+  return boost::irange(Index(0), Index(m.corner_vertex.size()));
 }
 
 } // namespace internal

@@ -99,6 +99,23 @@ Working_mesh<Point> input_reference(const Working_mesh<Point>& w)
   return r;
 }
 
+// The inverse of input_reference(): w becomes the input working mesh again
+// (input numbers, no feature, the reference normals), its arrays reused.
+template <typename Point>
+void restore_input(Working_mesh<Point>& w, const Working_mesh<Point>& reference)
+{
+  w.point = reference.point;
+  w.vertex_corner = reference.vertex_corner;
+  w.corner_vertex = reference.corner_vertex;
+  w.opposite = reference.opposite;
+  w.face_removed = reference.face_removed;
+  w.input.resize(w.point.size());
+  for(std::size_t i = 0; i < w.input.size(); ++i)
+    w.input[i] = i;
+  w.feature.assign(w.corner_vertex.size(), 0);
+  set_reference_normals(w);
+}
+
 // The input working mesh (numbered by input number), asked which way the
 // input faces near a point face.
 template <typename Point>

@@ -29,10 +29,31 @@ namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
 
-// Ties of cost go to the lower vertex number, so that the order of the pops
-// is a total order that depends on the keys alone. The costs are in the heap
-// array itself, beside their vertices: a sift compares neighbouring entries
-// without reading a vertex's array.
+// How a heap orders vertices of equal cost: by a key that is a bijection of
+// the vertex number, so that the order of the pops is a total order that
+// depends on the costs and numbers alone.
+// Equal costs (zero all over a flat region) of the error-driven collapses are
+// ordered by a scrambling of the vertex number rather than by the number
+// itself: the vertices are numbered along a Morton curve (sort_spatially()),
+// and in that order the collapses of a flat region swept it from one side,
+// which measured worse on CGAL's 11 meshes (median Hausdorff distance over
+// meshoptimizer's at the same count 0.95 against 0.93, geometric mean 0.93
+// against 0.87).
+struct Scrambled_ties
+{
+  static std::uint32_t key(Index v) { return std::uint32_t(v) * 2654435761u; }
+};
+// The lower number first (the flooding, whose ties are rare).
+struct Numbered_ties
+{
+  static std::uint32_t key(Index v) { return std::uint32_t(v); }
+};
+
+// A binary heap of vertices by cost, each vertex at most once, whose cost
+// may be changed in place. The costs are in the heap array itself, beside
+// their vertices: a sift compares neighbouring entries without reading a
+// vertex's array.
+template <typename Ties = Scrambled_ties>
 class Vertex_heap
 {
 public:
@@ -95,17 +116,9 @@ private:
     double cost;
     Index v;
   };
-  // Equal costs (zero all over a flat region) are ordered by a scrambling
-  // of the vertex number, a bijection, rather than by the number itself:
-  // the vertices are numbered along a Morton curve (sort_spatially()), and
-  // in that order the collapses of a flat region swept it from one side,
-  // which measured worse on CGAL's 11 meshes (median Hausdorff distance over
-  // meshoptimizer's at the same count 0.95 against 0.93, geometric mean 0.93
-  // against 0.87).
-  static std::uint32_t scrambled(Index v) { return std::uint32_t(v) * 2654435761u; }
   static bool less(const Entry& a, const Entry& b)
   {
-    return a.cost < b.cost || (a.cost == b.cost && scrambled(a.v) < scrambled(b.v));
+    return a.cost < b.cost || (a.cost == b.cost && Ties::key(a.v) < Ties::key(b.v));
   }
   void place(Index i, const Entry& e)
   {

@@ -306,11 +306,16 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
   by_face(w.reference_normal, same);
 }
 
-// Builds the working mesh of `tm`, a triangle mesh; `vertex_of_input[i]`
-// receives the input vertex of input number i. Works on meshes with removed
+// Reads `tm`, a triangle mesh, into w: its points and faces, the opposite
+// corners and the input numbers; `vertex_of_input[i]` receives the input
+// vertex of input number i. Leaves the reference normals to
+// set_reference_normals(), which reads every face's points: after
+// sort_spatially() they are near in memory (on the 1.2 million faces of the
+// subdivided bunny, the normals and the checks of the input took 0.23 s in
+// the input's order, 0.06 s after the sort). Works on meshes with removed
 // elements (garbage), since it numbers what it iterates over.
 template <typename TriangleMesh, typename VertexPointMap, typename Point>
-void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<Point>& w,
+void read_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<Point>& w,
                        std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_of_input)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
@@ -367,37 +372,62 @@ void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<
   w.opposite.assign(c, nil);
   w.feature.assign(c, 0);
   w.face_removed.assign(c / 3, 0);
-  // The unit normals, in double precision for the sharpest fold (as the
-  // engine measures its folds), in float for the reference normals.
-  w.reference_normal.assign(c / 3, {{0.f, 0.f, 0.f}});
-  std::vector<std::array<double, 3>> normal(c / 3, {{0, 0, 0}});
-  std::vector<char> has_normal(c / 3, 0);
-  for(Index f = 0; f < c / 3; ++f) {
-    if(w.corner_vertex[3 * f] == nil || w.corner_vertex[3 * f + 1] == nil || w.corner_vertex[3 * f + 2] == nil)
-      continue;
-    const Point& p = w.point[w.corner_vertex[3 * f]];
-    const auto n = CGAL::cross_product(w.point[w.corner_vertex[3 * f + 1]] - p, w.point[w.corner_vertex[3 * f + 2]] - p);
-    const double l = std::sqrt(CGAL::to_double(n * n));
-    if(l > 0 && std::isfinite(l)) {
-      normal[f] = {{CGAL::to_double(n.x()) / l, CGAL::to_double(n.y()) / l, CGAL::to_double(n.z()) / l}};
-      w.reference_normal[f] = {{float(normal[f][0]), float(normal[f][1]), float(normal[f][2])}};
-      has_normal[f] = 1;
-    }
-  }
   for(auto f : faces(tm))
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
       const halfedge_descriptor o = opposite(h, tm);
       if(!is_border(o, tm))
         w.opposite[get(halfedge_corner, h)] = get(halfedge_corner, o);
     }
-  for(Index k = 0; k < c; ++k) {
-    const Index o = w.opposite[k];
-    if(o == nil || o >= c || o < k || !has_normal[face_of(k)] || !has_normal[face_of(o)])
+}
+
+// The reference normals of w's faces, and the sharpest fold of the input,
+// from the points and faces that read_working_mesh() gave w.
+template <typename Point>
+void set_reference_normals(Working_mesh<Point>& w)
+{
+  const Index c = Index(w.corner_vertex.size());
+  // The unit normal of face f, in double precision for the sharpest fold (as
+  // the engine measures its folds), in float for the reference normals;
+  // false for a degenerate face. Computed again for the folds rather than
+  // kept in an array of 24 bytes a face.
+  auto unit_normal = [&](Index f, std::array<double, 3>& u) {
+    const Index* v = &w.corner_vertex[3 * f];
+    if(v[0] == nil || v[1] == nil || v[2] == nil)
+      return false;
+    const Point& p = w.point[v[0]];
+    const auto n = CGAL::cross_product(w.point[v[1]] - p, w.point[v[2]] - p);
+    const double l = std::sqrt(CGAL::to_double(n * n));
+    if(!(l > 0 && std::isfinite(l)))
+      return false;
+    u = {{CGAL::to_double(n.x()) / l, CGAL::to_double(n.y()) / l, CGAL::to_double(n.z()) / l}};
+    return true;
+  };
+  w.reference_normal.resize(c / 3);
+  w.input_fold_cosine = 1;
+  for(Index f = 0; f < c / 3; ++f) {
+    std::array<double, 3> a{{0, 0, 0}};
+    const bool has_normal = unit_normal(f, a);
+    w.reference_normal[f] = {{float(a[0]), float(a[1]), float(a[2])}};
+    if(!has_normal)
       continue;
-    const auto& a = normal[face_of(k)];
-    const auto& b = normal[face_of(o)];
-    w.input_fold_cosine = (std::min)(w.input_fold_cosine, a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+    for(Index k = 3 * f; k < 3 * f + 3; ++k) {
+      const Index o = w.opposite[k];
+      std::array<double, 3> b;
+      if(o == nil || o >= c || o < k || !unit_normal(face_of(o), b))
+        continue;
+      w.input_fold_cosine = (std::min)(w.input_fold_cosine, a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+    }
   }
+}
+
+// The working mesh of `tm` in the input's order: read_working_mesh() and
+// set_reference_normals().
+template <typename TriangleMesh, typename VertexPointMap, typename Point>
+void make_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<Point>& w,
+                       std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_of_input)
+{
+  read_working_mesh(tm, vpm, w, vertex_of_input);
+  set_reference_normals(w);
 }
 
 } // namespace internal

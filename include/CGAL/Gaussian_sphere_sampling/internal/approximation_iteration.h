@@ -53,10 +53,13 @@ struct Iteration_statistics
 // none when null) that the contraction made; where there are some, the
 // cells of the faces involved are kept as they are and the contraction
 // redone from the iteration's cleaned mesh, until none is left or no vertex is
-// left to keep (the input itself intersects there).
+// left to keep (the input itself intersects there). `input`, if not null, is
+// the input reference, whose connectivity w may still have
+// (contract_without_new_intersections()).
 template <typename ConcurrencyTag, typename Point>
 void triangulate_partitions(Working_mesh<Point>& w, std::vector<char> is_anchor, const Collapse_bounds& bounds,
-                            const Input_surface<Point>* surface, Iteration_statistics& stats)
+                            const Input_surface<Point>* surface, Iteration_statistics& stats,
+                            const Working_mesh<Point>* input = nullptr)
 {
   CGAL::Real_timer timer;
   stats.repair_rounds = contract_without_new_intersections<ConcurrencyTag>(
@@ -68,7 +71,7 @@ void triangulate_partitions(Working_mesh<Point>& w, std::vector<char> is_anchor,
       stats.contraction = contract_partitions(engine, g, flood, is_anchor);
       timer.stop();
     },
-    stats.seconds_repair);
+    stats.seconds_repair, 1, Repair_unit::cells, input);
   stats.seconds_triangulation = timer.time();
 }
 
@@ -95,10 +98,12 @@ struct Iteration_options
 // Replaces `w` by its approximation against `sphere`. The vertices of the
 // result are vertices of `w`; none of its faces points against `surface`
 // (the input of the first iteration; no such test when null) where the faces
-// of `w` did not.
+// of `w` did not. `input`, if not null, is the input reference
+// (Input_surface.h), which the first iteration's `w` is too.
 template <typename ConcurrencyTag, typename GeomTraits, typename Point>
 Iteration_statistics approximate_once(Working_mesh<Point>& w, const Gauss_sphere<GeomTraits>& sphere,
-                                      const Iteration_options& options, const Input_surface<Point>* surface)
+                                      const Iteration_options& options, const Input_surface<Point>* surface,
+                                      const Working_mesh<Point>* input = nullptr)
 {
   Iteration_statistics stats;
   CGAL::Real_timer timer;
@@ -111,7 +116,7 @@ Iteration_statistics approximate_once(Working_mesh<Point>& w, const Gauss_sphere
   {
     Feature_graph<Point> g(w);
     stats.cleanup = clean_feature_graph(g);
-    std::vector<std::size_t> partition;
+    std::vector<Index> partition;
     stats.partitions = partition_faces(w, partition);
     if(options.merge_single_face_partitions &&
        merge_single_face_partitions(g, partition, stats.partitions, options.merge_angle * sphere.epsilon()) > 0) {
@@ -125,7 +130,7 @@ Iteration_statistics approximate_once(Working_mesh<Point>& w, const Gauss_sphere
   }
   stats.seconds_cleanup = timer.time();
 
-  triangulate_partitions<ConcurrencyTag>(w, std::move(is_anchor), options.bounds, surface, stats);
+  triangulate_partitions<ConcurrencyTag>(w, std::move(is_anchor), options.bounds, surface, stats, input);
   w.compact();
   return stats;
 }

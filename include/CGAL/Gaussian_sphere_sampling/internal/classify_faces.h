@@ -29,28 +29,21 @@ namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
 
-// Fills `pierced[i]` with the Gauss triangle pierced by the normal of face i.
-// A degenerate face has no normal of its own; it takes the Gauss triangle of its
-// neighbour across its longest edge, so that it never separates two faces that
-// agree, and it creates no feature edge that its neighbours would not create.
-// The propagation goes in rounds, each reading only what earlier rounds wrote,
-// so that its result does not depend on the order of the faces. Faces with no
-// non-degenerate face in their connected component keep `null_triangle`: they
-// agree with each other and make no feature edge among themselves.
-// `Arrays` is Mesh_arrays or any class with the same `face_normals` and
-// `degenerate_faces` members (the approximation's working mesh has its own).
-template <typename ConcurrencyTag, typename Arrays, typename GeomTraits>
-void classify_faces(const Arrays& a,
-                    const Gauss_sphere<GeomTraits>& sphere,
-                    std::vector<std::size_t>& pierced)
+// A degenerate face has no normal of its own; it takes the Gauss triangle of
+// its neighbour across its longest edge, so that it never separates two faces
+// that agree, and it creates no feature edge that its neighbours would not
+// create. The propagation goes in rounds, each reading only what earlier
+// rounds wrote, so that its result does not depend on the order of the
+// faces. Faces with no non-degenerate face in their connected component keep
+// `null`: they agree with each other and make no feature edge among
+// themselves. Each of `degenerate_faces` has `face` and `neighbor`, its
+// neighbours by decreasing length of the shared edge (npos across the
+// boundary); `pierced` holds `null` for them on entry.
+template <typename DegenerateFaces>
+void inherit_pierced_triangles(const DegenerateFaces& degenerate_faces, std::size_t null,
+                               std::vector<std::size_t>& pierced)
 {
-  const std::size_t null = Gauss_sphere<GeomTraits>::null_triangle;
-  pierced.resize(a.face_normals.size());
-  for_each_index<ConcurrencyTag>(pierced.size(), [&](std::size_t i) {
-    pierced[i] = sphere.pierced_triangle(a.face_normals[i]);
-  });
-
-  std::vector<std::size_t> pending(a.degenerate_faces.size());
+  std::vector<std::size_t> pending(degenerate_faces.size());
   for(std::size_t i = 0; i < pending.size(); ++i)
     pending[i] = i;
   std::vector<std::pair<std::size_t, std::size_t>> inherited;
@@ -58,7 +51,7 @@ void classify_faces(const Arrays& a,
     std::vector<std::size_t> still_pending;
     inherited.clear();
     for(std::size_t d : pending) {
-      const auto& df = a.degenerate_faces[d];
+      const auto& df = degenerate_faces[d];
       std::size_t id = null;
       for(std::size_t neighbor : df.neighbor)
         if(neighbor != npos && pierced[neighbor] != null) {
@@ -76,6 +69,22 @@ void classify_faces(const Arrays& a,
       pierced[fi.first] = fi.second;
     pending.swap(still_pending);
   }
+}
+
+// Fills `pierced[i]` with the Gauss triangle pierced by the normal of face i
+// (null for degenerate faces, which then inherit one as above).
+// `Arrays` is Mesh_arrays or any class with the same `face_normals` and
+// `degenerate_faces` members.
+template <typename ConcurrencyTag, typename Arrays, typename GeomTraits>
+void classify_faces(const Arrays& a,
+                    const Gauss_sphere<GeomTraits>& sphere,
+                    std::vector<std::size_t>& pierced)
+{
+  pierced.resize(a.face_normals.size());
+  for_each_index<ConcurrencyTag>(pierced.size(), [&](std::size_t i) {
+    pierced[i] = sphere.pierced_triangle(a.face_normals[i]);
+  });
+  inherit_pierced_triangles(a.degenerate_faces, Gauss_sphere<GeomTraits>::null_triangle, pierced);
 }
 
 // Paper, Section 4 and Section 6 "Handling meshes with boundaries": an edge is a

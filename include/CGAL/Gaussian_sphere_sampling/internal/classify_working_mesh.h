@@ -33,28 +33,18 @@ namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
 
-// What classify_faces() reads: face normals (null for degenerate faces) and the
-// degenerate faces with their neighbours by decreasing length of the shared edge.
-template <typename GeomTraits>
-struct Working_face_normals
-{
-  struct Degenerate_face
-  {
-    std::size_t face;
-    std::array<std::size_t, 3> neighbor;
-  };
-  std::vector<typename GeomTraits::Vector_3> face_normals;
-  std::vector<Degenerate_face> degenerate_faces;
-};
-
+// Fills `pierced[f]` with the Gauss triangle pierced by the normal of face f
+// of m (classify_faces.h), each normal used where it is computed: an array of
+// them was the largest allocation of an iteration (24 bytes a face, 115 MB
+// on 4.8 million faces).
 template <typename ConcurrencyTag, typename GeomTraits, typename Point>
-Working_face_normals<GeomTraits> working_face_normals(const Working_mesh<Point>& m)
+void pierced_triangles(const Working_mesh<Point>& m, const Gauss_sphere<GeomTraits>& sphere,
+                       std::vector<std::size_t>& pierced)
 {
   typedef typename GeomTraits::Vector_3 Vector_3;
-  Working_face_normals<GeomTraits> a;
+  const std::size_t null = Gauss_sphere<GeomTraits>::null_triangle;
   const std::size_t nf = m.number_of_faces();
-  a.face_normals.resize(nf);
-  std::vector<char> degenerate(nf, 0);
+  pierced.resize(nf);
   auto to_array = [](const Vector_3& v) {
     return std::array<double, 3>{{CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z())}};
   };
@@ -63,15 +53,18 @@ Working_face_normals<GeomTraits> working_face_normals(const Working_mesh<Point>&
     const Vector_3 u = m.point[m.corner_vertex[3 * f + 1]] - p;
     const Vector_3 v = m.point[m.corner_vertex[3 * f + 2]] - p;
     const Vector_3 n = CGAL::cross_product(u, v);
-    if(is_degenerate_normal(to_array(u), to_array(v), to_array(n))) {
-      a.face_normals[f] = CGAL::NULL_VECTOR;
-      degenerate[f] = 1;
-    } else {
-      a.face_normals[f] = n;
-    }
+    pierced[f] = is_degenerate_normal(to_array(u), to_array(v), to_array(n)) ? null : sphere.pierced_triangle(n);
   });
+  // A normal that is not degenerate pierces a triangle: null marks the
+  // degenerate faces alone.
+  struct Degenerate_face
+  {
+    std::size_t face;
+    std::array<std::size_t, 3> neighbor;
+  };
+  std::vector<Degenerate_face> degenerate_faces;
   for(std::size_t f = 0; f < nf; ++f) {
-    if(!degenerate[f])
+    if(pierced[f] != null)
       continue;
     std::array<std::pair<double, std::size_t>, 3> by_length;
     for(Index k = 0; k < 3; ++k) {
@@ -83,9 +76,9 @@ Working_face_normals<GeomTraits> working_face_normals(const Working_mesh<Point>&
     // stable_sort: equal lengths keep the order around the face, deterministically.
     std::stable_sort(by_length.begin(), by_length.end(),
                      [](const auto& x, const auto& y) { return x.first < y.first; });
-    a.degenerate_faces.push_back({f, {{by_length[0].second, by_length[1].second, by_length[2].second}}});
+    degenerate_faces.push_back({f, {{by_length[0].second, by_length[1].second, by_length[2].second}}});
   }
-  return a;
+  inherit_pierced_triangles(degenerate_faces, null, pierced);
 }
 
 // Marks the feature edges of `m` against `sphere`: edges whose faces pierce
@@ -94,7 +87,7 @@ template <typename ConcurrencyTag, typename GeomTraits, typename Point>
 std::size_t classify_working_mesh(Working_mesh<Point>& m, const Gauss_sphere<GeomTraits>& sphere)
 {
   std::vector<std::size_t> pierced;
-  classify_faces<ConcurrencyTag>(working_face_normals<ConcurrencyTag, GeomTraits>(m), sphere, pierced);
+  pierced_triangles<ConcurrencyTag>(m, sphere, pierced);
   std::size_t count = 0;
   for(Index c = 0; c < m.corner_vertex.size(); ++c) {
     const Index o = m.opposite[c];

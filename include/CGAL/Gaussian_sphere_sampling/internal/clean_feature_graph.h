@@ -99,14 +99,15 @@ Cleanup_statistics clean_feature_graph(Feature_graph<Point>& g)
     stats.dangling_edges += remove_dangling_feature_edges(g, std::move(ones), changed);
   }
   std::vector<Index> visited(m.corner_vertex.size(), 0), touched(m.corner_vertex.size(), 0);
-  std::vector<Index> starts = all_corners(m), removed_path, corners;
-  for(Index round = 1; !starts.empty(); ++round) {
+  // The first round starts from every corner, the next ones from `starts`.
+  std::vector<Index> starts, removed_path, corners;
+  for(Index round = 1; round == 1 ? !m.corner_vertex.empty() : !starts.empty(); ++round) {
     stats.rounds = round;
     std::vector<Index> next_changed;
     // A removal changes the cycles next to it: a round removes only from
     // cycles none of whose edges was touched earlier in the round; the others
     // are looked at again in the next round.
-    g.for_each_boundary_cycle(starts, visited, round, [&](const std::vector<Index>& cycle) {
+    auto clean_cycle = [&](const std::vector<Index>& cycle) {
       bool skip = false, retry = false;
       for(Index c : cycle) {
         skip = skip || m.opposite[c] == nil;
@@ -149,7 +150,11 @@ Cleanup_statistics clean_feature_graph(Feature_graph<Point>& g)
         next_changed.push_back(m.vertex(c));
         next_changed.push_back(m.target(c));
       }
-    });
+    };
+    if(round == 1)
+      g.for_each_boundary_cycle(all_corners(m), visited, round, clean_cycle);
+    else
+      g.for_each_boundary_cycle(starts, visited, round, clean_cycle);
     std::vector<Index> dangling = next_changed;
     stats.dangling_edges += remove_dangling_feature_edges(g, std::move(dangling), next_changed);
     // The cycles to look at next: those through the vertices that changed.
@@ -173,7 +178,7 @@ Cleanup_statistics clean_feature_graph(Feature_graph<Point>& g)
 // partition's Gauss triangle. Decisions are taken on one labelling and applied
 // together, then the cleanup runs again. Returns the number of edges unmarked.
 template <typename Point>
-std::size_t merge_single_face_partitions(Feature_graph<Point>& g, const std::vector<std::size_t>& partition,
+std::size_t merge_single_face_partitions(Feature_graph<Point>& g, const std::vector<Index>& partition,
                                          std::size_t number_of_partitions, double epsilon_degrees)
 {
   const Working_mesh<Point>& m = g.mesh;

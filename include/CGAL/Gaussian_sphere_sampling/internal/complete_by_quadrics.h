@@ -214,7 +214,7 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
   // Each vertex is in the heap at most once, with the cost of its target.
   // The target is kept with it, so that a pop finds it without ranking the
   // neighbours again.
-  Vertex_heap heap(n);
+  Vertex_heap<> heap(n);
   std::vector<std::pair<double, Index>> candidates;
   auto allowed = [&](Index v, Index c) { return !state[v].on_boundary || m.is_border(c); };
   // The targets v may collapse into, by increasing error: a boundary vertex
@@ -488,7 +488,7 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
       });
       seconds_collapses += timer.time();
     },
-    seconds_repair, repair_mark, Repair_unit::nearest_vertex);
+    seconds_repair, repair_mark, Repair_unit::nearest_vertex, surface != nullptr ? &surface->mesh() : nullptr);
   stats.seconds_collapses = seconds_collapses;
   stats.repair_rounds = rounds;
   stats.seconds_repair = seconds_repair;

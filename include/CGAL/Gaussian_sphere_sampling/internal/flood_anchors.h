@@ -19,13 +19,12 @@
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FLOOD_ANCHORS_H
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Feature_graph.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Vertex_heap.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/clean_feature_graph.h>
 
 #include <algorithm>
 #include <cstddef>
-#include <functional>
 #include <limits>
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -41,7 +40,7 @@ struct Flood
   std::size_t unreached = 0;     // anchors added where the flooding did not reach
 };
 
-// Multi-source Dijkstra from the anchors, on a binary heap. A part that no
+// Multi-source Dijkstra from the anchors, on a binary heap (Vertex_heap.h). A part that no
 // anchor reaches (a closed component whose partitions all merged away) gets one
 // of its vertices as anchor, which `is_anchor` receives.
 //
@@ -98,11 +97,14 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
   }
   Flood flood;
   flood.order.reserve(n);
-  typedef std::pair<double, Index> Entry;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  // Each vertex at most once, its distance lowered in place: a queue of
+  // (distance, vertex) pairs pushed at each relaxation held about three
+  // entries per vertex, the largest allocation of the iteration on 4.8
+  // million faces. Ties go to the lower number, as they did in that queue.
+  Vertex_heap<Numbered_ties> queue(n);
   auto seed = [&](Index a) {
     node[a].distance = 0;
-    queue.emplace(0.0, a);
+    queue.set(a, 0.0);
   };
   for(Index v = 0; v < n; ++v)
     if(is_anchor[v] && m.vertex_corner[v] != nil)
@@ -110,11 +112,8 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
   Index next_unreached = 0;
   for(;;) {
     while(!queue.empty()) {
-      const Entry top = queue.top();
-      queue.pop();
-      const Index x = top.second;
-      if(top.first > node[x].distance)
-        continue;  // x was reached closer since this entry was pushed
+      const Index x = queue.top();
+      queue.remove(x);
       flood.order.push_back(x);
       const Index* first = reachable.data() + node[x].first;
       const Index* last = reachable.data() + node[x + 1].first;
@@ -129,7 +128,7 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
         if(d < node[*y].distance) {
           node[*y].distance = d;
           node[*y].parent = x;
-          queue.emplace(d, *y);
+          queue.set(*y, d);
         }
       }
     }
@@ -144,6 +143,7 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
     ++flood.unreached;
     seed(next_unreached);
   }
+  reachable = std::vector<Index>();  // freed before the copies below
   flood.distance.resize(n);
   flood.parent.resize(n);
   for(Index v = 0; v < n; ++v) {

@@ -29,13 +29,15 @@ namespace internal {
 
 // Disjoint sets over 0..n-1 with union by size and path halving: near-constant
 // time per operation, whatever order the edges are visited in (the paper's
-// reason for union-find over a flooding front).
+// reason for union-find over a flooding front). In 32 bits, as the working
+// mesh numbers its faces: with 64, the partitions were the largest
+// allocation of an iteration on 4.8 million faces.
 class Union_find
 {
 public:
-  explicit Union_find(std::size_t n) : parent_(n), size_(n, 1) { std::iota(parent_.begin(), parent_.end(), 0); }
+  explicit Union_find(std::size_t n) : parent_(n), size_(n, 1) { std::iota(parent_.begin(), parent_.end(), Index(0)); }
 
-  std::size_t find(std::size_t i)
+  Index find(Index i)
   {
     while(parent_[i] != i) {
       parent_[i] = parent_[parent_[i]];
@@ -44,7 +46,7 @@ public:
     return i;
   }
 
-  void unite(std::size_t i, std::size_t j)
+  void unite(Index i, Index j)
   {
     i = find(i);
     j = find(j);
@@ -57,7 +59,7 @@ public:
   }
 
 private:
-  std::vector<std::size_t> parent_, size_;
+  std::vector<Index> parent_, size_;
 };
 
 // Stage 2 of an iteration, after the cleanup: fills partition[f] with the
@@ -66,19 +68,19 @@ private:
 // of their first face, so that the numbering is deterministic. Returns the
 // number of partitions.
 template <typename Point>
-std::size_t partition_faces(const Working_mesh<Point>& m, std::vector<std::size_t>& partition)
+std::size_t partition_faces(const Working_mesh<Point>& m, std::vector<Index>& partition)
 {
   const std::size_t n = m.number_of_faces();
   Union_find sets(n);
   for(Index c = 0; c < m.corner_vertex.size(); ++c)
     if(!m.feature[c] && m.opposite[c] != nil && c < m.opposite[c])
       sets.unite(face_of(c), face_of(m.opposite[c]));
-  std::vector<std::size_t> number_of_root(n, npos);
+  std::vector<Index> number_of_root(n, nil);
   partition.resize(n);
-  std::size_t count = 0;
-  for(std::size_t f = 0; f < n; ++f) {
-    std::size_t& number = number_of_root[sets.find(f)];
-    if(number == npos)
+  Index count = 0;
+  for(Index f = 0; f < n; ++f) {
+    Index& number = number_of_root[sets.find(f)];
+    if(number == nil)
       number = count++;
     partition[f] = number;
   }

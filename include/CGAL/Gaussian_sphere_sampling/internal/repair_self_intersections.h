@@ -218,25 +218,41 @@ std::size_t keep_nearest_of_cells(const Working_mesh<Point>& w, const std::vecto
 // What collapses change of the working mesh: its connectivity, never the
 // points, the input numbers nor the reference normals. Keeping only this to
 // redo a contraction copies half as much on a mesh most of which the
-// contraction then removes.
+// contraction then removes. Where another mesh already has that
+// connectivity (the input reference, Input_surface.h, in the first iteration
+// and in the error-driven mode), only the feature flags are copied and the
+// rest is read from it: on 4.8 million faces the copy was 145 MB of the
+// peak, and on this machine its fresh pages cost more than the copying.
 template <typename Point>
 struct Working_mesh_connectivity
 {
+  const Working_mesh<Point>* same = nullptr;  // a mesh with w's connectivity, or null
   std::vector<Index> vertex_corner, corner_vertex, opposite;
   std::vector<char> feature, face_removed;
 
-  explicit Working_mesh_connectivity(const Working_mesh<Point>& w)
-    : vertex_corner(w.vertex_corner), corner_vertex(w.corner_vertex), opposite(w.opposite), feature(w.feature),
-      face_removed(w.face_removed)
-  {}
+  // `same`, if not null, is used when it has w's connectivity.
+  Working_mesh_connectivity(const Working_mesh<Point>& w, const Working_mesh<Point>* same_as)
+    : feature(w.feature)
+  {
+    if(same_as != nullptr && same_as->vertex_corner == w.vertex_corner && same_as->corner_vertex == w.corner_vertex &&
+       same_as->opposite == w.opposite && same_as->face_removed == w.face_removed) {
+      same = same_as;
+      return;
+    }
+    vertex_corner = w.vertex_corner;
+    corner_vertex = w.corner_vertex;
+    opposite = w.opposite;
+    face_removed = w.face_removed;
+  }
 
   void restore(Working_mesh<Point>& w) const
   {
-    w.vertex_corner = vertex_corner;
-    w.corner_vertex = corner_vertex;
-    w.opposite = opposite;
+    const Working_mesh_connectivity& c = *this;
+    w.vertex_corner = same != nullptr ? same->vertex_corner : c.vertex_corner;
+    w.corner_vertex = same != nullptr ? same->corner_vertex : c.corner_vertex;
+    w.opposite = same != nullptr ? same->opposite : c.opposite;
+    w.face_removed = same != nullptr ? same->face_removed : c.face_removed;
     w.feature = feature;
-    w.face_removed = face_removed;
   }
 };
 
@@ -256,14 +272,17 @@ enum class Repair_unit { cells, nearest_vertex };
 // as it was, until no such face is left or no vertex is left to keep (the
 // input itself intersects there). `contract` changes w only through the engine's
 // collapses. Returns the number of rounds that found such faces;
-// `seconds_test` receives the time of the tests.
+// `seconds_test` receives the time of the tests. `input`, if not null, is the
+// input reference, which w's connectivity may still be (then w is restored
+// from it, not from a copy).
 template <typename ConcurrencyTag, typename Point, typename Contract>
 std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vector<char>& keep,
                                                const Collapse_bounds& bounds, const Input_surface<Point>* surface,
                                                const Contract& contract, double& seconds_test, char mark = 1,
-                                               Repair_unit repair = Repair_unit::cells)
+                                               Repair_unit repair = Repair_unit::cells,
+                                               const Working_mesh<Point>* input = nullptr)
 {
-  const Working_mesh_connectivity<Point> before(w);
+  const Working_mesh_connectivity<Point> before(w, input);
   std::size_t rounds = 0;
   CGAL::Real_timer timer;
   // The engine tests the faces it makes against the input only in the

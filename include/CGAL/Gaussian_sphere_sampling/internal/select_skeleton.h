@@ -60,19 +60,21 @@ struct Skeleton_settings
   unsigned int seed = 0;
 };
 
-// The skeleton's vertices in `locked` (by vertex of `input`, the input working
-// mesh): Algorithm 1 run from the input at settings.level until it converges
+// The skeleton's vertices in `locked` (by input number): Algorithm 1 run from
+// w, the input working mesh, which becomes its result (a copy of it was
+// the largest allocation of the mode; the caller restores the input from
+// `input`, its reference, with restore_input()), at settings.level until it converges
 // or max_iterations are done; unless the level was given, while the result
 // has more than a quarter of the target, the iterations go on from it at the
 // next coarser level, down to level 0. A quarter, not a half: with a half the
 // median Hausdorff distance of the pairs above was 0.97x meshoptimizer's
 // where a quarter gave 0.93x (before the flips' surface check).
 template <typename ConcurrencyTag, typename GeomTraits, typename Point>
-Skeleton_statistics select_skeleton(const Working_mesh<Point>& input, const Skeleton_settings& settings,
-                                    const Iteration_options& options, std::vector<char>& locked)
+Skeleton_statistics select_skeleton(Working_mesh<Point>& w, const Working_mesh<Point>& input,
+                                    const Skeleton_settings& settings, const Iteration_options& options,
+                                    std::vector<char>& locked)
 {
   Skeleton_statistics stats;
-  Working_mesh<Point> w = input;
   CGAL::Random rng(settings.seed);
   std::size_t level = settings.level;
   std::size_t live = w.number_of_live_vertices();
@@ -85,7 +87,8 @@ Skeleton_statistics select_skeleton(const Working_mesh<Point>& input, const Skel
       // these iterations are kept, and with the test the error-driven mode
       // stopped far above its target (elephant to 28 vertices at 475
       // instead of 54, its skeleton released).
-      stats.last = approximate_once<ConcurrencyTag>(w, sphere, options, static_cast<const Input_surface<Point>*>(nullptr));
+      stats.last = approximate_once<ConcurrencyTag>(w, sphere, options, static_cast<const Input_surface<Point>*>(nullptr),
+                                                    &input);
       ++stats.iterations;
       const std::size_t before = live;
       live = w.number_of_vertices();
