@@ -595,7 +595,9 @@ def quality_tables(rows):
                          fixed(number(r, "p95_normal_angle_deg"), 1), fixed(number(r, "mean_normal_angle_deg"), 2),
                          fixed(number(r, "max_fold_deg"), 1), count(r, "folds"), count(r, "inverted_faces"),
                          validity(r), fixed(number(r, "seconds"), 3), fixed(number(r, "cpu_seconds"), 3), note])
-        out.append(f"Largest fold of the input: {fixed(number(first, 'input_max_fold_deg'), 1)} degrees.\n")
+        crossing = {"1": " The input intersects itself.", "0": " The input does not intersect itself."}
+        out.append(f"Largest fold of the input: {fixed(number(first, 'input_max_fold_deg'), 1)} degrees."
+                   f"{crossing.get(first.get('input_self_intersecting', '-1'), '')}\n")
         out.append(table(["level", "method", "vertices", "Hausdorff %", "mean %", "normals: max deg", "p95 deg",
                           "mean deg", "fold: max deg", "folds", "inverted faces", "validity", "seconds", "CPU s",
                           "notes"],
@@ -729,11 +731,23 @@ def validity_failures(r):
     if r["topology_kept"] == "0":
         failed.append(f"topology changed ({r['components']} components, Euler {r['euler_characteristic']}, "
                       f"{r['boundary_cycles']} boundary cycles)")
+    # An input that intersects itself leaves its outputs free to, where it
+    # does (our guarantee is no self-intersection that the input did not
+    # have; whether one is the input's is not measured): only the outputs of
+    # inputs that do not intersect themselves fail this one.
     if r["self_intersecting"] == "1":
-        failed.append("self-intersecting")
+        failed.append("self-intersecting (the input too)" if input_self_intersects(r) else "self-intersecting")
     if number(r, "foreign_vertices") > 0:
         failed.append(f"{count(r, 'foreign_vertices')} vertices not the input's")
     return failed
+
+
+def input_self_intersects(r):
+    return r.get("input_self_intersecting", "-1") == "1"
+
+
+def is_failure(failure):
+    return failure != "self-intersecting (the input too)"
 
 
 def validity(r):
@@ -759,19 +773,20 @@ def shape_section(rows):
         folded = sum(1 for r in mine if number(r, "folds") > 0)
         inverted = sum(1 for r in mine if number(r, "inverted_faces") > 0)
         either = sum(1 for r in mine if has_fold_or_inversion(r))
-        failing = [validity_failures(r) for r in mine]
+        failing = [[x for x in validity_failures(r) if is_failure(x)] for r in mine]
         kind = lambda word: sum(1 for f in failing if any(word in x for x in f))
         invalid = sum(1 for f in failing if f)
+        as_input = sum(1 for r in mine if r["self_intersecting"] == "1" and input_self_intersects(r))
         body.append([name, len(mine), folded, inverted, either,
                      fixed(max(number(r, "max_fold_deg") for r in mine), 1),
-                     kind("not a 2-manifold"), kind("topology"), kind("self-intersecting"), kind("not the input's"),
-                     invalid])
+                     kind("not a 2-manifold"), kind("topology"), kind("self-intersecting"), as_input,
+                     kind("not the input's"), invalid])
         headline.append(f"{name}: {either} of {len(mine)} outputs with a fold or an inverted face, {invalid} "
                         "failing validity")
     md = [table(["method", "outputs", "with a fold", "with an inverted face", "with either", "largest fold deg",
-                 "not a 2-manifold", "topology changed", "self-intersecting", "vertices not the input's",
-                 "any validity failure"],
-                [":---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:"], body)]
+                 "not a 2-manifold", "topology changed", "self-intersecting", "self-intersecting, as the input",
+                 "vertices not the input's", "any validity failure"],
+                [":---"] + ["---:"] * 11, body)]
     # The largest fold per mesh and method, over the levels.
     body = []
     for mesh in dict.fromkeys(r["mesh"] for r in measured):
@@ -1097,7 +1112,9 @@ def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports
            "method returned it (no orientation or repair by the harness, no non-manifold vertex); each connected "
            "component's Euler characteristic and number of boundary cycles the same as the input's (the sorted "
            "lists compared; a lone vertex is a component); no self-intersection (`PMP::does_self_intersect`, "
-           "which counts a degenerate face as one); every output vertex an input vertex with bit-identical "
+           "which counts a degenerate face as one), where the input has none: of an input that intersects itself "
+           "(said per mesh below), a self-intersecting output is counted apart (*as the input*) and not as a "
+           "failure, whether its intersections are the input's not being measured; every output vertex an input vertex with bit-identical "
            "coordinates (the edge collapses place new vertices, so they fail this one by design; meshoptimizer's "
            "indices are mapped back to the input's double coordinates).", "", shape_md, ""]
     md += ["## Our time against meshoptimizer and Garland-Heckbert", "",

@@ -23,8 +23,8 @@
 // the inverted faces (normal against that of the input face nearest to the
 // face's centroid), whether it is a valid 2-manifold as returned, whether each
 // connected component keeps its Euler characteristic and boundary cycles,
-// whether it self-intersects, and how many of its vertices are not, with
-// bit-identical coordinates, vertices of the input.
+// whether it self-intersects (and whether the input does), and how many of
+// its vertices are not, with bit-identical coordinates, vertices of the input.
 //
 // Usage:
 //   approximation_quality measure --input MESH --csv FILE [--name NAME]
@@ -263,6 +263,7 @@ struct Input
   Tree tree;
   std::vector<Vector_3> normals;  // by face index
   double max_fold = 0;            // degrees
+  int self_intersecting = -1;     // whether the input itself does (PMP::does_self_intersect)
   Topology topology;
   std::unordered_set<Point_bits, Point_bits_hash> points;
 };
@@ -395,6 +396,9 @@ void prepare_shape_measures(Input& in)
 {
   in.normals = face_normals(in.mesh);
   in.max_fold = measure_folds(in.mesh, in.normals, 180).largest;
+  // An output of an input that intersects itself may do so where the input
+  // does: the report tells these apart from new self-intersections.
+  in.self_intersecting = PMP::does_self_intersect(in.mesh) ? 1 : 0;
   in.topology = topology(in.mesh);
   for(Mesh::Vertex_index v : vertices(in.mesh))
     in.points.insert(Point_bits(in.mesh.point(v)));
@@ -938,6 +942,7 @@ const char* const csv_header =
   "iterations,converged,valid,output,seconds,cpu_seconds,seconds_classification,seconds_cleanup,seconds_triangulation,"
   "hausdorff_pct,mean_pct,mean_input_to_output_pct,mean_output_to_input_pct,max_normal_angle_deg,"
   "p95_normal_angle_deg,mean_normal_angle_deg,seconds_first_iteration,seed,target_reached,input_max_fold_deg,"
+  "input_self_intersecting,"
   "max_fold_deg,folds,inverted_faces,manifold,components,euler_characteristic,boundary_cycles,topology_kept,"
   "self_intersecting,foreign_vertices,skeleton_released,parameter,note\n";
 
@@ -961,6 +966,7 @@ std::string csv_line(const Input& in, const Result& r)
     << r.errors.mean() << ',' << r.errors.mean_in_out << ',' << r.errors.mean_out_in << ','
     << r.errors.max_angle << ',' << r.errors.p95_angle << ',' << r.errors.mean_angle << ','
     << r.seconds_first_iteration << ',' << r.seed << ',' << r.target_reached << ',' << in.max_fold << ','
+    << in.self_intersecting << ','
     << r.shape.max_fold << ',' << r.shape.folds << ',' << r.shape.inverted << ',' << r.shape.manifold << ','
     << r.shape.components << ',' << r.shape.euler << ',' << r.shape.boundary_cycles << ','
     << r.shape.topology_kept << ',' << r.shape.self_intersecting << ',' << r.shape.foreign_vertices << ','

@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <map>
 #include <set>
 #include <tuple>
@@ -758,13 +759,18 @@ TEST_CASE("The flips lower the distance to the input vertices and raise no maxim
       const auto [mean_flipped, max_flipped] = vertex_distances(input, flipped.output.mesh);
       const auto [mean_unflipped, max_unflipped] = vertex_distances(input, unflipped.output.mesh);
       const double h_flipped = hausdorff(input, flipped.output.mesh), h_unflipped = hausdorff(input, unflipped.output.mesh);
-      INFO(name << " at " << target << " vertices: mean " << mean_unflipped << " -> " << mean_flipped << ", max "
-                << max_unflipped << " -> " << max_flipped << ", Hausdorff " << h_unflipped << " -> " << h_flipped);
+      INFO(std::setprecision(17) << name << " at " << target << " vertices: mean " << mean_unflipped << " -> "
+                                 << mean_flipped << ", max " << max_unflipped << " -> " << max_flipped
+                                 << ", Hausdorff " << h_unflipped << " -> " << h_flipped);
       check_output(input, flipped.output, self_intersects);
       CHECK(flipped.output.anchors == unflipped.output.anchors);
       CHECK(flipped.output.triangles != unflipped.output.triangles);  // some flip was made
       CHECK(mean_flipped < mean_unflipped);
-      CHECK(max_flipped <= max_unflipped);
+      // The flips compare their own point-triangle distances; the AABB tree
+      // of vertex_distances() computes the same ones in another order of
+      // operations, which may differ in the last bits (mech-holes-shark at
+      // 52 vertices: 0.073669438477317301 -> ...314, the same maximum).
+      CHECK(max_flipped <= max_unflipped + 1e-12 * diagonal(input));
       CHECK(h_flipped <= h_unflipped + 2 * tolerance);
     }
     // In the paper's mode too: the same vertices, the triangles flipped.

@@ -74,8 +74,8 @@ struct Approximation_iteration
   bool target_reached;            ///< on the last iteration: whether `target_number_of_vertices` (or
                                   ///< `max_error`) was met; always `true` in the paper's mode
   bool skeleton_released = false; ///< in the error-driven mode: whether the collapses stopped above the
-                                  ///< target with the skeleton kept, so that its vertices were unlocked
-                                  ///< for the last collapses (see `target_number_of_vertices`)
+                                  ///< target with the skeleton kept, so that they were redone with no
+                                  ///< vertex locked (see `target_number_of_vertices`)
 };
 
 /*!
@@ -465,8 +465,8 @@ among the ones listed below
                     coarser level, down to level 0. When the collapses stop
                     above the target with the skeleton kept (the level-0
                     skeleton alone has more vertices, or the validity checks
-                    hold the others), the skeleton's vertices are unlocked and
-                    the collapses go on among all the vertices (the visitor's
+                    hold the others), the collapses are redone from the input
+                    with no vertex locked, in quadric order (the visitor's
                     `skeleton_released` is then `true`); with a level given,
                     the skeleton stays. When the skeleton, the boundaries and
                     the validity checks leave more vertices, the smallest

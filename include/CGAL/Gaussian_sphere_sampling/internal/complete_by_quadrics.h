@@ -156,8 +156,8 @@ struct Completion_settings
   std::size_t target_vertices = 0;  // 0: no target
   double max_error = (std::numeric_limits<double>::infinity)();
   double max_normal_degrees = 45;   // between a face and the input face it descends from
-  // When the collapses stop above the target, the skeleton's vertices are
-  // unlocked and the collapses go on among all the vertices left.
+  // When the collapses stop above the target, they are redone with the
+  // skeleton's vertices unlocked (complete_by_quadrics()).
   bool release_skeleton = false;
 };
 
@@ -178,9 +178,8 @@ enum Lock : char { unlocked = 0, in_skeleton = 1, kept_by_repair = 2 };
 // The collapses of the error-driven mode on m (the input working mesh), the
 // vertices of `locked` kept, in the order of quadric_cost(). Stops when
 // settings.target_vertices remain or when no valid collapse is left whose
-// quadric_error() is within settings.max_error; with
-// settings.release_skeleton, a stop above the target unlocks the skeleton
-// (not the vertices kept by the repair) and the collapses go on.
+// quadric_error() is within settings.max_error (a vertex of `locked` whose
+// mark is not `unlocked` is never removed).
 // Works on m in place and does not compact it; q, the vertices' quadrics,
 // becomes that of the cells (each live vertex's, gathered from the vertices
 // collapsed into it).
@@ -265,14 +264,6 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
   const std::size_t target = settings.target_vertices;
   const bool bounded_error = settings.max_error < (std::numeric_limits<double>::infinity)();
   for(;;) {
-    if(heap.empty() && target != 0 && live > target && settings.release_skeleton && !stats.skeleton_released) {
-      stats.skeleton_released = true;
-      for(Index v = 0; v < n; ++v) {
-        state[v].locked = locked[v] == kept_by_repair;
-        if(!heap.contains(v))
-          update(v);
-      }
-    }
     if(heap.empty() || (target != 0 && live <= target))
       break;
     const Index v = heap.top();
@@ -445,27 +436,23 @@ std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const std
   return moved;
 }
 
-// The whole error-driven pass on m, the input working mesh, with the
-// skeleton's vertices in `locked`: collapses and moves, then, where two faces
-// of the result intersect or one points against `surface` (the input; no
-// such test when null), the vertex of the cells of its corners nearest to the
-// face is kept, and the collapses are redone from the input; compacts m at
-// the end.
+// One error-driven pass on m, the input working mesh, with the vertices of
+// `locked` kept: collapses and moves, then, where two faces of the result
+// intersect or one points against `surface` (the input; no such test when
+// null), the vertex of the cells of its corners nearest to the face is kept
+// (marked `repair_mark` in `locked`), and the collapses are redone from the
+// input. Does not compact m.
 template <typename ConcurrencyTag, typename Point>
-Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<char> locked,
-                                           const Completion_settings& settings,
-                                           const Input_surface<Point>* surface = nullptr)
+Completion_statistics collapse_without_new_intersections(Working_mesh<Point>& m, const std::vector<Quadric>& q,
+                                                         std::vector<char>& locked,
+                                                         const Completion_settings& settings, char repair_mark,
+                                                         const Input_surface<Point>* surface)
 {
   CGAL::Real_timer timer;
-  const std::vector<Quadric> q = vertex_quadrics(m);
   Collapse_bounds bounds;
   bounds.max_reference_deviation_degrees = settings.max_normal_degrees;
   Completion_statistics stats;
-  double seconds_repair = 0;
-  // The repair marks what it keeps apart from the skeleton when the skeleton
-  // may be released, which must not release those.
-  const char repair_mark = settings.release_skeleton ? kept_by_repair : in_skeleton;
-  double seconds_collapses = 0;
+  double seconds_repair = 0, seconds_collapses = 0;
   // A face against the input surface (Input_surface.h) or across another
   // keeps one vertex under it, not the cells of its corners: these are large
   // after quadric collapses, and keeping them held triceratops to 28 vertices
@@ -482,16 +469,52 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
       timer.start();
       std::vector<Quadric> cells = q;
       stats = collapse_by_quadrics(engine, cells, locked, settings);
-      const bool released = stats.skeleton_released;
-      stats.moved = move_to_best_cell_vertices(engine, cells, [&](Index v) {
-        return locked[v] == unlocked || (released && locked[v] == in_skeleton);
-      });
+      stats.moved = move_to_best_cell_vertices(engine, cells, [&](Index v) { return locked[v] == unlocked; });
       seconds_collapses += timer.time();
     },
     seconds_repair, repair_mark, Repair_unit::nearest_vertex, surface != nullptr ? &surface->mesh() : nullptr);
   stats.seconds_collapses = seconds_collapses;
   stats.repair_rounds = rounds;
   stats.seconds_repair = seconds_repair;
+  return stats;
+}
+
+// The whole error-driven pass on m, the input working mesh, with the
+// skeleton's vertices in `locked` (collapse_without_new_intersections());
+// with settings.release_skeleton, a pass that stops above the target is
+// redone from the input with nothing locked (not even what its repair kept,
+// which that pass's order needed). Compacts m at the end.
+// Why redone and not gone on from where the locked pass stopped: that pass
+// removes every vertex it can around the skeleton first, whatever their
+// errors, and the skeleton's vertices go after, into what is left. On the 14
+// outputs of CGAL's 11 meshes at 1 and 3 % of their vertices that released
+// the skeleton, going on gave 1.0 to 1.9 times the Hausdorff distance of the
+// redo (median 1.57, mean distance 1.44) in the 9 where both reached the
+// target, and the redo came nearer the target in 3 of the 5 others (elephant
+// to 28: 52 vertices instead of 86; knot1 to 32: 50 instead of 76). Keeping
+// the first pass's repairs in the redo held elephant at 88 vertices for 83.
+template <typename ConcurrencyTag, typename Point>
+Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<char> locked,
+                                           const Completion_settings& settings,
+                                           const Input_surface<Point>* surface = nullptr)
+{
+  const std::vector<Quadric> q = vertex_quadrics(m);
+  // What the repair keeps is marked apart from the skeleton (which is no
+  // candidate of keep_nearest_of_cells() anyway, never collapsed).
+  const char repair_mark = kept_by_repair;
+  const Working_mesh_connectivity<Point> input(m, surface != nullptr ? &surface->mesh() : nullptr);
+  Completion_statistics stats =
+    collapse_without_new_intersections<ConcurrencyTag>(m, q, locked, settings, repair_mark, surface);
+  if(settings.release_skeleton && !stats.target_reached) {
+    input.restore(m);
+    std::fill(locked.begin(), locked.end(), char(unlocked));
+    const Completion_statistics locked_pass = stats;
+    stats = collapse_without_new_intersections<ConcurrencyTag>(m, q, locked, settings, repair_mark, surface);
+    stats.skeleton_released = true;
+    stats.repair_rounds += locked_pass.repair_rounds;
+    stats.seconds_collapses += locked_pass.seconds_collapses;
+    stats.seconds_repair += locked_pass.seconds_repair;
+  }
   m.compact();
   return stats;
 }
