@@ -6,12 +6,16 @@
 #include <CGAL/Gaussian_sphere_sampling/internal/complete_by_quadrics.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/partition_faces.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/select_skeleton.h>
 
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
+#include <string>
 
 using namespace gss_test;
 
@@ -453,6 +457,49 @@ TEST_CASE("Quadric collapses: each vertex moves to its cell's vertex of least er
   CHECK(GSS::internal::has_consistent_faces(w));
   for(Index v = 0; v < w.number_of_vertices(); ++v)
     CHECK(w.point[v] == points[w.input[v]]);
+}
+
+TEST_CASE("Skeleton: only the vertices at a crease of the input stay locked", "[stages][error_driven]")
+{
+  // Checked against CGAL's own face normals, on a CAD mesh with creases of
+  // 90 degrees and more and on an organic one whose creases are few.
+  for(const char* name : {"fandisk.off", "bunny00.off", "mech-holes-shark.off"}) {
+    const Surface_mesh m = read_data_mesh<Surface_mesh>(name);
+    GSS::internal::Working_mesh<Point_3> w;
+    std::vector<SM_vertex> input;
+    GSS::internal::make_working_mesh(m, get(CGAL::vertex_point, m), w, input);
+    const GSS::internal::Working_mesh<Point_3> reference = GSS::internal::input_reference(w);
+    std::vector<char> locked(w.number_of_vertices(), 1);
+    const std::size_t kept = GSS::internal::keep_crease_vertices(reference, locked, 60);
+    std::size_t expected = 0;
+    for(std::size_t v = 0; v < locked.size(); ++v) {
+      const SM_vertex sv = input[v];
+      bool crease = m.is_border(sv);
+      std::vector<K::Vector_3> normals;
+      for(auto f : CGAL::faces_around_target(m.halfedge(sv), m))
+        if(f != Surface_mesh::null_face()) {
+          const K::Vector_3 n = PMP::compute_face_normal(f, m);
+          if(n == CGAL::NULL_VECTOR)
+            continue;  // a degenerate face has no normal, and the rule leaves it out
+          for(const K::Vector_3& o : normals)
+            crease = crease || n * o < std::cos(60 * CGAL_PI / 180);
+          normals.push_back(n);
+        }
+      INFO(name << " vertex " << sv.idx());
+      CHECK(bool(locked[v]) == crease);
+      expected += crease ? 1 : 0;
+    }
+    INFO(name << ": " << kept << " of " << locked.size() << " at a crease");
+    CHECK(kept == expected);
+    // fandisk's creases are its features (689 vertices), mech-holes-shark's
+    // too (317); bunny00 is closed and has no fold over 36 degrees: its
+    // error-driven mode has no skeleton (select_skeleton() then runs no
+    // iteration).
+    if(std::string(name) == "bunny00.off")
+      CHECK(kept == 0);
+    else
+      CHECK(kept > 300);
+  }
 }
 
 TEST_CASE("Working mesh: the Morton numbering keeps the mesh and brings neighbours near in memory", "[stages][working_mesh]")

@@ -462,7 +462,9 @@ among the ones listed below
                     `max_normal_deviation` if one is given; otherwise level 2,
                     and while its converged vertices are more than a quarter
                     of the target, the iterations go on from them at the next
-                    coarser level, down to level 0. When the collapses stop
+                    coarser level, down to level 0, and of the converged
+                    vertices only those at a crease of the input (two faces
+                    at more than 60 degrees, or a boundary) are kept. When the collapses stop
                     above the target with the skeleton kept (the level-0
                     skeleton alone has more vertices, or the validity checks
                     hold the others), the collapses are redone from the input

@@ -10,7 +10,8 @@
 // Author(s)     : The Gaussian_sphere_sampling authors
 //
 // The skeleton of the error-driven mode: the vertices that the paper's
-// Algorithm 1 converges to at one level, which the quadric collapses
+// Algorithm 1 converges to at one level (unless the level was given, those
+// of them at a crease of the input), which the quadric collapses
 // (complete_by_quadrics.h) keep while they choose the others.
 //
 // Why the converged vertex set and not the feature vertices of one
@@ -28,11 +29,15 @@
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_SELECT_SKELETON_H
 
 #include <CGAL/Gaussian_sphere_sampling/Gauss_sphere.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Vec3.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/approximation_iteration.h>
 
 #include <CGAL/Random.h>
+#include <CGAL/number_type_config.h>
 
+#include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -58,7 +63,71 @@ struct Skeleton_settings
   std::size_t max_iterations = 8;
   double min_removed_fraction = 0.001;
   unsigned int seed = 0;
+  // Unless the level was given: only the vertices at a crease of the input
+  // (keep_crease_vertices()) sharper than this stay in the skeleton.
+  double crease_degrees = 60;
 };
+
+// Whether two of the input faces at v have normals more than the angle whose
+// cosine is `cosine` apart (degenerate faces, with no normal, left out), or v
+// is on the boundary.
+template <typename Point>
+bool is_at_crease(const Working_mesh<Point>& input, Index v, double cosine)
+{
+  if(input.is_border_vertex(v))
+    return true;
+  // (The input reference has no reference normals: Input_surface.h.)
+  std::array<Vec3, 16> seen;
+  std::size_t n = 0;
+  bool crease = false;
+  input.for_each_corner_around(v, [&](Index c) {
+    if(crease)
+      return;
+    const Index* t = &input.corner_vertex[3 * face_of(c)];
+    const Vec3 a = to_vec3(input.point[t[0]]);
+    Vec3 normal = cross3(sub3(to_vec3(input.point[t[1]]), a), sub3(to_vec3(input.point[t[2]]), a));
+    const double length = std::sqrt(dot3(normal, normal));
+    if(!(length > 0))
+      return;
+    for(int k = 0; k < 3; ++k)
+      normal[k] /= length;
+    for(std::size_t i = 0; i < n && !crease; ++i)
+      crease = dot3(normal, seen[i]) < cosine;
+    if(n < seen.size())
+      seen[n++] = normal;
+  });
+  return crease;
+}
+
+// Unlocks the vertices of `locked` (by input number) that are at no crease
+// of the input sharper than `degrees` (is_at_crease()); returns how many
+// stay locked.
+// Why: the converged vertices of smooth regions are where the rotations of
+// the Gauss sphere happened to put them, and locked they hold the quadrics'
+// choice; those of creases are the features whatever the rotation. Measured
+// on CGAL's 11 meshes at the paper mode's counts of levels 2 and 3 and at 1,
+// 3 and 10 % of their vertices (55 outputs, with the moves and the flips):
+// locking the whole skeleton gave a median Hausdorff distance 1.24 times
+// Garland-Heckbert's and 0.88 times meshoptimizer's; locking nothing 1.22
+// and 0.86, but 1.6 to 2.5 times the distance on mech-holes-shark at three
+// counts and 1.8 on fandisk at 3 %; the crease vertices at 60 degrees 1.19
+// and 0.84, the Hausdorff distance lower in 14 outputs and higher in 3 (by at
+// most 1.32, lion at level 3; 0.959 in geometric mean). 40 to 80 degrees
+// gave the same medians, 20 and 30 the whole skeleton's.
+template <typename Point>
+std::size_t keep_crease_vertices(const Working_mesh<Point>& input, std::vector<char>& locked, double degrees)
+{
+  const double cosine = std::cos(degrees * CGAL_PI / 180);
+  std::size_t kept = 0;
+  for(Index v = 0; v < locked.size(); ++v)
+    if(locked[v]) {
+      if(input.vertex_corner[v] != nil && is_at_crease(input, v, cosine))
+        ++kept;
+      else
+        locked[v] = 0;
+    }
+  return kept;
+}
 
 // The skeleton's vertices in `locked` (by input number): Algorithm 1 run from
 // w, the input working mesh, which becomes its result (a copy of it was
@@ -75,6 +144,19 @@ Skeleton_statistics select_skeleton(Working_mesh<Point>& w, const Working_mesh<P
                                     std::vector<char>& locked)
 {
   Skeleton_statistics stats;
+  // The crease vertices first: where there is none (the subdivided bunny,
+  // whose sharpest fold is 12 degrees), no skeleton is left whatever the
+  // iterations give, and they are not run (a third of the mode's time on the
+  // bunny's 1.2 million faces).
+  std::vector<char> at_crease;
+  if(!settings.level_given) {
+    at_crease.assign(input.number_of_vertices(), 1);
+    if(keep_crease_vertices(input, at_crease, settings.crease_degrees) == 0) {
+      stats.level = settings.level;
+      locked.assign(input.number_of_vertices(), 0);
+      return stats;
+    }
+  }
   CGAL::Random rng(settings.seed);
   std::size_t level = settings.level;
   std::size_t live = w.number_of_live_vertices();
@@ -104,6 +186,13 @@ Skeleton_statistics select_skeleton(Working_mesh<Point>& w, const Working_mesh<P
   for(Index v = 0; v < w.number_of_vertices(); ++v)
     if(w.vertex_corner[v] != nil)
       locked[w.input[v]] = 1;
+  if(!settings.level_given) {
+    stats.vertices = 0;
+    for(Index v = 0; v < locked.size(); ++v) {
+      locked[v] = locked[v] && at_crease[v];
+      stats.vertices += locked[v] ? 1 : 0;
+    }
+  }
   return stats;
 }
 
