@@ -227,8 +227,8 @@ int approximate(const Arguments& args)
     throw std::runtime_error("the approximation is not a valid 2-manifold surface");
   const bool converged = !reports.empty() && reports.back().converged;
   if(error_driven && !reports.empty() && reports.back().skeleton_released)
-    std::cerr << "gsa: notice: " << target << " vertices is below what the Gauss sphere's coarsest skeleton"
-              << " allows: its vertices were released to the quadric collapses\n";
+    std::cerr << "gsa: notice: the collapses around the Gauss sphere's skeleton stopped above " << target
+              << " vertices: its vertices were released to the quadric collapses\n";
   if(error_driven && !reports.empty() && !reports.back().target_reached)
     std::cerr << "gsa: notice: " << reports.back().vertices << " vertices, not the " << target << " asked for: "
               << (given_level ? "the Gauss sphere's skeleton at this level allows no fewer (try a coarser --level, or none)"

@@ -503,9 +503,12 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
   // candidate of keep_nearest_of_cells() anyway, never collapsed).
   const char repair_mark = kept_by_repair;
   const Working_mesh_connectivity<Point> input(m, surface != nullptr ? &surface->mesh() : nullptr);
+  // Without a skeleton (an input with no crease, select_skeleton.h) the
+  // redo would be the same pass again.
+  const bool has_skeleton = std::find(locked.begin(), locked.end(), char(in_skeleton)) != locked.end();
   Completion_statistics stats =
     collapse_without_new_intersections<ConcurrencyTag>(m, q, locked, settings, repair_mark, surface);
-  if(settings.release_skeleton && !stats.target_reached) {
+  if(settings.release_skeleton && has_skeleton && !stats.target_reached) {
     input.restore(m);
     std::fill(locked.begin(), locked.end(), char(unlocked));
     const Completion_statistics locked_pass = stats;
