@@ -380,28 +380,33 @@ void read_working_mesh(const TriangleMesh& tm, VertexPointMap vpm, Working_mesh<
     }
 }
 
+// The unit normal of face f of w in `u`, in double precision; false for a
+// degenerate face (or one with a missing corner), and then `u` is unchanged.
+template <typename Point>
+bool unit_face_normal(const Working_mesh<Point>& w, Index f, std::array<double, 3>& u)
+{
+  const Index* v = &w.corner_vertex[3 * f];
+  if(v[0] == nil || v[1] == nil || v[2] == nil)
+    return false;
+  const Point& p = w.point[v[0]];
+  const auto n = CGAL::cross_product(w.point[v[1]] - p, w.point[v[2]] - p);
+  const double l = std::sqrt(CGAL::to_double(n * n));
+  if(!(l > 0 && std::isfinite(l)))
+    return false;
+  u = {{CGAL::to_double(n.x()) / l, CGAL::to_double(n.y()) / l, CGAL::to_double(n.z()) / l}};
+  return true;
+}
+
 // The reference normals of w's faces, and the sharpest fold of the input,
 // from the points and faces that read_working_mesh() gave w.
 template <typename Point>
 void set_reference_normals(Working_mesh<Point>& w)
 {
   const Index c = Index(w.corner_vertex.size());
-  // The unit normal of face f, in double precision for the sharpest fold (as
-  // the engine measures its folds), in float for the reference normals;
-  // false for a degenerate face. Computed again for the folds rather than
-  // kept in an array of 24 bytes a face.
-  auto unit_normal = [&](Index f, std::array<double, 3>& u) {
-    const Index* v = &w.corner_vertex[3 * f];
-    if(v[0] == nil || v[1] == nil || v[2] == nil)
-      return false;
-    const Point& p = w.point[v[0]];
-    const auto n = CGAL::cross_product(w.point[v[1]] - p, w.point[v[2]] - p);
-    const double l = std::sqrt(CGAL::to_double(n * n));
-    if(!(l > 0 && std::isfinite(l)))
-      return false;
-    u = {{CGAL::to_double(n.x()) / l, CGAL::to_double(n.y()) / l, CGAL::to_double(n.z()) / l}};
-    return true;
-  };
+  // The normals in double precision for the sharpest fold (as the engine
+  // measures its folds), in float for the reference normals; computed again
+  // for the folds rather than kept in an array of 24 bytes a face.
+  auto unit_normal = [&](Index f, std::array<double, 3>& u) { return unit_face_normal(w, f, u); };
   w.reference_normal.resize(c / 3);
   w.input_fold_cosine = 1;
   for(Index f = 0; f < c / 3; ++f) {

@@ -440,12 +440,12 @@ std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const std
 // `locked` kept: collapses and moves, then, where two faces of the result
 // intersect or one points against `surface` (the input; no such test when
 // null), the vertex of the cells of its corners nearest to the face is kept
-// (marked `repair_mark` in `locked`), and the collapses are redone from the
-// input. Does not compact m.
+// (marked `kept_by_repair` in `locked`, apart from the skeleton), and the
+// collapses are redone from the input. Does not compact m.
 template <typename ConcurrencyTag, typename Point>
 Completion_statistics collapse_without_new_intersections(Working_mesh<Point>& m, const std::vector<Quadric>& q,
                                                          std::vector<char>& locked,
-                                                         const Completion_settings& settings, char repair_mark,
+                                                         const Completion_settings& settings,
                                                          const Input_surface<Point>* surface)
 {
   CGAL::Real_timer timer;
@@ -472,7 +472,7 @@ Completion_statistics collapse_without_new_intersections(Working_mesh<Point>& m,
       stats.moved = move_to_best_cell_vertices(engine, cells, [&](Index v) { return locked[v] == unlocked; });
       seconds_collapses += timer.time();
     },
-    seconds_repair, repair_mark, Repair_unit::nearest_vertex, surface != nullptr ? &surface->mesh() : nullptr);
+    seconds_repair, kept_by_repair, Repair_unit::nearest_vertex, surface != nullptr ? &surface->mesh() : nullptr);
   stats.seconds_collapses = seconds_collapses;
   stats.repair_rounds = rounds;
   stats.seconds_repair = seconds_repair;
@@ -499,20 +499,17 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
                                            const Input_surface<Point>* surface = nullptr)
 {
   const std::vector<Quadric> q = vertex_quadrics(m);
-  // What the repair keeps is marked apart from the skeleton (which is no
-  // candidate of keep_nearest_of_cells() anyway, never collapsed).
-  const char repair_mark = kept_by_repair;
   const Working_mesh_connectivity<Point> input(m, surface != nullptr ? &surface->mesh() : nullptr);
   // Without a skeleton (an input with no crease, select_skeleton.h) the
   // redo would be the same pass again.
   const bool has_skeleton = std::find(locked.begin(), locked.end(), char(in_skeleton)) != locked.end();
   Completion_statistics stats =
-    collapse_without_new_intersections<ConcurrencyTag>(m, q, locked, settings, repair_mark, surface);
+    collapse_without_new_intersections<ConcurrencyTag>(m, q, locked, settings, surface);
   if(settings.release_skeleton && has_skeleton && !stats.target_reached) {
     input.restore(m);
     std::fill(locked.begin(), locked.end(), char(unlocked));
     const Completion_statistics locked_pass = stats;
-    stats = collapse_without_new_intersections<ConcurrencyTag>(m, q, locked, settings, repair_mark, surface);
+    stats = collapse_without_new_intersections<ConcurrencyTag>(m, q, locked, settings, surface);
     stats.skeleton_released = true;
     stats.repair_rounds += locked_pass.repair_rounds;
     stats.seconds_collapses += locked_pass.seconds_collapses;

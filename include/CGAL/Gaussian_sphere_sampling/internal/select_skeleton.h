@@ -29,7 +29,6 @@
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_SELECT_SKELETON_H
 
 #include <CGAL/Gaussian_sphere_sampling/Gauss_sphere.h>
-#include <CGAL/Gaussian_sphere_sampling/internal/Vec3.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/approximation_iteration.h>
 
@@ -77,22 +76,15 @@ bool is_at_crease(const Working_mesh<Point>& input, Index v, double cosine)
   if(input.is_border_vertex(v))
     return true;
   // (The input reference has no reference normals: Input_surface.h.)
-  std::array<Vec3, 16> seen;
+  std::array<std::array<double, 3>, 16> seen;
   std::size_t n = 0;
   bool crease = false;
   input.for_each_corner_around(v, [&](Index c) {
-    if(crease)
+    std::array<double, 3> normal;
+    if(crease || !unit_face_normal(input, face_of(c), normal))
       return;
-    const Index* t = &input.corner_vertex[3 * face_of(c)];
-    const Vec3 a = to_vec3(input.point[t[0]]);
-    Vec3 normal = cross3(sub3(to_vec3(input.point[t[1]]), a), sub3(to_vec3(input.point[t[2]]), a));
-    const double length = std::sqrt(dot3(normal, normal));
-    if(!(length > 0))
-      return;
-    for(int k = 0; k < 3; ++k)
-      normal[k] /= length;
     for(std::size_t i = 0; i < n && !crease; ++i)
-      crease = dot3(normal, seen[i]) < cosine;
+      crease = normal[0] * seen[i][0] + normal[1] * seen[i][1] + normal[2] * seen[i][2] < cosine;
     if(n < seen.size())
       seen[n++] = normal;
   });
