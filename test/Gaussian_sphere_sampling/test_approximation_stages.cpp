@@ -398,17 +398,39 @@ TEST_CASE("Input surface: a face across a thin part points against the other she
   CHECK(surface.points_against(w, vertex_at(4, 4, t), vertex_at(6, 6, t), vertex_at(6, 4, t)));
 }
 
+// fandisk as the error-driven mode collapses it: its working mesh, input
+// points, vertex quadrics and an engine with the mode's 45-degree bound.
+struct Fandisk_collapses
+{
+  GSS::internal::Working_mesh<Point_3> w;
+  std::vector<Point_3> points;
+  std::vector<GSS::internal::Quadric> cells;
+  GSS::internal::Collapse_engine<Point_3> engine;
+
+  static GSS::internal::Working_mesh<Point_3> read()
+  {
+    const Surface_mesh fandisk = read_data_mesh<Surface_mesh>("fandisk.off");
+    GSS::internal::Working_mesh<Point_3> w;
+    std::vector<SM_vertex> input;
+    GSS::internal::make_working_mesh(fandisk, get(CGAL::vertex_point, fandisk), w, input);
+    return w;
+  }
+  static GSS::internal::Collapse_bounds bounds()
+  {
+    GSS::internal::Collapse_bounds b;
+    b.max_reference_deviation_degrees = 45;
+    return b;
+  }
+  Fandisk_collapses() : w(read()), points(w.point), cells(GSS::internal::vertex_quadrics(w)), engine(w, bounds()) {}
+};
+
 TEST_CASE("Quadric collapses: each vertex moves to its cell's vertex of least error", "[stages][error_driven]")
 {
-  const Surface_mesh fandisk = read_data_mesh<Surface_mesh>("fandisk.off");
-  GSS::internal::Working_mesh<Point_3> w;
-  std::vector<SM_vertex> input;
-  GSS::internal::make_working_mesh(fandisk, get(CGAL::vertex_point, fandisk), w, input);
-  const std::vector<Point_3> points = w.point;
-  std::vector<GSS::internal::Quadric> cells = GSS::internal::vertex_quadrics(w);
-  GSS::internal::Collapse_bounds bounds;
-  bounds.max_reference_deviation_degrees = 45;
-  GSS::internal::Collapse_engine<Point_3> engine(w, bounds);
+  Fandisk_collapses f;
+  GSS::internal::Working_mesh<Point_3>& w = f.w;
+  const std::vector<Point_3>& points = f.points;
+  std::vector<GSS::internal::Quadric>& cells = f.cells;
+  GSS::internal::Collapse_engine<Point_3>& engine = f.engine;
   GSS::internal::Completion_settings settings;
   settings.target_vertices = 200;
   const std::vector<char> locked(w.number_of_vertices(), 0);
@@ -454,6 +476,52 @@ TEST_CASE("Quadric collapses: each vertex moves to its cell's vertex of least er
   w.compact();
   CHECK(w.number_of_vertices() == 200);
   CHECK(w.number_of_faces() == faces_before);
+  CHECK(GSS::internal::has_consistent_faces(w));
+  for(Index v = 0; v < w.number_of_vertices(); ++v)
+    CHECK(w.point[v] == points[w.input[v]]);
+}
+
+TEST_CASE("Quadric collapses: the coarse passes keep the locked vertices and the bounds", "[stages][error_driven]")
+{
+  // The passes run on large meshes only (pass_min_vertices); here from
+  // fandisk's 6475 vertices down to 4 times the target, then the heap.
+  Fandisk_collapses f;
+  GSS::internal::Working_mesh<Point_3>& w = f.w;
+  const std::vector<Point_3>& points = f.points;
+  std::vector<GSS::internal::Quadric>& cells = f.cells;
+  GSS::internal::Collapse_engine<Point_3>& engine = f.engine;
+  GSS::internal::Completion_settings settings;
+  settings.target_vertices = 300;
+  settings.pass_factor = 4;
+  settings.pass_min_vertices = 0;
+  std::vector<char> locked(w.number_of_vertices(), 0);
+  for(Index v = 0; v < w.number_of_vertices(); v += 97)
+    locked[v] = GSS::internal::in_skeleton;
+  const auto stats = GSS::internal::collapse_by_quadrics(engine, cells, locked, settings);
+  INFO(stats.passes << " passes, " << stats.pass_collapses << " of " << stats.collapses << " collapses");
+  CHECK(stats.passes >= 2);
+  // the passes stop at 4 times the target at the latest (sooner when the
+  // best targets left are refused), the heap goes on to it
+  CHECK(stats.pass_collapses > w.number_of_vertices() / 2);
+  CHECK(stats.pass_collapses <= w.number_of_vertices() - 4 * 300);
+  CHECK(stats.collapses == w.number_of_vertices() - 300);
+  REQUIRE(stats.vertices == 300);
+  for(Index v = 0; v < w.number_of_vertices(); ++v)
+    if(locked[v])
+      CHECK(w.vertex_corner[v] != GSS::internal::nil);
+  // no face turned beyond the bound from the input face it descends from
+  const double cosine = std::cos(45 * CGAL_PI / 180);
+  for(Index f = 0; f < w.number_of_faces(); ++f) {
+    if(w.face_removed[f])
+      continue;
+    std::array<double, 3> n;
+    REQUIRE(GSS::internal::unit_face_normal(w, f, n));
+    const auto& r = w.reference_normal[f];
+    if(r[0] != 0 || r[1] != 0 || r[2] != 0)  // a degenerate input face has none
+      CHECK(n[0] * r[0] + n[1] * r[1] + n[2] * r[2] >= cosine - 1e-6);
+  }
+  w.compact();
+  CHECK(w.number_of_vertices() == 300);
   CHECK(GSS::internal::has_consistent_faces(w));
   for(Index v = 0; v < w.number_of_vertices(); ++v)
     CHECK(w.point[v] == points[w.input[v]]);

@@ -244,7 +244,9 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     std::vector<char> locked;
     const Skeleton_statistics skeleton =
       select_skeleton<ConcurrencyTag, Geom_traits>(result.mesh, input_mesh, skeleton_settings, options, locked);
-    restore_input(result.mesh, input_mesh);
+    // (Without a crease the iterations did not run: the input is unchanged.)
+    if(skeleton.iterations > 0)
+      restore_input(result.mesh, input_mesh);
     const double seconds_skeleton = timer.time();
     Completion_settings settings;
     settings.target_vertices = target;
@@ -579,7 +581,9 @@ previous one, so their cost falls with the number of vertices.
 The error-driven mode runs the iterations of the paper's mode for its
 skeleton (the first on the input, the next ones on smaller meshes), then makes
 its collapses from a binary heap, `O(n log n)`, plus the self-intersection test
-of the faces the collapses changed. The flips assign each input vertex to an
+of the faces the collapses changed; on a mesh of more than 100,000 vertices,
+coarse passes come first, down to 16 times the target, each `O(n)` and each
+removing at least a sixteenth of the vertices above that count. The flips assign each input vertex to an
 output face once, `O(n)`, and then cost, per flip tried, the number of input
 vertices of its two faces.
 

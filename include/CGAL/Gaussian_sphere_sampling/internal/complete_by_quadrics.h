@@ -159,11 +159,17 @@ struct Completion_settings
   // When the collapses stop above the target, they are redone with the
   // skeleton's vertices unlocked (complete_by_quadrics()).
   bool release_skeleton = false;
+  // The coarse passes of collapse_by_quadrics(): while more than
+  // pass_factor times the target and more than pass_min_vertices remain.
+  // 0: the exact order from the start.
+  std::size_t pass_factor = 16;
+  std::size_t pass_min_vertices = 100000;
 };
 
 struct Completion_statistics
 {
   std::size_t collapses = 0;
+  std::size_t passes = 0, pass_collapses = 0;  // of the coarse passes, counted in `collapses` too
   std::size_t moved = 0;           // by move_to_best_cell_vertices()
   std::size_t vertices = 0;        // after the completion
   std::size_t repair_rounds = 0;
@@ -226,14 +232,9 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
     });
     std::sort(candidates.begin(), candidates.end());
   };
-  // v at its best target (the first of find_candidates(), ties to the lower
-  // number as the sort has them), or out of the heap if it has none.
-  auto update = [&](Index v) {
-    State& s = state[v];
-    if(s.locked || m.vertex_corner[v] == nil) {
-      heap.remove(v);
-      return;
-    }
+  // The best target of v (the first of find_candidates(), ties to the lower
+  // number as the sort has them) and its cost; nil if it has none.
+  auto best_target = [&](Index v) {
     double best = (std::numeric_limits<double>::infinity)();
     Index best_u = nil;
     const Quadric& qv = q[v];
@@ -246,14 +247,123 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
         best_u = u;
       }
     });
-    if(best_u == nil) {
+    return std::make_pair(best, best_u);
+  };
+  // v at its best target, or out of the heap if it has none.
+  auto update = [&](Index v) {
+    State& s = state[v];
+    if(s.locked || m.vertex_corner[v] == nil) {
+      heap.remove(v);
+      return;
+    }
+    const std::pair<double, Index> best = best_target(v);
+    if(best.second == nil) {
       heap.remove(v);
       return;
     }
     s.rank = 0;
-    s.target = best_u;
-    heap.set(v, best);
+    s.target = best.second;
+    heap.set(v, best.first);
   };
+  const std::size_t target = settings.target_vertices;
+  const bool bounded_error = settings.max_error < (std::numeric_limits<double>::infinity)();
+  // The coarse passes, while many more vertices remain than the target. In
+  // the order of the heap, each collapse is a cache miss or more, the next
+  // one being anywhere on the mesh: on the subdivided bunny (1.2 million
+  // faces) to 1 % of its vertices, the collapses took 1.3 s, 2 us each, most
+  // of it waiting for the first corners of the ring of v. A pass instead
+  // takes each vertex at its best target, keeps those whose cost is within
+  // 1.5 times that of the collapse halfway to the pass's goal (as
+  // meshoptimizer bounds its passes), and tries them by classes of cost
+  // (zero, then within 1/8, 1/4, 1/2 and all of the bound) and, in each
+  // class, by vertex number, that is along the Morton order of the mesh
+  // (sort_spatially()): 0.6 us a collapse. An entry whose vertex or target
+  // a collapse of the pass removed or went into waits for the next pass.
+  // Only on large meshes: on CGAL's 11 meshes (at most 38,000 vertices) at
+  // the error-driven report's 55 targets, passes down to 4, 8 or 16 times
+  // the target gave 1.08, 1.02 and 1.04 times the Hausdorff distance of the
+  // exact order in geometric mean, and up to 3.2, 2.0 and 2.4 times on one
+  // output; pass_min_vertices is above their sizes, and their outputs are
+  // the exact order's.
+  const std::size_t pass_until = (std::max)(settings.pass_factor * target, settings.pass_min_vertices);
+  if(target != 0 && settings.pass_factor != 0) {
+    struct Entry
+    {
+      double cost;
+      Index v, u;
+    };
+    constexpr int classes = 5;  // the cost 0 (class 0), then 1/8, 1/4, 1/2 and 1 of the bound
+    std::vector<Entry> entries, order;
+    Index pass = 0;
+    while(live > pass_until) {
+      ++pass;
+      entries.clear();
+      for(Index v = 0; v < n; ++v)
+        if(!state[v].locked && m.vertex_corner[v] != nil) {
+          const std::pair<double, Index> best = best_target(v);
+          if(best.second != nil)
+            entries.push_back({best.first, v, best.second});
+        }
+      if(entries.empty())
+        break;
+      // The bound, from the cost at the goal of this pass: half the
+      // collapses still wanted.
+      order = entries;
+      const std::size_t goal = (std::min)(order.size() - 1, (live - pass_until) / 2);
+      std::nth_element(order.begin(), order.begin() + goal, order.end(),
+                       [](const Entry& a, const Entry& b) { return a.cost < b.cost; });
+      const double bound = 1.5 * order[goal].cost;
+      auto class_of = [&](double cost) {
+        if(!(cost > 0))
+          return 0;
+        if(cost > bound)
+          return -1;
+        return classes - 1 - (std::min)(std::ilogb(bound / cost), classes - 2);
+      };
+      // A counting sort by class, stable: by vertex number in each class.
+      std::array<std::size_t, classes + 1> first{};
+      for(const Entry& e : entries) {
+        const int k = class_of(e.cost);
+        if(k >= 0)
+          ++first[k + 1];
+      }
+      for(int k = 0; k < classes; ++k)
+        first[k + 1] += first[k];
+      order.resize(first[classes]);
+      for(const Entry& e : entries) {
+        const int k = class_of(e.cost);
+        if(k >= 0)
+          order[first[k]++] = e;
+      }
+      const std::size_t wanted = live - pass_until;
+      std::size_t made = 0;
+      for(const Entry& e : order) {
+        if(live <= pass_until)
+          break;
+        if(bounded_error && std::sqrt(e.cost) > settings.max_error)
+          continue;
+        State& sv = state[e.v];
+        State& su = state[e.u];
+        if(sv.seen == pass || su.seen == pass || m.vertex_corner[e.v] == nil || m.vertex_corner[e.u] == nil ||
+           !engine.try_collapse(e.v, e.u))
+          continue;
+        q[e.u] += q[e.v];
+        sv.seen = pass;
+        su.seen = pass;
+        --live;
+        ++made;
+      }
+      stats.collapses += made;
+      stats.pass_collapses += made;
+      // Where the best targets are refused, the heap tries the next ones;
+      // a pass would go over the whole mesh again for a few collapses.
+      if(16 * made < wanted)
+        break;
+    }
+    stats.passes = pass;
+    for(State& s : state)
+      s.seen = 0;  // as the loop below numbers its collapses
+  }
   for(Index v = 0; v < n; ++v)
     update(v);
   // The neighbours of v before a collapse v -> u, marked with the collapse's
@@ -261,8 +371,6 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
   // have gained u; the other neighbours of u kept theirs.
   std::vector<Index> ring;
   Index collapse_number = 0;
-  const std::size_t target = settings.target_vertices;
-  const bool bounded_error = settings.max_error < (std::numeric_limits<double>::infinity)();
   for(;;) {
     if(heap.empty() || (target != 0 && live <= target))
       break;
@@ -443,8 +551,7 @@ std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const std
 // (marked `kept_by_repair` in `locked`, apart from the skeleton), and the
 // collapses are redone from the input. Does not compact m.
 template <typename ConcurrencyTag, typename Point>
-Completion_statistics collapse_without_new_intersections(Working_mesh<Point>& m, const std::vector<Quadric>& q,
-                                                         std::vector<char>& locked,
+Completion_statistics collapse_without_new_intersections(Working_mesh<Point>& m, std::vector<char>& locked,
                                                          const Completion_settings& settings,
                                                          const Input_surface<Point>* surface)
 {
@@ -467,7 +574,9 @@ Completion_statistics collapse_without_new_intersections(Working_mesh<Point>& m,
     [&](Collapse_engine<Point>& engine) {
       timer.reset();
       timer.start();
-      std::vector<Quadric> cells = q;
+      // m is the input here, as at each redo: its quadrics are computed
+      // again rather than copied, a copy as slow as the computation.
+      std::vector<Quadric> cells = vertex_quadrics(engine.mesh());
       stats = collapse_by_quadrics(engine, cells, locked, settings);
       stats.moved = move_to_best_cell_vertices(engine, cells, [&](Index v) { return locked[v] == unlocked; });
       seconds_collapses += timer.time();
@@ -498,18 +607,17 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
                                            const Completion_settings& settings,
                                            const Input_surface<Point>* surface = nullptr)
 {
-  const std::vector<Quadric> q = vertex_quadrics(m);
   const Working_mesh_connectivity<Point> input(m, surface != nullptr ? &surface->mesh() : nullptr);
   // Without a skeleton (an input with no crease, select_skeleton.h) the
   // redo would be the same pass again.
   const bool has_skeleton = std::find(locked.begin(), locked.end(), char(in_skeleton)) != locked.end();
   Completion_statistics stats =
-    collapse_without_new_intersections<ConcurrencyTag>(m, q, locked, settings, surface);
+    collapse_without_new_intersections<ConcurrencyTag>(m, locked, settings, surface);
   if(settings.release_skeleton && has_skeleton && !stats.target_reached) {
     input.restore(m);
     std::fill(locked.begin(), locked.end(), char(unlocked));
     const Completion_statistics locked_pass = stats;
-    stats = collapse_without_new_intersections<ConcurrencyTag>(m, q, locked, settings, surface);
+    stats = collapse_without_new_intersections<ConcurrencyTag>(m, locked, settings, surface);
     stats.skeleton_released = true;
     stats.repair_rounds += locked_pass.repair_rounds;
     stats.seconds_collapses += locked_pass.seconds_collapses;
