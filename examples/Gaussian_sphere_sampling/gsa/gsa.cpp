@@ -49,7 +49,8 @@ const char* usage_text =
   "removed, non-manifold vertices split, polygons triangulated, and faces\n"
   "reoriented so that the orientation is consistent and closed components face\n"
   "outward. An input whose faces all have zero area is refused.\n"
-  "Outputs appear all together or not at all.\n"
+  "Outputs appear all together or not at all; an interrupted run (SIGINT,\n"
+  "SIGTERM, SIGHUP) leaves none and ends as the signal ends it.\n"
   "Exit codes: 0 success, 1 bad arguments, 2 unreadable or unsuitable input,\n"
   "3 output not written, 4 the approximation is not a valid surface.\n";
 

@@ -29,6 +29,8 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -519,6 +521,54 @@ inline void check_output_path(const std::string& role, const std::string& output
   check_output_folder(output);
 }
 
+// The temporary files of the outputs (class Outputs, below) that exist, for
+// a signal handler to remove: an interrupted run (SIGINT, SIGTERM, SIGHUP),
+// as a long --measure invites, leaves no file behind, then ends as the signal
+// would have ended it. Fixed buffers, filled before the count says they are
+// there, since the handler may run at any point.
+namespace partial_files {
+constexpr std::size_t capacity = 8, length = 4096;
+inline char paths[capacity][length];
+inline volatile std::sig_atomic_t count = 0;
+
+inline void remove_and_reraise(int signal)
+{
+  for(std::sig_atomic_t i = 0; i < count; ++i)
+    std::remove(paths[i]);  // unlink(), in the C libraries gsa is built with
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+// Not where the signal is ignored (a background job of a shell, nohup).
+inline void install_handlers()
+{
+  static bool installed = false;
+  if(installed)
+    return;
+  installed = true;
+  for(int signal : {SIGINT, SIGTERM
+#ifdef SIGHUP
+                    , SIGHUP
+#endif
+       }) {
+    if(std::signal(signal, remove_and_reraise) == SIG_IGN)
+      std::signal(signal, SIG_IGN);
+  }
+}
+
+// Registers `path`; false if it does not fit (it is then not removed on a
+// signal, only by Outputs).
+inline bool add(const std::string& path)
+{
+  if(count >= std::sig_atomic_t(capacity) || path.size() >= length)
+    return false;
+  install_handlers();
+  std::memcpy(paths[count], path.c_str(), path.size() + 1);
+  count = count + 1;
+  return true;
+}
+} // namespace partial_files
+
 // The output files of one command. Each is first written to a temporary file
 // in its folder (same folder so that the rename is atomic, same extension as
 // CGAL picks the format by it); commit() renames them all. Either every
@@ -535,6 +585,7 @@ public:
     std::error_code ec;
     for(const Staged& s : staged)
       fs::remove(s.temporary, ec);
+    partial_files::count = 0;
   }
 
   template <typename Write>
@@ -544,6 +595,7 @@ public:
     // Numbered, so that two outputs never share a temporary file.
     const fs::path temporary = target.parent_path() / ("." + target.stem().string() + ".gsa-partial" +
                                                        std::to_string(staged.size()) + target.extension().string());
+    partial_files::add(temporary.string());
     {
       // Opened here first, so that the reason of a failure is ours to tell.
       std::ofstream probe(temporary);
@@ -592,6 +644,7 @@ public:
         throw Output_error(s.target.string() + ": cannot write the output file (" + ec.message() + ")");
     }
     staged.clear();
+    partial_files::count = 0;
   }
 
 private:

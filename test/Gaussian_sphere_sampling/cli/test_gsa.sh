@@ -289,6 +289,18 @@ ok "$gsa" approximate in.off err.off --max-error 0.01 --quiet
 expect 1 "--vertices" o.off -- "$gsa" approximate in.off o.off --vertices 2
 expect 1 "--max-error" o.off -- "$gsa" approximate in.off o.off --max-error -1
 
+# --- an interrupted run leaves no file: SIGTERM while --measure runs, after
+# the output was staged (a temporary file exists)
+"$gsa" approximate "$data/bunny00.off" cut.off --quiet --measure & pid=$!
+for _ in $(seq 1 1200); do ls -a | grep -q "gsa-partial" && break; sleep 0.05; done
+if ls -a | grep -q "gsa-partial"; then
+  kill -TERM "$pid"; wait "$pid"; rc=$?
+  if [ "$rc" -eq 143 ] && [ ! -e cut.off ] && ! ls -a | grep -q "gsa-partial"; then pass
+  else fail "interrupted run: exit $rc, left $(ls -a | grep -E 'cut.off|gsa-partial' | tr '\n' ' ')"; fi
+else
+  wait "$pid"; fail "no temporary output seen while measuring"
+fi
+
 # the input is never modified
 [ "$(md5sum in.off | cut -d' ' -f1)" = "$sum_before" ] && pass || fail "the input was modified"
 

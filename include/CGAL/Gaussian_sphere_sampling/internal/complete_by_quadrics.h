@@ -279,6 +279,11 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
   // class, by vertex number, that is along the Morton order of the mesh
   // (sort_spatially()): 0.6 us a collapse. An entry whose vertex or target
   // a collapse of the pass removed or went into waits for the next pass.
+  // On four Loop-subdivided meshes of 100,000 to 600,000 vertices (bunny00,
+  // armadillo, fandisk, triceratops) at 0.3, 1 and 3 % of their vertices,
+  // the passes gave 0.95 times the exact order's Hausdorff distance in
+  // geometric mean (0.67 to 1.36), 1.00 times its mean distance, in 0.68
+  // times its time.
   // Only on large meshes: on CGAL's 11 meshes (at most 38,000 vertices) at
   // the error-driven report's 55 targets, passes down to 4, 8 or 16 times
   // the target gave 1.08, 1.02 and 1.04 times the Hausdorff distance of the
