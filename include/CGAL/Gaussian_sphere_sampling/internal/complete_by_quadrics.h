@@ -182,7 +182,8 @@ struct Completion_statistics
 enum Lock : char { unlocked = 0, in_skeleton = 1, kept_by_repair = 2 };
 
 // The collapses of the error-driven mode on m (the input working mesh), the
-// vertices of `locked` kept, in the order of quadric_cost(). Stops when
+// vertices of `locked` kept, in the order of quadric_cost() (on a large mesh,
+// after coarse passes in an order close to it: settings.pass_factor). Stops when
 // settings.target_vertices remain or when no valid collapse is left whose
 // quadric_error() is within settings.max_error (a vertex of `locked` whose
 // mark is not `unlocked` is never removed).
