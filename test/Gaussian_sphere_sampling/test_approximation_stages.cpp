@@ -424,13 +424,8 @@ struct Fandisk_collapses
   Fandisk_collapses() : w(read()), points(w.point), cells(GSS::internal::vertex_quadrics(w)), engine(w, bounds()) {}
 };
 
-TEST_CASE("Quadric collapses: each vertex moves to its cell's vertex of least error", "[stages][error_driven]")
+TEST_CASE_METHOD(Fandisk_collapses, "Quadric collapses: each vertex moves to its cell's vertex of least error", "[stages][error_driven]")
 {
-  Fandisk_collapses f;
-  GSS::internal::Working_mesh<Point_3>& w = f.w;
-  const std::vector<Point_3>& points = f.points;
-  std::vector<GSS::internal::Quadric>& cells = f.cells;
-  GSS::internal::Collapse_engine<Point_3>& engine = f.engine;
   GSS::internal::Completion_settings settings;
   settings.target_vertices = 200;
   const std::vector<char> locked(w.number_of_vertices(), 0);
@@ -481,15 +476,10 @@ TEST_CASE("Quadric collapses: each vertex moves to its cell's vertex of least er
     CHECK(w.point[v] == points[w.input[v]]);
 }
 
-TEST_CASE("Quadric collapses: the coarse passes keep the locked vertices and the bounds", "[stages][error_driven]")
+TEST_CASE_METHOD(Fandisk_collapses, "Quadric collapses: the coarse passes keep the locked vertices and the bounds", "[stages][error_driven]")
 {
   // The passes run on large meshes only (pass_min_vertices); here from
   // fandisk's 6475 vertices down to 4 times the target, then the heap.
-  Fandisk_collapses f;
-  GSS::internal::Working_mesh<Point_3>& w = f.w;
-  const std::vector<Point_3>& points = f.points;
-  std::vector<GSS::internal::Quadric>& cells = f.cells;
-  GSS::internal::Collapse_engine<Point_3>& engine = f.engine;
   GSS::internal::Completion_settings settings;
   settings.target_vertices = 300;
   settings.pass_factor = 4;
