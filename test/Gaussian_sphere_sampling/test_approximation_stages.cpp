@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <string>
@@ -44,6 +45,26 @@ Classified classify(const Surface_mesh& m, std::size_t level, unsigned seed)
 }
 
 } // namespace
+
+TEST_CASE("Large arrays: values as a std::vector's, large blocks on huge-page boundaries", "[stages][memory]")
+{
+  using GSS::internal::Large_array;
+  // Below and above the 2 MiB from which the blocks are the huge pages'.
+  for(const std::size_t n : {std::size_t(1000), std::size_t(3) << 20}) {
+    Large_array<std::uint32_t> a(n, 7);
+    REQUIRE(a.size() == n);
+    CHECK(std::count(a.begin(), a.end(), 7u) == std::ptrdiff_t(n));
+    a.resize(2 * n, 9);  // a reallocation keeps the values
+    CHECK(std::count(a.begin(), a.end(), 7u) == std::ptrdiff_t(n));
+    CHECK(a[2 * n - 1] == 9u);
+    const Large_array<std::uint32_t> b = a;
+    CHECK(b == a);
+#if defined(__linux__)
+    const bool huge = 2 * n * sizeof(std::uint32_t) >= (std::size_t(1) << 21);
+    CHECK((reinterpret_cast<std::uintptr_t>(a.data()) % (std::size_t(1) << 21) == 0) == huge);
+#endif
+  }
+}
 
 TEST_CASE("Partitions: a cube has its 6 sides", "[stages][partition]")
 {
@@ -404,7 +425,7 @@ struct Fandisk_collapses
 {
   GSS::internal::Working_mesh<Point_3> w;
   std::vector<Point_3> points;
-  std::vector<GSS::internal::Quadric> cells;
+  GSS::internal::Large_array<GSS::internal::Quadric> cells;
   GSS::internal::Collapse_engine<Point_3> engine;
 
   static GSS::internal::Working_mesh<Point_3> read()
@@ -421,7 +442,7 @@ struct Fandisk_collapses
     b.max_reference_deviation_degrees = 45;
     return b;
   }
-  Fandisk_collapses() : w(read()), points(w.point), cells(GSS::internal::vertex_quadrics(w)), engine(w, bounds()) {}
+  Fandisk_collapses() : w(read()), points(w.point.begin(), w.point.end()), cells(GSS::internal::vertex_quadrics(w)), engine(w, bounds()) {}
 };
 
 TEST_CASE_METHOD(Fandisk_collapses, "Quadric collapses: each vertex moves to its cell's vertex of least error", "[stages][error_driven]")
@@ -443,7 +464,7 @@ TEST_CASE_METHOD(Fandisk_collapses, "Quadric collapses: each vertex moves to its
   INFO(moved << " of 200 vertices moved");
   CHECK(moved > 0);
   CHECK(moved < 200);
-  const std::vector<Index>& into = engine.collapsed_into();
+  const auto& into = engine.collapsed_into();
   std::size_t seen_moves = 0;
   for(std::size_t k = 0; k < live.size(); ++k) {
     const Index u = live[k];
@@ -526,9 +547,8 @@ TEST_CASE("Skeleton: only the vertices at a crease of the input stay locked", "[
     GSS::internal::Working_mesh<Point_3> w;
     std::vector<SM_vertex> input;
     GSS::internal::make_working_mesh(m, get(CGAL::vertex_point, m), w, input);
-    const GSS::internal::Working_mesh<Point_3> reference = GSS::internal::input_reference(w);
     std::vector<char> locked(w.number_of_vertices(), 1);
-    const std::size_t kept = GSS::internal::keep_crease_vertices(reference, locked, 60);
+    const std::size_t kept = GSS::internal::keep_crease_vertices(w, locked, 60);
     std::size_t expected = 0;
     for(std::size_t v = 0; v < locked.size(); ++v) {
       const SM_vertex sv = input[v];

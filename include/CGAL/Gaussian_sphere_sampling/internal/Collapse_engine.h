@@ -100,14 +100,14 @@ public:
   Working_mesh<Point>& mesh() { return m_; }
   const Working_mesh<Point>& mesh() const { return m_; }
   // The vertex each removed vertex was collapsed into; nil for the others.
-  const std::vector<Index>& collapsed_into() const { return collapsed_into_; }
+  const Large_array<Index>& collapsed_into() const { return collapsed_into_; }
   // The cell of each vertex: the vertex that it went to in the end, through
   // collapsed_into(), a live one (itself for a vertex never removed). Linear,
   // each chain walked once.
-  std::vector<Index> cell_roots() const
+  Large_array<Index> cell_roots() const
   {
     const std::size_t n = collapsed_into_.size();
-    std::vector<Index> root(n, nil);
+    Large_array<Index> root(n, nil);
     for(Index v = 0; v < n; ++v) {
       Index r = v;
       while(root[r] == nil && collapsed_into_[r] != nil)
@@ -460,10 +460,10 @@ private:
 
   Working_mesh<Point>& m_;
   const Input_surface<Point>* surface_;
-  std::vector<Index> mark_;
+  Large_array<Index> mark_;
   Index stamp_ = 0;
-  std::vector<Index> collapsed_into_;
-  std::vector<char> changed_;
+  Large_array<Index> collapsed_into_;
+  Large_array<char> changed_;
   std::vector<Around> around_;
   std::vector<Index> ring_, renamed_;
   double fold_cosine_, change_cosine_, reference_cosine_, min_sine_;

@@ -119,7 +119,7 @@ public:
     for(std::size_t i = 0; i < count.size(); ++i)
       begin_[i + 1] = begin_[i] + count[i];
     faces_.resize(begin_.back());
-    std::vector<Index> next(begin_.begin(), begin_.end() - 1);
+    Large_array<Index> next(begin_.begin(), begin_.end() - 1);
     normals_.assign(count.size(), Normal_box());
     for(Index f = 0; f < m.number_of_faces(); ++f)
       if(!m.face_removed[f]) {
@@ -344,8 +344,8 @@ private:
   }
   void grow()
   {
-    std::vector<std::uint64_t> keys(keys_.empty() ? 1024 : 2 * keys_.size(), empty_key);
-    std::vector<Index> ids(keys.size(), nil);
+    Large_array<std::uint64_t> keys(keys_.empty() ? 1024 : 2 * keys_.size(), empty_key);
+    Large_array<Index> ids(keys.size(), nil);
     keys.swap(keys_);
     ids.swap(ids_);
     for(std::size_t s = 0; s < keys.size(); ++s)
@@ -369,14 +369,14 @@ private:
   // slot; the numbers of a block's cells (nil without a face) follow each
   // other in cell_ids_.
   static constexpr Index block_cells = 64;
-  std::vector<std::uint64_t> keys_;
-  std::vector<Index> ids_;
-  std::vector<Index> cell_ids_;
+  Large_array<std::uint64_t> keys_;
+  Large_array<Index> ids_;
+  Large_array<Index> cell_ids_;
   std::size_t blocks_ = 0, cells_ = 0;
   // The faces of cell i are faces_[begin_[i]] to faces_[begin_[i + 1] - 1],
   // their normals in normals_[i].
-  std::vector<Index> begin_, faces_;
-  std::vector<Normal_box> normals_;
+  Large_array<Index> begin_, faces_;
+  Large_array<Normal_box> normals_;
 };
 
 } // namespace internal

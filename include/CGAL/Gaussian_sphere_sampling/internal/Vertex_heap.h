@@ -155,8 +155,8 @@ private:
     place(i, e);
   }
 
-  std::vector<Index> position_;  // in heap_, nil when not in it
-  std::vector<Entry> heap_;
+  Large_array<Index> position_;  // in heap_, nil when not in it
+  Large_array<Entry> heap_;
 };
 
 } // namespace internal

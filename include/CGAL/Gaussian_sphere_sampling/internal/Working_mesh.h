@@ -23,6 +23,8 @@
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_WORKING_MESH_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_WORKING_MESH_H
 
+#include <CGAL/Gaussian_sphere_sampling/internal/Large_array.h>
+
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -72,19 +74,19 @@ struct Working_mesh
   typedef Point Point_3;
 
   // By vertex.
-  std::vector<Point> point;            // the input vertex's point, as the input has it
-  std::vector<std::size_t> input;      // the input vertex number (its place in the first working mesh)
-  std::vector<Index> vertex_corner;    // a corner of a live face at the vertex; nil once removed
+  Large_array<Point> point;            // the input vertex's point, as the input has it
+  Large_array<std::size_t> input;      // the input vertex number (its place in the first working mesh)
+  Large_array<Index> vertex_corner;    // a corner of a live face at the vertex; nil once removed
   // By corner.
-  std::vector<Index> corner_vertex;
-  std::vector<Index> opposite;
-  std::vector<char> feature;           // the corner's edge is a feature edge (same value as its opposite)
+  Large_array<Index> corner_vertex;
+  Large_array<Index> opposite;
+  Large_array<char> feature;           // the corner's edge is a feature edge (same value as its opposite)
   // By face.
-  std::vector<char> face_removed;
+  Large_array<char> face_removed;
   // The unit normal of the input face that the face is (collapses change a
   // face's vertices, never which input face it stands for); zero where the
   // input face is degenerate. The engine keeps faces from turning against it.
-  std::vector<std::array<float, 3>> reference_normal;
+  Large_array<std::array<float, 3>> reference_normal;
   // The cosine of the sharpest fold of the input: the smallest cosine between
   // the normals of two adjacent input faces (1 without any). The engine makes
   // no sharper fold above its bound.
@@ -150,7 +152,7 @@ struct Working_mesh
   // with no gap). Linear in the size before.
   void compact()
   {
-    std::vector<Index> new_vertex(point.size(), nil);
+    Large_array<Index> new_vertex(point.size(), nil);
     Index nv = 0;
     for(std::size_t v = 0; v < point.size(); ++v)
       if(vertex_corner[v] != nil) {
@@ -161,7 +163,7 @@ struct Working_mesh
       }
     point.resize(nv);
     input.resize(nv);
-    std::vector<Index> new_corner(corner_vertex.size(), nil);
+    Large_array<Index> new_corner(corner_vertex.size(), nil);
     Index nc = 0;
     for(std::size_t f = 0; f < face_removed.size(); ++f)
       if(!face_removed[f])
@@ -231,7 +233,7 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
     x = (x | x << 2) & 0x9249249;
     return x;
   };
-  std::vector<std::uint32_t> code(n);
+  Large_array<std::uint32_t> code(n);
   for(Index v = 0; v < n; ++v) {
     std::uint32_t c = 0;
     for(int k = 0; k < 3; ++k) {
@@ -243,7 +245,7 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
   }
   // Least significant digit first, each pass stable: equal codes keep the
   // input's order.
-  std::vector<Index> order(n), sorted(n);
+  Large_array<Index> order(n), sorted(n);
   for(Index v = 0; v < n; ++v)
     order[v] = v;
   for(int shift = 0; shift < 30; shift += 10) {
@@ -256,13 +258,13 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
       sorted[count[(code[v] >> shift) & 0x3ff]++] = v;
     order.swap(sorted);
   }
-  std::vector<Index> new_vertex(n);
+  Large_array<Index> new_vertex(n);
   for(Index i = 0; i < n; ++i)
     new_vertex[order[i]] = i;
   // The faces by the new number of their first corner's vertex (a stable
   // counting sort; a face with a corner at no vertex, which the caller
   // refuses, last).
-  std::vector<Index> start(n + 2, 0);
+  Large_array<Index> start(n + 2, 0);
   auto bucket = [&](Index f) {
     const Index v = w.corner_vertex[3 * f];
     return v == nil ? Index(n) : new_vertex[v];
@@ -271,7 +273,7 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
     ++start[bucket(f) + 1];
   for(std::size_t i = 0; i <= n; ++i)
     start[i + 1] += start[i];
-  std::vector<Index> new_face(faces);
+  Large_array<Index> new_face(faces);
   for(Index f = 0; f < faces; ++f)
     new_face[f] = start[bucket(f)]++;
   auto new_corner = [&](Index c) { return c == nil ? nil : 3 * new_face[face_of(c)] + c % 3; };

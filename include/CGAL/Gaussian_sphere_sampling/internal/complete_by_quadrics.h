@@ -75,9 +75,9 @@ struct Quadric
 // the face, weighted by the edge's squared length, so that moving such an
 // edge away from its line costs as much as a face of its size.
 template <typename Point>
-std::vector<Quadric> vertex_quadrics(const Working_mesh<Point>& m)
+Large_array<Quadric> vertex_quadrics(const Working_mesh<Point>& m)
 {
-  std::vector<Quadric> q(m.number_of_vertices());
+  Large_array<Quadric> q(m.number_of_vertices());
   auto P = [&](Index v) {
     const Point& p = m.point[v];
     return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
@@ -159,10 +159,10 @@ struct Completion_settings
   // When the collapses stop above the target, they are redone with the
   // skeleton's vertices unlocked (complete_by_quadrics()).
   bool release_skeleton = false;
-  // The coarse passes of collapse_by_quadrics(): while more than
-  // pass_factor times the target and more than pass_min_vertices remain.
-  // 0: the exact order from the start.
-  std::size_t pass_factor = 16;
+  // The coarse passes of collapse_by_quadrics(): on a mesh of more than
+  // pass_min_vertices live vertices, while more than pass_factor times the
+  // target remain. 0: the exact order from the start.
+  std::size_t pass_factor = 4;
   std::size_t pass_min_vertices = 100000;
 };
 
@@ -191,7 +191,7 @@ enum Lock : char { unlocked = 0, in_skeleton = 1, kept_by_repair = 2 };
 // becomes that of the cells (each live vertex's, gathered from the vertices
 // collapsed into it).
 template <typename Point>
-Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::vector<Quadric>& q,
+Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large_array<Quadric>& q,
                                            const std::vector<char>& locked, const Completion_settings& settings)
 {
   Working_mesh<Point>& m = engine.mesh();
@@ -207,7 +207,7 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
     Index target = nil, rank = 0, seen = 0;
     char locked = 0, on_boundary = 0;
   };
-  std::vector<State> state(n);
+  Large_array<State> state(n);
   for(Index v = 0; v < n; ++v)
     state[v].locked = locked[v];
   for(Index c = 0; c < m.corner_vertex.size(); ++c)
@@ -280,30 +280,33 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
   // class, by vertex number, that is along the Morton order of the mesh
   // (sort_spatially()): 0.6 us a collapse. An entry whose vertex or target
   // a collapse of the pass removed or went into waits for the next pass.
-  // On four Loop-subdivided meshes of 100,000 to 600,000 vertices (bunny00,
+  // On four Loop-subdivided meshes of 180,000 to 600,000 vertices (bunny00,
   // armadillo, fandisk, triceratops) at 0.3, 1 and 3 % of their vertices,
-  // the passes gave 0.95 times the exact order's Hausdorff distance in
-  // geometric mean (0.67 to 1.36), 1.00 times its mean distance, in 0.68
-  // times its time.
+  // passes down to 4 times the target gave 0.91 times the exact order's
+  // Hausdorff distance in geometric mean (0.67 to 1.29), 0.99 times its mean
+  // distance, in 0.49 times its time (passes down to 16 times the target and
+  // no lower than 100,000 vertices: 0.95, 0.67 to 1.36, 1.00, in 0.68).
   // Only on large meshes: on CGAL's 11 meshes (at most 38,000 vertices) at
   // the error-driven report's 55 targets, passes down to 4, 8 or 16 times
   // the target gave 1.08, 1.02 and 1.04 times the Hausdorff distance of the
   // exact order in geometric mean, and up to 3.2, 2.0 and 2.4 times on one
   // output; pass_min_vertices is above their sizes, and their outputs are
   // the exact order's.
-  const std::size_t pass_until = (std::max)(settings.pass_factor * target, settings.pass_min_vertices);
-  if(target != 0 && settings.pass_factor != 0) {
+  const std::size_t pass_until = settings.pass_factor * target;
+  if(target != 0 && settings.pass_factor != 0 && live > settings.pass_min_vertices) {
     struct Entry
     {
       double cost;
       Index v, u;
     };
     constexpr int classes = 5;  // the cost 0 (class 0), then 1/8, 1/4, 1/2 and 1 of the bound
-    std::vector<Entry> entries, order;
+    Large_array<Entry> entries, order;
+    Large_array<double> costs;
     Index pass = 0;
     while(live > pass_until) {
       ++pass;
       entries.clear();
+      entries.reserve(live);  // grown by doubling, the first pass's were copied and paged in twice
       for(Index v = 0; v < n; ++v)
         if(!state[v].locked && m.vertex_corner[v] != nil) {
           const std::pair<double, Index> best = best_target(v);
@@ -313,12 +316,14 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
       if(entries.empty())
         break;
       // The bound, from the cost at the goal of this pass: half the
-      // collapses still wanted.
-      order = entries;
-      const std::size_t goal = (std::min)(order.size() - 1, (live - pass_until) / 2);
-      std::nth_element(order.begin(), order.begin() + goal, order.end(),
-                       [](const Entry& a, const Entry& b) { return a.cost < b.cost; });
-      const double bound = 1.5 * order[goal].cost;
+      // collapses still wanted (found among the costs alone, a third of the
+      // bytes of the entries).
+      costs.resize(entries.size());
+      for(std::size_t i = 0; i < entries.size(); ++i)
+        costs[i] = entries[i].cost;
+      const std::size_t goal = (std::min)(costs.size() - 1, (live - pass_until) / 2);
+      std::nth_element(costs.begin(), costs.begin() + goal, costs.end());
+      const double bound = 1.5 * costs[goal];
       auto class_of = [&](double cost) {
         if(!(cost > 0))
           return 0;
@@ -481,14 +486,14 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, std::
 // 0.965x in geometric mean; mean distance 0.96x; median Hausdorff distance
 // over meshoptimizer's 0.95 -> 0.90, over Garland and Heckbert's 1.45 -> 1.24.
 template <typename Point, typename Movable>
-std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const std::vector<Quadric>& q,
+std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const Large_array<Quadric>& q,
                                        const Movable& movable, std::size_t tries = 3)
 {
   const Working_mesh<Point>& m = engine.mesh();
   const std::size_t n = m.number_of_vertices();
   // The cells as lists, by the live vertex they end in.
-  const std::vector<Index> cell = engine.cell_roots();
-  std::vector<Index> head(n, nil), next(n, nil);
+  const Large_array<Index> cell = engine.cell_roots();
+  Large_array<Index> head(n, nil), next(n, nil);
   for(Index v = 0; v < n; ++v)
     if(cell[v] != v) {
       next[v] = head[cell[v]];
@@ -498,18 +503,26 @@ std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const std
   std::vector<std::pair<double, Index>> candidates;
   std::vector<std::array<Vec3, 2>> ring;  // the points of the other two corners of each face at u
   // The largest distance from the vertices of u's cell (u among them) to the
-  // faces at u, were u at x.
-  auto farthest = [&](Index u, const Vec3& x) {
-    auto distance = [&](Index v) {
+  // faces at u, were u at x; once above `limit`, some value above it. A
+  // vertex within the largest distance so far of one face cannot raise it,
+  // and its other faces are not measured: most vertices are that near to the
+  // first face tried (the moves of the subdivided bunny to 1 % took 0.13 s
+  // with every distance measured, 0.09 s so). The answer is the same.
+  auto farthest = [&](Index u, const Vec3& x, double limit) {
+    double largest = -(std::numeric_limits<double>::infinity)();
+    auto raise = [&](Index v) {
       const Vec3 p = to_vec3(m.point[v]);
       double nearest = (std::numeric_limits<double>::infinity)();
-      for(const auto& r : ring)
+      for(const auto& r : ring) {
         nearest = (std::min)(nearest, point_triangle_distance(p, x, r[0], r[1]));
-      return nearest;
+        if(nearest <= largest)
+          return;
+      }
+      largest = nearest;
     };
-    double largest = distance(u);
-    for(Index v = head[u]; v != nil; v = next[v])
-      largest = (std::max)(largest, distance(v));
+    raise(u);
+    for(Index v = head[u]; v != nil && !(largest > limit); v = next[v])
+      raise(v);
     return largest;
   };
   for(Index u = 0; u < n; ++u) {
@@ -538,10 +551,10 @@ std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const std
     // vertex of u's cell. (The same test on the cells of u's neighbours too,
     // whose vertices the faces at u also cover, measured worse: Hausdorff
     // distance higher in 12 of 51 outputs, lower in 5.)
-    const double before = farthest(u, to_vec3(m.point[u]));
+    const double before = farthest(u, to_vec3(m.point[u]), (std::numeric_limits<double>::infinity)());
     for(std::size_t i = 0; i < k; ++i) {
       const Index w = candidates[i].second;
-      if(farthest(u, to_vec3(m.point[w])) <= before && engine.try_move(u, w)) {
+      if(farthest(u, to_vec3(m.point[w]), before) <= before && engine.try_move(u, w)) {
         ++moved;
         break;
       }
@@ -582,7 +595,7 @@ Completion_statistics collapse_without_new_intersections(Working_mesh<Point>& m,
       timer.start();
       // m is the input here, as at each redo: its quadrics are computed
       // again rather than copied, a copy as slow as the computation.
-      std::vector<Quadric> cells = vertex_quadrics(engine.mesh());
+      Large_array<Quadric> cells = vertex_quadrics(engine.mesh());
       stats = collapse_by_quadrics(engine, cells, locked, settings);
       stats.moved = move_to_best_cell_vertices(engine, cells, [&](Index v) { return locked[v] == unlocked; });
       seconds_collapses += timer.time();

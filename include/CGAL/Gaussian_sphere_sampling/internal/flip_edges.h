@@ -68,7 +68,7 @@ public:
     assign(in_);
   }
 
-  const std::vector<char>& changed() const { return changed_; }
+  const Large_array<char>& changed() const { return changed_; }
 
   Flip_statistics run()
   {
@@ -76,7 +76,7 @@ public:
     for(double d : distance_)
       stats.sum_before += d;
     std::deque<Index> queue;
-    std::vector<char> queued(m_.corner_vertex.size(), 0);
+    Large_array<char> queued(m_.corner_vertex.size(), 0);
     auto push = [&](Index c) {
       const Index o = m_.opposite[c];
       if(o == nil || m_.feature[c])
@@ -139,7 +139,7 @@ private:
   void assign(const Working_mesh<Point>& in)
   {
     const std::size_t n = in.number_of_vertices();
-    std::vector<Index> source(n, nil);
+    Large_array<Index> source(n, nil);
     std::vector<Index> queue;
     queue.reserve(n);
     for(Index v = 0; v < m_.number_of_vertices(); ++v)
@@ -179,7 +179,7 @@ private:
       Index face, rank;
     };
     std::vector<std::vector<Ring_face>> rings(m_.number_of_vertices());
-    std::vector<Index> seen(m_.number_of_faces(), nil);
+    Large_array<Index> seen(m_.number_of_faces(), nil);
     std::vector<Ring_face> outer;
     for(Index v = 0; v < m_.number_of_vertices(); ++v) {
       if(m_.vertex_corner[v] == nil)
@@ -211,7 +211,7 @@ private:
       Vec3 normal;
       double offset;
     };
-    std::vector<Bounds> bounds(m_.number_of_faces());
+    Large_array<Bounds> bounds(m_.number_of_faces());
     for(Index f = 0; f < m_.number_of_faces(); ++f) {
       if(m_.face_removed[f])
         continue;
@@ -248,7 +248,7 @@ private:
     // it serves: in the input's order the rings were read all over memory,
     // and on 4.8 million faces this pass took longer than the collapses.
     // The faces' lists are then filled in the input's order, as before.
-    std::vector<Index> first(m_.number_of_vertices() + 1, 0);
+    Large_array<Index> first(m_.number_of_vertices() + 1, 0);
     for(Index i = 0; i < n + faces; ++i)
       if(source[i] != nil && !(i < n && in.vertex_corner[i] == nil))
         ++first[source[i] + 1];
@@ -256,14 +256,14 @@ private:
         source[i] = nil;  // a vertex of no face, or of a component the output lost
     for(std::size_t v = 0; v < m_.number_of_vertices(); ++v)
       first[v + 1] += first[v];
-    std::vector<Index> by_source(first.back());
+    Large_array<Index> by_source(first.back());
     {
-      std::vector<Index> fill(first.begin(), first.end() - 1);
+      Large_array<Index> fill(first.begin(), first.end() - 1);
       for(Index i = 0; i < n + faces; ++i)
         if(source[i] != nil)
           by_source[fill[source[i]]++] = i;
     }
-    std::vector<Index> chosen(n + faces, nil);
+    Large_array<Index> chosen(n + faces, nil);
     // The search of each sample starts from the face chosen for the sample
     // before it of the same output vertex (neighbours in the input's order,
     // most often given the same face): with its distance as the bound from
@@ -332,7 +332,7 @@ private:
   void verify_maxima()
   {
     const Face_grid<Point> grid(m_);
-    std::vector<char> moved(distance_.size(), 0);
+    Large_array<char> moved(distance_.size(), 0);
     std::vector<double> local;
     for(Index f = 0; f < m_.number_of_faces(); ++f) {
       std::vector<Index>& points = face_points_[f];
@@ -567,10 +567,10 @@ private:
   const Input_surface<Point>& surface_;
   const std::vector<char>& frozen_;
   const Index n_;  // the number of input vertices
-  std::vector<Vec3> point_;
+  Large_array<Vec3> point_;
   std::vector<std::vector<Index>> face_points_;
-  std::vector<double> distance_;
-  std::vector<char> changed_;
+  Large_array<double> distance_;
+  Large_array<char> changed_;
   std::vector<Moved> moved_;
   double fold_cosine_, min_sine_;
 };
@@ -587,7 +587,7 @@ Flip_statistics flip_edges(Working_mesh<Point>& out, const Input_surface<Point>&
   for(;;) {
     Edge_flipper<ConcurrencyTag, Point> flipper(out, in, frozen);
     Flip_statistics stats = flipper.run();
-    const std::vector<char>& changed = flipper.changed();
+    const Large_array<char>& changed = flipper.changed();
     const std::vector<Index> corners =
       stats.flips == 0 ? std::vector<Index>()
                        : vertices_of_new_intersections<ConcurrencyTag>(out, [&](Index f) { return changed[f] != 0; });

@@ -151,7 +151,7 @@ void add_vertices_of_faces_against_input(const Collapse_engine<Point>& engine, c
 // vertices that were collapsed into them, directly or not: `cell`, as
 // Collapse_engine::cell_roots() gives it) whose mark is lower. Returns how
 // many were marked.
-inline std::size_t keep_cells(const std::vector<Index>& cell, const std::vector<Index>& corners,
+inline std::size_t keep_cells(const Large_array<Index>& cell, const std::vector<Index>& corners,
                               std::vector<char>& is_anchor, char mark = 1)
 {
   std::vector<char> corner(is_anchor.size(), 0);
@@ -172,7 +172,7 @@ inline std::size_t keep_cells(const std::vector<Index>& cell, const std::vector<
 // its centroid among those whose mark is lower: the input vertex that,
 // kept, splits the face where it strays most. Returns how many were marked.
 template <typename Point>
-std::size_t keep_nearest_of_cells(const Working_mesh<Point>& w, const std::vector<Index>& cell,
+std::size_t keep_nearest_of_cells(const Working_mesh<Point>& w, const Large_array<Index>& cell,
                                   const std::vector<Index>& corners, std::vector<char>& keep, char mark)
 {
   const std::size_t faces = corners.size() / 3;
@@ -227,8 +227,8 @@ template <typename Point>
 struct Working_mesh_connectivity
 {
   const Working_mesh<Point>* same = nullptr;  // a mesh with w's connectivity, or null
-  std::vector<Index> vertex_corner, corner_vertex, opposite;
-  std::vector<char> feature, face_removed;
+  Large_array<Index> vertex_corner, corner_vertex, opposite;
+  Large_array<char> feature, face_removed;
 
   // `same`, if not null, is used when it has w's connectivity.
   Working_mesh_connectivity(const Working_mesh<Point>& w, const Working_mesh<Point>* same_as)

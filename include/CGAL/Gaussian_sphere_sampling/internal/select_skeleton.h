@@ -69,22 +69,24 @@ struct Skeleton_settings
 
 // Whether two of the input faces at v have normals more than the angle whose
 // cosine is `cosine` apart (degenerate faces, with no normal, left out), or v
-// is on the boundary.
+// is on the boundary. `input` is the input working mesh, whose reference
+// normals are those of its faces: read, not computed again (a third of the
+// test's time on the subdivided bunny).
 template <typename Point>
 bool is_at_crease(const Working_mesh<Point>& input, Index v, double cosine)
 {
   if(input.is_border_vertex(v))
     return true;
-  // (The input reference has no reference normals: Input_surface.h.)
-  std::array<std::array<double, 3>, 16> seen;
+  std::array<std::array<float, 3>, 16> seen;
   std::size_t n = 0;
   bool crease = false;
   input.for_each_corner_around(v, [&](Index c) {
-    std::array<double, 3> normal;
-    if(crease || !unit_face_normal(input, face_of(c), normal))
+    const std::array<float, 3>& normal = input.reference_normal[face_of(c)];
+    if(crease || (normal[0] == 0 && normal[1] == 0 && normal[2] == 0))
       return;
     for(std::size_t i = 0; i < n && !crease; ++i)
-      crease = normal[0] * seen[i][0] + normal[1] * seen[i][1] + normal[2] * seen[i][2] < cosine;
+      crease = double(normal[0]) * seen[i][0] + double(normal[1]) * seen[i][1] + double(normal[2]) * seen[i][2] <
+               cosine;
     if(n < seen.size())
       seen[n++] = normal;
   });
@@ -143,7 +145,7 @@ Skeleton_statistics select_skeleton(Working_mesh<Point>& w, const Working_mesh<P
   std::vector<char> at_crease;
   if(!settings.level_given) {
     at_crease.assign(input.number_of_vertices(), 1);
-    if(keep_crease_vertices(input, at_crease, settings.crease_degrees) == 0) {
+    if(keep_crease_vertices(w, at_crease, settings.crease_degrees) == 0) {
       stats.level = settings.level;
       locked.assign(input.number_of_vertices(), 0);
       return stats;
