@@ -59,9 +59,12 @@ TEST_CASE("Large arrays: values as a std::vector's, large blocks on huge-page bo
     CHECK(a[2 * n - 1] == 9u);
     const Large_array<std::uint32_t> b = a;
     CHECK(b == a);
+    // (On Linux; elsewhere the standard allocator's blocks.)
+    using Allocator = GSS::internal::Large_array_allocator<std::uint32_t>;
+    if(Allocator::in_huge_pages && 2 * n * sizeof(std::uint32_t) >= Allocator::huge_page)
+      CHECK(reinterpret_cast<std::uintptr_t>(a.data()) % Allocator::huge_page == 0);
 #if defined(__linux__)
-    const bool huge = 2 * n * sizeof(std::uint32_t) >= (std::size_t(1) << 21);
-    CHECK((reinterpret_cast<std::uintptr_t>(a.data()) % (std::size_t(1) << 21) == 0) == huge);
+    CHECK(Allocator::in_huge_pages);
 #endif
   }
 }

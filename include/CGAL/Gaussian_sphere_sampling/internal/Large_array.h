@@ -46,6 +46,13 @@ struct Large_array_allocator
 {
   typedef T value_type;
   static constexpr std::size_t huge_page = std::size_t(1) << 21;
+  // Whether the blocks of huge_page bytes or more are aligned to huge_page
+  // and advised to be in huge pages (on Linux).
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  static constexpr bool in_huge_pages = true;
+#else
+  static constexpr bool in_huge_pages = false;
+#endif
 
   Large_array_allocator() = default;
   template <typename U>
