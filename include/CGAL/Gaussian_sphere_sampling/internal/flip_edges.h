@@ -333,25 +333,26 @@ private:
   {
     const Face_grid<Point> grid(m_);
     Large_array<char> moved(distance_.size(), 0);
-    std::vector<double> local;
+    std::vector<std::size_t> order;
     for(Index f = 0; f < m_.number_of_faces(); ++f) {
       std::vector<Index>& points = face_points_[f];
+      if(points.empty())
+        continue;
       bool any_moved = false;
-      // The distances read once, in order: a face may lose many samples, and
-      // each loss makes a new search for the farthest.
-      local.clear();
-      for(Index k : points)
-        local.push_back(distance_[k]);
-      for(;;) {
-        // the farthest sample still here, the first of the list among equals
-        std::size_t at = 0;
-        for(std::size_t k = 1; k < local.size(); ++k)
-          if(local[k] > local[at])
-            at = k;
-        if(local.empty() || local[at] < 0)
-          break;
-        const Index i = points[at];
-        local[at] = -1;  // taken
+      // The samples from the farthest, the first of the list among equals
+      // (the distances of those left do not change when one goes). Most
+      // often the farthest stays and ends the loop: it is found by one scan,
+      // and the others are sorted only once one has gone. (A new scan after
+      // each loss was quadratic: on a flat grid of 980,000 faces to 100
+      // vertices, where rounding sends thousands of samples of each face to
+      // its neighbours, this pass took 2.8 s.)
+      std::size_t first = 0;
+      for(std::size_t k = 1; k < points.size(); ++k)
+        if(distance_[points[k]] > distance_[points[first]])
+          first = k;
+      order.assign(1, first);
+      for(std::size_t next = 0; next < order.size(); ++next) {
+        const Index i = points[order[next]];
         double best = distance_[i];
         Index g = f;
         grid.for_each_face_near(sample(i), best, [&](Index h) {
@@ -370,7 +371,15 @@ private:
         distance_[i] = best;
         face_points_[g].push_back(i);
         moved[i] = 1;
-        any_moved = true;
+        if(!any_moved) {
+          any_moved = true;
+          for(std::size_t k = 0; k < points.size(); ++k)
+            if(k != first)
+              order.push_back(k);
+          std::stable_sort(order.begin() + 1, order.end(), [&](std::size_t a, std::size_t b) {
+            return distance_[points[a]] > distance_[points[b]];
+          });
+        }
       }
       if(any_moved)
         points.erase(std::remove_if(points.begin(), points.end(), [&](Index i) {
