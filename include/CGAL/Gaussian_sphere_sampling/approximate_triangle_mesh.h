@@ -583,9 +583,9 @@ skeleton (the first on the input, the next ones on smaller meshes), then makes
 its collapses from a binary heap, `O(n log n)`, plus the self-intersection test
 of the faces the collapses changed; on a mesh of more than 100,000 vertices,
 coarse passes come first, down to 4 times the target, each `O(n)` and each
-removing at least a sixteenth of the vertices above that count. The flips assign each input vertex to an
-output face once, `O(n)`, and then cost, per flip tried, the number of input
-vertices of its two faces.
+removing at least a sixteenth of the vertices above that count. The flips
+assign each input vertex to an output face once, `O(n)`, and then cost, per
+flip tried, the number of input vertices of its two faces.
 
 \sa `detect_feature_edges()`, `approximate_triangle_mesh_into()`
 */

@@ -19,8 +19,9 @@
 // and each 4 KiB page costs a fault where it is first written, about 7 us on
 // the virtual machines measured. On the subdivided bunny (1.2 million faces)
 // to 1 % of its vertices, the error-driven call touched about 290 MB of
-// fresh pages (71,000 faults, half a second of system time); in huge pages
-// it took 0.19 s less (2.35 -> 2.15 s, medians of 5 interleaved runs).
+// fresh pages (71,000 faults, half a second of system time); in huge pages,
+// with the coarse passes' entries reserved, it took 0.19 s less (2.35 ->
+// 2.15 s, medians of 5 interleaved runs).
 // The advice is only advice: where the system refuses it, nothing changes.
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_LARGE_ARRAY_H

@@ -302,11 +302,11 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
     constexpr int classes = 5;  // the cost 0 (class 0), then 1/8, 1/4, 1/2 and 1 of the bound
     Large_array<Entry> entries, order;
     Large_array<double> costs;
+    entries.reserve(live);  // grown by doubling, the first pass's were copied and paged in twice
     Index pass = 0;
     while(live > pass_until) {
       ++pass;
       entries.clear();
-      entries.reserve(live);  // grown by doubling, the first pass's were copied and paged in twice
       for(Index v = 0; v < n; ++v)
         if(!state[v].locked && m.vertex_corner[v] != nil) {
           const std::pair<double, Index> best = best_target(v);

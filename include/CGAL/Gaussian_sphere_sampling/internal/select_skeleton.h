@@ -70,8 +70,8 @@ struct Skeleton_settings
 // Whether two of the input faces at v have normals more than the angle whose
 // cosine is `cosine` apart (degenerate faces, with no normal, left out), or v
 // is on the boundary. `input` is the input working mesh, whose reference
-// normals are those of its faces: read, not computed again (a third of the
-// test's time on the subdivided bunny).
+// normals are those of its faces: read, not computed again (half of the
+// test's time on the subdivided bunny: 0.068 -> 0.034 s).
 template <typename Point>
 bool is_at_crease(const Working_mesh<Point>& input, Index v, double cosine)
 {
