@@ -22,6 +22,8 @@ Garland-Heckbert; time per face from 0.3M to 4.8M faces and peak memory over
 the input mesh alone; Parallel_tag against Sequential_tag; the error-driven
 mode (when approximation_quality is built with GSS_BENCH_ERROR_DRIVEN) against
 meshopt_simplify and Garland-Heckbert; the paper's Figure 8 over five seeds.
+On the subdivided bunnies each method is timed three times, in turn with the
+others, at its median (approximation_quality --timing-runs).
 
 Exit codes: 0 done, 1 usage or a failed check of the harness, 2 a program or
 an input is missing. Benchmarks are not tests: nothing here judges a time.
@@ -81,7 +83,7 @@ ERROR_DRIVEN = Error_driven(["L1", "L2", "L3", "L4", "1%", "3%", "10%"], ["0.3",
 
 class Mode:
     def __init__(self, meshes, levels, paper_meshes, deviations, vsa_tries, scaled, process_meshes,
-                 programs, pictures, seeds, error_driven, methods=None):
+                 programs, pictures, seeds, error_driven, methods=None, timing_runs=1):
         self.meshes = meshes                  # CGAL's meshes, every method at every level
         self.levels = levels
         self.paper_meshes = paper_meshes      # Figures 8 (over the seeds), 9 and 10 on these
@@ -94,17 +96,22 @@ class Mode:
         self.seeds = seeds                    # further random seeds of ours on the paper meshes (Figure 8)
         self.error_driven = error_driven      # on self.meshes, when the build has the mode
         self.methods = methods                # the peers of the levels study (None: all of them)
+        self.timing_runs = timing_runs        # on self.meshes; the scaled inputs take TIMING_RUNS
 
 
 # The 1.2 million face bunny of the time summary and the parallel run.
 BIG = "bunny00_x2"
+# The large meshes' methods are timed this many times, in turn, at the median
+# (approximation_quality --timing-runs): one run of meshoptimizer on BIG took
+# 1.05 to 1.5 s from one minute to the next on the shared machines measured.
+TIMING_RUNS = 3
 # The scaling series: bunny00 Loop-subdivided 1, 2 and 3 times (0.3, 1.2, 4.8 million faces).
 SCALING = ["bunny00_x1", "bunny00_x2", "bunny00_x3"]
 FIGURE_8_LEVELS = [1, 2, 3]
 
 MODES = {
     "smoke": Mode(["fandisk"], [2], [], [], 3, [], ["fandisk"], False, False, [],
-                  Error_driven(["L2", "1%"], ["1"], [2], "gh,meshopt")),
+                  Error_driven(["L2", "1%"], ["1"], [2], "gh,meshopt"), timing_runs=2),
     # The scaling series (ours and meshoptimizer only) and its peak memory
     # are in quick mode too: they are the linear-time targets' measures.
     "quick": Mode(["fandisk", "triceratops"], [1, 2, 3, 4], ["fandisk", "triceratops"], [10], 4,
@@ -191,7 +198,7 @@ def measure_meshes(args, mode, can, out, work):
         path = os.path.join(work, f"{sc.mesh}_x{sc.steps}.off")
         run([quality, "subdivide", "--input", os.path.join(args.data, sc.mesh + ".off"), "--steps", str(sc.steps),
              "--output", path])
-        extra = ["--methods", sc.methods, "--levels", sc.levels]
+        extra = ["--methods", sc.methods, "--levels", sc.levels, "--timing-runs", str(TIMING_RUNS)]
         if sc.ours_levels:
             extra += ["--ours-levels", sc.ours_levels]
         if sc.parallel_levels and can["tbb"]:
@@ -211,6 +218,8 @@ def measure_meshes(args, mode, can, out, work):
                    "--vsa-tries", str(mode.vsa_tries), "--outputs", os.path.join(work, "outputs")]
         if "--levels" not in extra:
             command += ["--levels", ",".join(str(l) for l in mode.levels)]
+            if mode.timing_runs > 1:
+                command += ["--timing-runs", str(mode.timing_runs)]
             if mode.methods is not None:
                 command += ["--methods", ",".join(mode.methods)]
         try:
@@ -813,6 +822,12 @@ def level_row(rows, mesh, method, level, study="levels"):
     return found[0] if found else None
 
 
+def timing_runs(row):
+    """How the times of a row were taken, for the text of a table."""
+    runs = int(row.get("timing_runs", "1") or 1) if row else 1
+    return f"medians of {runs} runs, the methods in turn" if runs > 1 else "one run of each"
+
+
 def time_section(rows):
     """Our library call and first iteration against meshopt_simplify and GH, in the same run."""
     md, headline = [], []
@@ -830,8 +845,8 @@ def time_section(rows):
                      ratio(whole, ms), cpu, ratio(first, ms), ratio(whole, gs), ratio(first, gs)])
         headline.append(f"{BIG} ({a['input_faces']} faces), level {level}: whole call / meshopt {ratio(whole, ms)} "
                         f"(CPU {cpu}), first iteration / meshopt {ratio(first, ms)}, whole call / GH {ratio(whole, gs)}")
-    md.append(f"**{BIG}** (bunny00 Loop-subdivided twice; the visitor gives the first iteration's wall clock "
-              "only):\n\n" + (table(
+    md.append(f"**{BIG}** (bunny00 Loop-subdivided twice; {timing_runs(level_row(rows, BIG, 'ours', 2))}; "
+              "the visitor gives the first iteration's wall clock only):\n\n" + (table(
                   ["level", "vertices", "ours: whole call s", "ours: first iteration s", "meshopt s", "GH s",
                    "whole / meshopt", "CPU: whole / meshopt", "first iteration / meshopt", "whole / GH",
                    "first iteration / GH"], ["---:"] * 11, body) if body else "Not run in this mode."))
@@ -994,7 +1009,7 @@ def error_driven_section(rows):
         ms = number(m, "seconds") if m else -1
         line = (f"{BIG} to 1 % of its vertices ({big['vertices']} vertices): time ours / meshopt "
                 f"{ratio(number(big, 'seconds'), ms)} (whole call), "
-                f"{ratio(number(big, 'seconds_first_iteration'), ms)} (first iteration)")
+                f"{ratio(number(big, 'seconds_first_iteration'), ms)} (first iteration), {timing_runs(big)}")
         md.append(line + ".")
         headline.append(line)
     body = []
@@ -1051,6 +1066,16 @@ def figure_8_headline(rows, mode):
     return lines
 
 
+def timing_text(mode):
+    """Which inputs' methods were timed more than once, for the notes on times."""
+    timed = ([f"the subdivided bunnies ({TIMING_RUNS} runs)"] if mode.scaled else []) + \
+        ([f"{', '.join(mode.meshes)} ({mode.timing_runs} runs)"] if mode.timing_runs > 1 else [])
+    if not timed:
+        return ""
+    return (f"On {' and '.join(timed)}, each method of the levels and error-driven studies ran that many times, "
+            "in turn with the others, and is given at its run of median time (the runs give the same mesh). ")
+
+
 def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports, header, problems):
     rel = lambda p: os.path.relpath(p, out)
     md = ["# Benchmark report: Gaussian sphere sampling surface approximation", "",
@@ -1084,7 +1109,7 @@ def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports
            "- **Times**: algorithm seconds are the wall clock of the call alone (no I/O, no conversion into the "
            "peer's data structure, no garbage collection; for VSA the run kept by the search; for meshoptimizer "
            "the run kept), with its processor time beside it, less disturbed by the other processes. "
-           "Whole-process runs start one program per method that reads the OFF file, runs, writes the output "
+           + timing_text(mode) + "Whole-process runs start one program per method that reads the OFF file, runs, writes the output "
            "OFF file and reports its peak resident memory (`VmHWM`).",
            ""]
     shape_md, shape_lines = shape_section(rows)
@@ -1194,6 +1219,9 @@ def check(rows, processes, plots, pictures, mode, can):
                 problems.append(f"{what}: no measured output")
                 continue
             missing = [c for c in SHAPE_COLUMNS if number(r[0], c) < 0]
+            if study in ("levels", "target", "max_error") and method != "vsa" and mesh in mode.meshes \
+                    and int(r[0].get("timing_runs") or 1) != mode.timing_runs:
+                problems.append(f"{what}: timed {r[0].get('timing_runs') or 1} times, not {mode.timing_runs}")
             if method == "ours" and number(r[0], "seconds_first_iteration") < 0:
                 missing.append("seconds_first_iteration")
             if missing:

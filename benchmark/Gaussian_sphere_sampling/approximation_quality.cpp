@@ -35,6 +35,10 @@
 //       [--seeds 1,2,3,4] [--seed-levels 1,2,3]  ours with other random seeds (Figure 8)
 //       [--parallel-levels 3]    ours with CGAL::Parallel_tag (needs TBB)
 //       [--methods vsa,gh,lt,meshopt,openmesh] [--vsa-tries N] [--outputs DIR]
+//       [--timing-runs N]        each method of the levels, targets and
+//                                max-errors studies run N times, in turn with
+//                                the others, its time the median (VSA once:
+//                                its search is many runs)
 //     Only when built with GSS_BENCH_ERROR_DRIVEN (the error-driven mode):
 //       [--targets L1,L4,1%,10%] ours by target_number_of_vertices: our count
 //                                at a level, or a percentage of the input's vertices
@@ -512,6 +516,7 @@ struct Result
   std::size_t seed = 0;                 // ours: random_seed
   int target_reached = -1;              // ours in the error-driven mode: what the visitor says
   int skeleton_released = -1;           // likewise
+  std::size_t timing_runs = 1;  // the runs whose median time `seconds` is
   std::string parameter;  // VSA's proxies, meshoptimizer's target index count
   std::string note;
   Errors errors;
@@ -944,7 +949,7 @@ const char* const csv_header =
   "p95_normal_angle_deg,mean_normal_angle_deg,seconds_first_iteration,seed,target_reached,input_max_fold_deg,"
   "input_self_intersecting,"
   "max_fold_deg,folds,inverted_faces,manifold,components,euler_characteristic,boundary_cycles,topology_kept,"
-  "self_intersecting,foreign_vertices,skeleton_released,parameter,note\n";
+  "self_intersecting,foreign_vertices,skeleton_released,timing_runs,parameter,note\n";
 
 // A CSV field, with its quotes doubled.
 std::string quoted(const std::string& text)
@@ -970,7 +975,7 @@ std::string csv_line(const Input& in, const Result& r)
     << r.shape.max_fold << ',' << r.shape.folds << ',' << r.shape.inverted << ',' << r.shape.manifold << ','
     << r.shape.components << ',' << r.shape.euler << ',' << r.shape.boundary_cycles << ','
     << r.shape.topology_kept << ',' << r.shape.self_intersecting << ',' << r.shape.foreign_vertices << ','
-    << r.skeleton_released << ',' << quoted(r.parameter) << ',' << quoted(r.note) << "\n";
+    << r.skeleton_released << ',' << r.timing_runs << ',' << quoted(r.parameter) << ',' << quoted(r.note) << "\n";
   return s.str();
 }
 
@@ -1036,6 +1041,7 @@ int measure_command(const Options& o)
   const std::set<std::string> target_methods = method_set(o.get("--target-methods", "gh,meshopt"));
   const std::size_t vsa_tries = (std::max)(std::size_t(1), std::size_t(std::stoul(o.get("--vsa-tries", "10"))));
   const std::string outputs = o.get("--outputs");
+  const std::size_t timing_runs = (std::max)(std::size_t(1), std::size_t(std::stoul(o.get("--timing-runs", "1"))));
 
   std::ofstream csv(o.get("--csv"));
   if(!(csv << csv_header)) {
@@ -1068,14 +1074,14 @@ int measure_command(const Options& o)
     csv << csv_line(in, r) << std::flush;
     r.output.clear();
   };
-  // The peers driven to the vertex count of ours, recorded beside it.
-  auto record_peers = [&](const Result& ours, const std::set<std::string>& peers, const std::string& study,
-                          const std::string& setting) {
+  // The peers driven to the vertex count of ours (VSA only in the first of
+  // the timing runs).
+  auto run_peers = [&](const Result& ours, const std::set<std::string>& peers, bool first_run) {
     const std::size_t target = ours.vertices;
-    if(target == 0)
-      return;
     std::vector<Result> results;
-    if(peers.count("vsa")) {
+    if(target == 0)
+      return results;
+    if(peers.count("vsa") && first_run) {
       std::size_t tries = 0;
       const std::size_t max_proxies = vsa_max_proxies(in.mesh);
       results.push_back(vsa_result(search_vsa(in.mesh, target, vsa_tries, tries), target, max_proxies));
@@ -1091,10 +1097,47 @@ int measure_command(const Options& o)
       results.push_back(run_meshopt(in.mesh, target, 0));
     if(peers.count("openmesh"))
       results.push_back(run_openmesh(in.mesh, target));
-    for(Result& r : results) {
+    for(Result& r : results)
       r.level = ours.level;
-      record(r, study, setting);
+    return results;
+  };
+  // Ours by `run`, then the peers at its vertex count, timing_runs times in
+  // turn, and each method recorded at its run of median time: on the shared
+  // machines measured, one method's time moved by a third from one minute to
+  // the next (meshoptimizer on the subdivided bunny: 1.05 to 1.5 s), and
+  // taking the methods in turn exposes them to the same minutes. The runs of a
+  // method give the same mesh; the run of median time is the one measured.
+  auto record_with_peers = [&](const auto& run, const std::set<std::string>& peers, const std::string& study,
+                               const std::string& setting) {
+    std::vector<Result> ours_runs;
+    std::vector<std::vector<Result>> peer_runs;  // by peer, then by run
+    for(std::size_t k = 0; k < timing_runs; ++k) {
+      ours_runs.push_back(run());
+      std::vector<Result> peer_results = run_peers(ours_runs.front(), peers, k == 0);
+      if(k == 0)
+        peer_runs.resize(peer_results.size());
+      // The peers of the later runs are those of the first but VSA.
+      const std::size_t offset = peer_runs.size() - peer_results.size();
+      for(std::size_t j = 0; j < peer_results.size(); ++j)
+        peer_runs[offset + j].push_back(std::move(peer_results[j]));
     }
+    auto median_run = [&](std::vector<Result>& runs) -> Result& {
+      std::vector<std::size_t> order(runs.size());
+      for(std::size_t k = 0; k < runs.size(); ++k)
+        order[k] = k;
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return runs[a].seconds < runs[b].seconds; });
+      Result& r = runs[order[order.size() / 2]];
+      for(const Result& other : runs)
+        if(other.vertices != r.vertices)
+          r.note += std::string(r.note.empty() ? "" : "; ") + "timing runs of other vertex counts";
+      r.timing_runs = runs.size();
+      return r;
+    };
+    Result& ours = median_run(ours_runs);
+    record(ours, study, setting);
+    for(std::vector<Result>& runs : peer_runs)
+      record(median_run(runs), study, setting);
+    return ours.vertices;
   };
   auto at_level = [](std::size_t level) {
     Ours_settings s;
@@ -1102,12 +1145,9 @@ int measure_command(const Options& o)
     return s;
   };
   std::map<std::size_t, std::size_t> count_at_level;  // of ours in paper mode
-  for(std::size_t level : levels) {
-    Result ours = run_ours<CGAL::Sequential_tag>(in.mesh, at_level(level));
-    count_at_level[level] = ours.vertices;
-    record(ours, "levels", std::to_string(level));
-    record_peers(ours, methods, "levels", std::to_string(level));
-  }
+  for(std::size_t level : levels)
+    count_at_level[level] = record_with_peers([&] { return run_ours<CGAL::Sequential_tag>(in.mesh, at_level(level)); },
+                                              methods, "levels", std::to_string(level));
   for(std::size_t level : ours_levels) {
     Result ours = run_ours<CGAL::Sequential_tag>(in.mesh, at_level(level));
     count_at_level[level] = ours.vertices;
@@ -1162,17 +1202,17 @@ int measure_command(const Options& o)
     }
     if(s.target == 0)
       continue;  // the paper mode gave no output at that level: its row says so
-    Result ours = run_ours<CGAL::Sequential_tag>(in.mesh, s);
-    ours.target = s.target;
-    record(ours, "target", target);
-    record_peers(ours, target_methods, "target", target);
+    record_with_peers([&] {
+      Result ours = run_ours<CGAL::Sequential_tag>(in.mesh, s);
+      ours.target = s.target;
+      return ours;
+    }, target_methods, "target", target);
   }
   for(const std::string& percent : max_errors) {
     Ours_settings s;
     s.max_error = std::stod(percent) / 100 * in.diagonal;
-    Result ours = run_ours<CGAL::Sequential_tag>(in.mesh, s);
-    record(ours, "max_error", percent);
-    record_peers(ours, target_methods, "max_error", percent);
+    record_with_peers([&] { return run_ours<CGAL::Sequential_tag>(in.mesh, s); }, target_methods, "max_error",
+                      percent);
   }
   for(std::size_t level : no_flip_levels) {
     Ours_settings s = at_level(level);
@@ -1277,7 +1317,7 @@ int main(int argc, char** argv)
       const Options o(argc, argv, 2, {"--input", "--csv", "--name", "--levels", "--ours-levels", "--deviations",
                                       "--iteration-series", "--methods", "--vsa-tries", "--outputs", "--seeds",
                                       "--seed-levels", "--parallel-levels", "--targets", "--max-errors",
-                                      "--target-methods", "--no-flip-levels"});
+                                      "--target-methods", "--no-flip-levels", "--timing-runs"});
       if(!o.has("--input") || !o.has("--csv"))
         throw std::invalid_argument("--input and --csv are needed");
       return measure_command(o);
