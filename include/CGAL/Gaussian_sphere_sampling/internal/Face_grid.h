@@ -17,7 +17,7 @@
 // space finds it. The walk's distance bounds the search, so that its cost
 // follows how far a face is from the input, small for most faces.
 //
-// Why a grid and not CGAL's AABB tree: the grid is built in one linear pass
+// Why a grid and not CGAL's AABB tree: the grid is built in two linear passes
 // over the faces (an AABB tree sorts them, and on the 1.2 million faces of
 // the subdivided bunny its construction alone would be a tenth of the call),
 // and it needs no kernel beyond the points' coordinates.
@@ -92,29 +92,40 @@ public:
     size = (std::max)({size, extent / double(1 << 20), (std::numeric_limits<double>::min)()});
     // The entries and the cells are numbered in 32 bits: at most 2^31.
     const std::size_t most_entries = (std::min)(6 * faces, std::size_t(1) << 31);
+    // Two passes: count the faces of each cell, then place them. The count
+    // adds up the entries as it goes, and starts again with cells twice as
+    // large once they are too many (it was a pass of its own before the
+    // count, which read every face's points once more: a third of the grid's
+    // time on the subdivided bunny).
+    std::vector<Index> count;
     for(;;) {
       inverse_size_ = 1 / size;
+      keys_.clear();
+      ids_.clear();
+      cell_ids_.clear();
+      blocks_ = cells_ = 0;
+      count.clear();
       std::size_t entries = 0;
-      for(Index f = 0; f < m.number_of_faces() && entries <= most_entries; ++f)
-        if(!m.face_removed[f]) {
-          const Box b = cells_of_face(f);
-          entries += std::size_t(b.high[0] - b.low[0] + 1) * std::size_t(b.high[1] - b.low[1] + 1) *
-                     std::size_t(b.high[2] - b.low[2] + 1);
-        }
-      if(entries <= most_entries || size >= extent)
+      bool too_many = false;
+      for(Index f = 0; f < m.number_of_faces() && !too_many; ++f) {
+        if(m.face_removed[f])
+          continue;
+        const Box b = cells_of_face(f);
+        entries += std::size_t(b.high[0] - b.low[0] + 1) * std::size_t(b.high[1] - b.low[1] + 1) *
+                   std::size_t(b.high[2] - b.low[2] + 1);
+        too_many = entries > most_entries && size < extent;
+        if(!too_many)
+          for_each_cell(b, [&](const Cell& c) {
+            const Index id = number(c, true);
+            if(id == count.size())
+              count.push_back(0);
+            ++count[id];
+          });
+      }
+      if(!too_many)
         break;
       size *= 2;
     }
-    // Two passes: count the faces of each cell, then place them.
-    std::vector<Index> count;
-    for(Index f = 0; f < m.number_of_faces(); ++f)
-      if(!m.face_removed[f])
-        for_each_cell(cells_of_face(f), [&](const Cell& c) {
-          const Index id = number(c, true);
-          if(id == count.size())
-            count.push_back(0);
-          ++count[id];
-        });
     begin_.assign(count.size() + 1, 0);
     for(std::size_t i = 0; i < count.size(); ++i)
       begin_[i + 1] = begin_[i] + count[i];

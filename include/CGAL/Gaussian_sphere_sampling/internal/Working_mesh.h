@@ -279,33 +279,38 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
   auto new_corner = [&](Index c) { return c == nil ? nil : 3 * new_face[face_of(c)] + c % 3; };
 
   // Each array in turn, so that no more than one is held twice; `map` turns
-  // an old value into the new one (a vertex or corner number).
+  // an old value into the new one (a vertex or corner number). Each is
+  // sorted into `sorted`, which then holds the old array: the arrays of one
+  // type and size take the same buffer in turn, a block of fresh pages less
+  // for each (the radix sort's spare array for the vertices' corners, one
+  // array for the two corner arrays: 17 MB on the subdivided bunny).
   const auto same = [](const auto& x) { return x; };
   const auto to_vertex = [&](Index v) { return v == nil ? nil : new_vertex[v]; };
-  auto by_vertex = [&](auto& array, const auto& map) {
-    std::remove_reference_t<decltype(array)> sorted(n);
+  auto by_vertex = [&](auto& array, const auto& map, auto&& sorted) {
+    sorted.resize(n);
     for(Index v = 0; v < n; ++v)
       sorted[new_vertex[v]] = map(array[v]);
     array.swap(sorted);
   };
-  auto by_face = [&](auto& array, const auto& map) {
+  auto by_face = [&](auto& array, const auto& map, auto&& sorted) {
     const std::size_t per_face = array.size() / faces;  // 3 for corners, 1 for faces
-    std::remove_reference_t<decltype(array)> sorted(array.size());
+    sorted.resize(array.size());
     for(Index f = 0; f < faces; ++f)
       for(std::size_t k = 0; k < per_face; ++k)
         sorted[per_face * new_face[f] + k] = map(array[per_face * f + k]);
     array.swap(sorted);
   };
-  by_vertex(w.point, same);
-  by_vertex(w.vertex_corner, new_corner);
-  by_vertex(vertex_of_input, same);
+  by_vertex(w.point, same, Large_array<Point>());
+  by_vertex(w.vertex_corner, new_corner, sorted);
+  by_vertex(vertex_of_input, same, std::vector<VertexDescriptor>());
   for(Index i = 0; i < n; ++i)
     w.input[i] = i;
-  by_face(w.corner_vertex, to_vertex);
-  by_face(w.opposite, new_corner);
-  by_face(w.feature, same);
-  by_face(w.face_removed, same);
-  by_face(w.reference_normal, same);
+  Large_array<Index> corners;
+  by_face(w.corner_vertex, to_vertex, corners);
+  by_face(w.opposite, new_corner, corners);
+  by_face(w.feature, same, Large_array<char>());
+  by_face(w.face_removed, same, Large_array<char>());
+  by_face(w.reference_normal, same, Large_array<std::array<float, 3>>());
 }
 
 // Reads `tm`, a triangle mesh, into w: its points and faces, the opposite
