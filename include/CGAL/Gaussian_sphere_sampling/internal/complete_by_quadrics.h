@@ -280,6 +280,11 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
   // class, by vertex number, that is along the Morton order of the mesh
   // (sort_spatially()): 0.6 us a collapse. An entry whose vertex or target
   // a collapse of the pass removed or went into waits for the next pass.
+  // (The cost of an entry into a vertex that took a collapse is still exact,
+  // the target's point being the same; but taking such entries in the same
+  // pass, as stars of collapses into one vertex, gave 1.09 times the
+  // Hausdorff distance in geometric mean on the 12 outputs below, higher in
+  // 8, for passes no faster in measure.)
   // On four Loop-subdivided meshes of 180,000 to 600,000 vertices (bunny00,
   // armadillo, fandisk, triceratops) at 0.3, 1 and 3 % of their vertices,
   // passes down to 4 times the target gave 0.91 times the exact order's
