@@ -102,8 +102,9 @@ class Mode:
 # The 1.2 million face bunny of the time summary and the parallel run.
 BIG = "bunny00_x2"
 # The large meshes' methods are timed this many times, in turn, at the median
-# (approximation_quality --timing-runs): one run of meshoptimizer on BIG took
-# 1.05 to 1.5 s from one minute to the next on the shared machines measured.
+# (approximation_quality --timing-runs): meshoptimizer on BIG to 1 % took 0.97
+# to 1.20 s in four report runs, and 1.2 to 2.0 s alone, on the shared
+# machines measured.
 TIMING_RUNS = 3
 # The scaling series: bunny00 Loop-subdivided 1, 2 and 3 times (0.3, 1.2, 4.8 million faces).
 SCALING = ["bunny00_x1", "bunny00_x2", "bunny00_x3"]

@@ -1102,11 +1102,13 @@ int measure_command(const Options& o)
     return results;
   };
   // Ours by `run`, then the peers at its vertex count, timing_runs times in
-  // turn, and each method recorded at its run of median time: on the shared
-  // machines measured, one method's time moved by a third from one minute to
-  // the next (meshoptimizer on the subdivided bunny: 1.05 to 1.5 s), and
-  // taking the methods in turn exposes them to the same minutes. The runs of a
-  // method give the same mesh; the run of median time is the one measured.
+  // turn, and each method recorded at its run of median time (of two, the
+  // slower): on the shared machines measured, one method's time moved by a
+  // fifth and more from one run to the next (meshoptimizer on the subdivided
+  // bunny to 1 %: 0.97 to 1.20 s in four report runs, 1.2 to 2.0 s alone),
+  // and taking the methods in turn exposes them to the same minutes. The runs
+  // of a method give the same mesh; the run of median time is the one
+  // measured.
   auto record_with_peers = [&](const auto& run, const std::set<std::string>& peers, const std::string& study,
                                const std::string& setting) {
     std::vector<Result> ours_runs;
