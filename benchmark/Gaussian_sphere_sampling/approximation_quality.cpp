@@ -1118,7 +1118,8 @@ int measure_command(const Options& o)
       std::vector<Result> peer_results = run_peers(ours_runs.front(), peers, k == 0);
       if(k == 0)
         peer_runs.resize(peer_results.size());
-      // The peers of the later runs are those of the first but VSA.
+      // The peers of the later runs are those of the first but VSA, which
+      // run_peers() puts first.
       const std::size_t offset = peer_runs.size() - peer_results.size();
       for(std::size_t j = 0; j < peer_results.size(); ++j)
         peer_runs[offset + j].push_back(std::move(peer_results[j]));
@@ -1129,9 +1130,8 @@ int measure_command(const Options& o)
         order[k] = k;
       std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return runs[a].seconds < runs[b].seconds; });
       Result& r = runs[order[order.size() / 2]];
-      for(const Result& other : runs)
-        if(other.vertices != r.vertices)
-          r.note += std::string(r.note.empty() ? "" : "; ") + "timing runs of other vertex counts";
+      if(std::any_of(runs.begin(), runs.end(), [&](const Result& other) { return other.vertices != r.vertices; }))
+        r.note += std::string(r.note.empty() ? "" : "; ") + "timing runs of other vertex counts";
       r.timing_runs = runs.size();
       return r;
     };

@@ -300,17 +300,17 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
         sorted[per_face * new_face[f] + k] = map(array[per_face * f + k]);
     array.swap(sorted);
   };
-  by_vertex(w.point, same, Large_array<Point>());
+  by_vertex(w.point, same, decltype(w.point)());
   by_vertex(w.vertex_corner, new_corner, sorted);
   by_vertex(vertex_of_input, same, std::vector<VertexDescriptor>());
   for(Index i = 0; i < n; ++i)
     w.input[i] = i;
-  Large_array<Index> corners;
+  decltype(w.corner_vertex) corners;
   by_face(w.corner_vertex, to_vertex, corners);
   by_face(w.opposite, new_corner, corners);
-  by_face(w.feature, same, Large_array<char>());
-  by_face(w.face_removed, same, Large_array<char>());
-  by_face(w.reference_normal, same, Large_array<std::array<float, 3>>());
+  by_face(w.feature, same, decltype(w.feature)());
+  by_face(w.face_removed, same, decltype(w.face_removed)());
+  by_face(w.reference_normal, same, decltype(w.reference_normal)());
 }
 
 // Reads `tm`, a triangle mesh, into w: its points and faces, the opposite
