@@ -222,7 +222,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
   // The input, numbered by input number, against which the flips measure and
   // which no face may point against (Input_surface.h).
   const Working_mesh<typename Geom_traits::Point_3> input_mesh = input_reference(result.mesh);
-  const Input_surface<typename Geom_traits::Point_3> surface(input_mesh);
+  const Input_surface<typename Geom_traits::Point_3> surface(input_mesh, &result.mesh.reference_normal);
   auto flip_pass = [&]() {
     if(flip)
       flip_edges<ConcurrencyTag>(result.mesh, surface);

@@ -261,6 +261,19 @@ public:
     return true;
   }
 
+  // Calls f(w) for each neighbour w of the vertex that the last collapse
+  // removed, as they were before it (u among them, some more than once):
+  // the corners around it, those of the two faces removed too, still hold
+  // them.
+  template <typename F>
+  void for_each_neighbor_of_last_removed(const F& f) const
+  {
+    for(Index c : ring_) {
+      f(m_.target(c));
+      f(m_.vertex(prev_corner(c)));
+    }
+  }
+
   // Collapses v into u if both predicates allow it.
   bool try_collapse(Index v, Index u)
   {

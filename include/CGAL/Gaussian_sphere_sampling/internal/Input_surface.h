@@ -122,7 +122,11 @@ template <typename Point>
 class Input_surface
 {
 public:
-  explicit Input_surface(const Working_mesh<Point>& input) : in_(input), grid_(input) {}
+  // `unit_normals`: as Face_grid's.
+  explicit Input_surface(const Working_mesh<Point>& input,
+                         const Large_array<std::array<float, 3>>* unit_normals = nullptr)
+    : in_(input), grid_(input, unit_normals)
+  {}
 
   const Working_mesh<Point>& mesh() const { return in_; }
 

@@ -405,29 +405,50 @@ bool unit_face_normal(const Working_mesh<Point>& w, Index f, std::array<double, 
 }
 
 // The reference normals of w's faces, and the sharpest fold of the input,
-// from the points and faces that read_working_mesh() gave w.
+// from the points and faces that read_working_mesh() gave w (its opposite
+// corners paired, as has_consistent_faces() checks).
 template <typename Point>
 void set_reference_normals(Working_mesh<Point>& w)
 {
   const Index c = Index(w.corner_vertex.size());
   // The normals in double precision for the sharpest fold (as the engine
-  // measures its folds), in float for the reference normals; computed again
-  // for the folds rather than kept in an array of 24 bytes a face.
+  // measures its folds), in float for the reference normals. Each edge is
+  // measured at the second of its faces, the first face's normal taken from
+  // a small table of the last ones by face number, where it is most often
+  // (in the faces' order, along a Morton curve, neighbours are near), and
+  // computed again otherwise: no array of 24 bytes a face, and on the
+  // subdivided bunny (1.2 million faces) 1.5 normals fewer a face, 0.056 ->
+  // 0.040 s (medians of 3 and 5 runs).
   auto unit_normal = [&](Index f, std::array<double, 3>& u) { return unit_face_normal(w, f, u); };
+  constexpr Index recent_size = 4096;  // a power of two
+  struct Recent
+  {
+    Index face = nil;
+    bool has_normal = false;
+    std::array<double, 3> normal;
+  };
+  std::vector<Recent> recent(recent_size);
   w.reference_normal.resize(c / 3);
   w.input_fold_cosine = 1;
   for(Index f = 0; f < c / 3; ++f) {
     std::array<double, 3> a{{0, 0, 0}};
     const bool has_normal = unit_normal(f, a);
     w.reference_normal[f] = {{float(a[0]), float(a[1]), float(a[2])}};
+    recent[f & (recent_size - 1)] = {f, has_normal, a};
     if(!has_normal)
       continue;
     for(Index k = 3 * f; k < 3 * f + 3; ++k) {
       const Index o = w.opposite[k];
-      std::array<double, 3> b;
-      if(o == nil || o >= c || o < k || !unit_normal(face_of(o), b))
+      if(o == nil || o >= c || o > k)
         continue;
-      w.input_fold_cosine = (std::min)(w.input_fold_cosine, a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+      const Index g = face_of(o);
+      const Recent& r = recent[g & (recent_size - 1)];
+      std::array<double, 3> b;
+      if(r.face == g ? !r.has_normal : !unit_normal(g, b))
+        continue;
+      if(r.face == g)
+        b = r.normal;
+      w.input_fold_cosine = (std::min)(w.input_fold_cosine, b[0] * a[0] + b[1] * a[1] + b[2] * a[2]);
     }
   }
 }

@@ -200,12 +200,14 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
   // What the loop reads of each vertex, in one place so that a visit costs
   // one cache line: its current target and that target's rank among
   // find_candidates() (0 until a collapse into it fails), the collapse that
-  // last saw it in a ring (below), and two flags read once: locked, and on
-  // the boundary, which collapses along the boundary do not change.
+  // last saw it in a ring (below), two flags read once: locked, and on
+  // the boundary, which collapses along the boundary do not change; and,
+  // in the coarse passes, whether a collapse of the last pass may have
+  // changed its best target.
   struct State
   {
     Index target = nil, rank = 0, seen = 0;
-    char locked = 0, on_boundary = 0;
+    char locked = 0, on_boundary = 0, changed = 1;
   };
   Large_array<State> state(n);
   for(Index v = 0; v < n; ++v)
@@ -307,17 +309,32 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
     constexpr int classes = 5;  // the cost 0 (class 0), then 1/8, 1/4, 1/2 and 1 of the bound
     Large_array<Entry> entries, order;
     Large_array<double> costs;
+    Large_array<double> pass_cost(n);  // of the best target, state[v].target, of each vertex
     entries.reserve(live);  // grown by doubling, the first pass's were copied and paged in twice
     Index pass = 0;
     while(live > pass_until) {
       ++pass;
       entries.clear();
-      for(Index v = 0; v < n; ++v)
-        if(!state[v].locked && m.vertex_corner[v] != nil) {
+      // The best target of a vertex depends on its quadric, its neighbours
+      // and which of its edges are on the boundary: a collapse v -> u changes
+      // them for u and for the neighbours of v alone, which it marks. The
+      // others keep the best target of the last pass, the same entry
+      // without a search: on the subdivided bunny to 1 %, a third of the
+      // vertices at the second pass, 4 to 15 % at the later ones, and the
+      // searches of the passes took 0.28 s instead of 0.30 s.
+      for(Index v = 0; v < n; ++v) {
+        State& s = state[v];
+        if(s.locked || m.vertex_corner[v] == nil)
+          continue;
+        if(s.changed) {
           const std::pair<double, Index> best = best_target(v);
-          if(best.second != nil)
-            entries.push_back({best.first, v, best.second});
+          pass_cost[v] = best.first;
+          s.target = best.second;
+          s.changed = 0;
         }
+        if(s.target != nil)
+          entries.push_back({pass_cost[v], v, s.target});
+      }
       if(entries.empty())
         break;
       // The bound, from the cost at the goal of this pass: half the
@@ -353,9 +370,33 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
       }
       const std::size_t wanted = live - pass_until;
       std::size_t made = 0;
-      for(const Entry& e : order) {
+      for(std::size_t k = 0; k < order.size(); ++k) {
+        const Entry& e = order[k];
         if(live <= pass_until)
           break;
+        // What the entries a few places ahead will read, fetched now in two
+        // steps (their vertices' first corners, then those corners and
+        // their quadrics): in a class the entries go along the mesh but skip
+        // most of it, and the walks around v and u waited for one miss after
+        // the other. On the subdivided bunny to 1 %, the passes took 0.80 s
+        // without, 0.73 s with (medians of 6 in turn).
+        if(k + 16 < order.size()) {
+          const Entry& ahead = order[k + 16];
+          prefetch(&m.vertex_corner[ahead.v]);
+          prefetch(&m.vertex_corner[ahead.u]);
+          prefetch(&state[ahead.v]);
+          prefetch(&state[ahead.u]);
+        }
+        if(k + 8 < order.size())
+          for(Index w : {order[k + 8].v, order[k + 8].u}) {
+            const Index c = m.vertex_corner[w];
+            if(c != nil) {
+              prefetch(&m.corner_vertex[c]);
+              prefetch(&m.opposite[c]);
+            }
+            prefetch(&q[w]);
+            prefetch(reinterpret_cast<const char*>(&q[w] + 1) - 1);  // a quadric spans two cache lines
+          }
         if(bounded_error && std::sqrt(e.cost) > settings.max_error)
           continue;
         State& sv = state[e.v];
@@ -366,6 +407,8 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
         q[e.u] += q[e.v];
         sv.seen = pass;
         su.seen = pass;
+        su.changed = 1;
+        engine.for_each_neighbor_of_last_removed([&](Index w) { state[w].changed = 1; });
         --live;
         ++made;
       }
