@@ -145,10 +145,9 @@ public:
         if(unit_normals != nullptr) {
           n = (*unit_normals)[f];
         } else {
-          const Vec3 x = cross3(sub3(t[1], t[0]), sub3(t[2], t[0]));
-          const double length = std::sqrt(dot3(x, x));
-          for(int k = 0; k < 3; ++k)
-            n[k] = float(length > 0 ? x[k] / length : 0);
+          std::array<double, 3> u{{0, 0, 0}};
+          unit_face_normal(m, f, u);  // zero for a degenerate face
+          n = {{float(u[0]), float(u[1]), float(u[2])}};
         }
         for_each_cell(cells_of_triangle(t), [&](const Cell& c) {
           const Index id = number(c, false);

@@ -425,7 +425,7 @@ void set_reference_normals(Working_mesh<Point>& w)
   {
     Index face = nil;
     bool has_normal = false;
-    std::array<double, 3> normal;
+    std::array<double, 3> normal{{0, 0, 0}};
   };
   std::vector<Recent> recent(recent_size);
   w.reference_normal.resize(c / 3);
@@ -443,11 +443,9 @@ void set_reference_normals(Working_mesh<Point>& w)
         continue;
       const Index g = face_of(o);
       const Recent& r = recent[g & (recent_size - 1)];
-      std::array<double, 3> b;
+      std::array<double, 3> b = r.normal;  // computed again unless it is g's
       if(r.face == g ? !r.has_normal : !unit_normal(g, b))
         continue;
-      if(r.face == g)
-        b = r.normal;
       w.input_fold_cosine = (std::min)(w.input_fold_cosine, b[0] * a[0] + b[1] * a[1] + b[2] * a[2]);
     }
   }

@@ -70,6 +70,13 @@ struct Quadric
   }
 };
 
+// Fetches both cache lines of a quadric (88 bytes) ahead of its reading.
+inline void prefetch_quadric(const Quadric& x)
+{
+  prefetch(&x);
+  prefetch(reinterpret_cast<const char*>(&x + 1) - 1);
+}
+
 // The quadric of each vertex of m: the planes of its faces weighted by their
 // area, and through each boundary edge a plane perpendicular to
 // the face, weighted by the edge's squared length, so that moving such an
@@ -394,8 +401,7 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
               prefetch(&m.corner_vertex[c]);
               prefetch(&m.opposite[c]);
             }
-            prefetch(&q[w]);
-            prefetch(reinterpret_cast<const char*>(&q[w] + 1) - 1);  // a quadric spans two cache lines
+            prefetch_quadric(q[w]);
           }
         if(bounded_error && std::sqrt(e.cost) > settings.max_error)
           continue;
@@ -456,8 +462,7 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
         // read by the updates after the collapse, which come after the
         // engine's tests: time enough to fetch them
         prefetch(&state[w]);
-        prefetch(&q[w]);
-        prefetch(reinterpret_cast<const char*>(&q[w] + 1) - 1);  // a quadric spans two cache lines
+        prefetch_quadric(q[w]);
         prefetch(&m.vertex_corner[w]);
       }
     });
