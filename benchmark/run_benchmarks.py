@@ -1097,7 +1097,8 @@ def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports
            "Lindstrom-Turk cost and placement, stopped at our count; `meshopt_simplify` (`target_error` 1, no "
            "option; target index count searched until within 1 %); OpenMesh's `DecimaterT` with `ModQuadricT` "
            "(no error bound) and `ModNormalFlippingT` (its default, no normal turned by more than 90 degrees) "
-           "`decimate_to` our count. All in double precision except meshoptimizer (float).",
+           "`decimate_to` our count. All in double precision except meshoptimizer (float) and the quadrics of our "
+           "error-driven mode (float, each in a frame at its vertex).",
            "- **Errors**: symmetric Hausdorff distance by `PMP::bounded_error_symmetric_Hausdorff_distance` "
            "(error bound 1e-4 of the diagonal); mean distance over 100000 points sampled uniformly on each mesh, "
            "both directions averaged; both in percent of the input's bounding-box diagonal. Normal deviation: "

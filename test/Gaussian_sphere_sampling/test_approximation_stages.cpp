@@ -9,6 +9,7 @@
 #include <CGAL/Gaussian_sphere_sampling/internal/select_skeleton.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Random.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
 #include <algorithm>
@@ -448,6 +449,63 @@ struct Fandisk_collapses
   Fandisk_collapses() : w(read()), points(w.point.begin(), w.point.end()), cells(GSS::internal::vertex_quadrics(w)), engine(w, bounds()) {}
 };
 
+TEST_CASE("Quadrics: gathered into another vertex's frame, they measure the same distances", "[stages][error_driven]")
+{
+  // Three vertices far from the origin (where float coordinates would keep
+  // about a thousandth of a unit), each with planes through it; a's quadric
+  // gathered into b's frame, then b's into c's, as collapses a -> b -> c do.
+  using GSS::internal::Quadric;
+  using GSS::internal::Quadric_form;
+  using GSS::internal::Vec3;
+  const std::array<Vec3, 3> origin{{{{1000.25, -2000.5, 3000.125}}, {{1000.75, -2000.25, 3000.5}}, {{1001.5, -1999.75, 3000.25}}}};
+  struct Plane
+  {
+    Vec3 n;
+    double weight;
+  };
+  std::array<std::vector<Plane>, 3> planes;
+  std::array<Quadric, 3> q;
+  CGAL::Random rng(7);
+  for(int i = 0; i < 3; ++i)
+    for(int k = 0; k < 4; ++k) {
+      Vec3 n{{rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1)}};
+      const double l = std::sqrt(GSS::internal::dot3(n, n));
+      n = {{n[0] / l, n[1] / l, n[2] / l}};
+      const double weight = rng.get_double(0.5, 2);
+      planes[i].push_back({n, weight});
+      q[i].add_plane_through_origin(n[0], n[1], n[2], weight);
+      q[i].area += float(weight);
+    }
+  // The sum over the planes gathered, measured directly in double precision.
+  auto direct = [&](int last, const Vec3& x) {
+    double e = 0;
+    for(int i = 0; i <= last; ++i)
+      for(const Plane& p : planes[i]) {
+        const double d = GSS::internal::dot3(p.n, GSS::internal::sub3(x, origin[i]));
+        e += p.weight * d * d;
+      }
+    return e;
+  };
+  Quadric_form(q[0], origin[0]).add_to(q[1], origin[1]);
+  Quadric_form(q[1], origin[1]).add_to(q[2], origin[2]);
+  double area = 0;
+  for(const auto& p : planes)
+    for(const Plane& x : p)
+      area += x.weight;
+  CHECK(q[2].area == Approx(area).epsilon(1e-6));
+  for(int trial = 0; trial < 20; ++trial) {
+    const Vec3 x{{origin[2][0] + rng.get_double(-2, 2), origin[2][1] + rng.get_double(-2, 2),
+                  origin[2][2] + rng.get_double(-2, 2)}};
+    const double expected = direct(2, x);
+    INFO("at " << x[0] << " " << x[1] << " " << x[2]);
+    CHECK(Quadric_form(q[2], origin[2])(x) == Approx(expected).epsilon(1e-5));
+    // b's own quadric, a's gathered, in b's frame
+    CHECK(Quadric_form(q[1], origin[1])(x) == Approx(direct(1, x)).epsilon(1e-5));
+  }
+  // at its own vertex, a quadric of planes through it alone measures zero
+  CHECK(Quadric_form(q[0], origin[0])(origin[0]) == 0);
+}
+
 TEST_CASE_METHOD(Fandisk_collapses, "Quadric collapses: each vertex moves to its cell's vertex of least error", "[stages][error_driven]")
 {
   GSS::internal::Completion_settings settings;
@@ -461,7 +519,7 @@ TEST_CASE_METHOD(Fandisk_collapses, "Quadric collapses: each vertex moves to its
   for(Index v = 0; v < w.number_of_vertices(); ++v)
     if(w.vertex_corner[v] != GSS::internal::nil) {
       live.push_back(v);
-      cost.push_back(GSS::internal::quadric_cost(cells[v], w.point[v]));
+      cost.push_back(GSS::internal::quadric_cost(cells[v], w, v, w.point[v]));
     }
   const std::size_t moved = GSS::internal::move_to_best_cell_vertices(engine, cells, [](Index) { return true; });
   INFO(moved << " of 200 vertices moved");
@@ -477,7 +535,7 @@ TEST_CASE_METHOD(Fandisk_collapses, "Quadric collapses: each vertex moves to its
     const Index to = into[u];
     REQUIRE(to != GSS::internal::nil);
     CHECK(w.vertex_corner[to] != GSS::internal::nil);
-    CHECK(GSS::internal::quadric_cost(cells[u], w.point[to]) < cost[k]);
+    CHECK(GSS::internal::quadric_cost(cells[u], w, u, w.point[to]) < cost[k]);
     ++seen_moves;
   }
   CHECK(seen_moves == moved);

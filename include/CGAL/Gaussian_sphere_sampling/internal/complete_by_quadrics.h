@@ -41,36 +41,86 @@ namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
 
-// A plane quadric: the sum of weight * (signed distance to a plane)^2, as a
-// symmetric 4x4 form, and the area that its face planes carry.
+// A plane quadric, the sum of weight * (signed distance to a plane)^2 over
+// planes gathered at one vertex, in a frame at that vertex's point o: at
+// y = x - o, the form y.A.y + 2 b.y + c (A symmetric); and the area that its
+// face planes carry. In float, 44 bytes instead of 88: on the subdivided bunny
+// (1.2 million faces) to 1 % of its vertices, the quadrics were 53 MB of
+// fresh pages, paged in at about 1.8 ms a MB, and the coarse passes read two
+// cache lines of them for each collapse tried; the call took 2.005 -> 1.900 s
+// (medians of 5 in turn). Of the error-driven report's 55 outputs of CGAL's
+// meshes, 7 changed (fandisk 4, Hausdorff distance lower in 2, higher in 2;
+// lion 3, the same), where costs tie to within the rounding.
+// Why the frame at the vertex: the terms are then of the size of the
+// distances near the vertex, and a float keeps the cost's relative
+// precision. In a frame at the mesh's origin they would be of the size of
+// the squared coordinates, and the small costs would be lost in their
+// cancellation (which double precision survives, float does not).
 struct Quadric
 {
-  double xx = 0, xy = 0, xz = 0, xw = 0, yy = 0, yz = 0, yw = 0, zz = 0, zw = 0, ww = 0;
-  double area = 0;
+  float xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;  // A
+  float x = 0, y = 0, z = 0;                              // b
+  float c = 0;                                            // the value at o
+  float area = 0;
 
-  // The plane n.p + d = 0, n a unit vector.
-  void add_plane(double nx, double ny, double nz, double d, double weight)
+  // A plane through o, of unit normal n.
+  void add_plane_through_origin(double nx, double ny, double nz, double weight)
   {
-    xx += weight * nx * nx; xy += weight * nx * ny; xz += weight * nx * nz; xw += weight * nx * d;
-    yy += weight * ny * ny; yz += weight * ny * nz; yw += weight * ny * d;
-    zz += weight * nz * nz; zw += weight * nz * d;
-    ww += weight * d * d;
-  }
-  Quadric& operator+=(const Quadric& q)
-  {
-    xx += q.xx; xy += q.xy; xz += q.xz; xw += q.xw; yy += q.yy; yz += q.yz; yw += q.yw;
-    zz += q.zz; zw += q.zw; ww += q.ww; area += q.area;
-    return *this;
-  }
-  double operator()(double x, double y, double z) const
-  {
-    const double e = xx * x * x + yy * y * y + zz * z * z + 2 * (xy * x * y + xz * x * z + yz * y * z) +
-                     2 * (xw * x + yw * y + zw * z) + ww;
-    return (std::max)(e, 0.0);  // rounding may take a sum of squares below zero
+    xx += float(weight * nx * nx); xy += float(weight * nx * ny); xz += float(weight * nx * nz);
+    yy += float(weight * ny * ny); yz += float(weight * ny * nz); zz += float(weight * nz * nz);
   }
 };
 
-// Fetches both cache lines of a quadric (88 bytes) ahead of its reading.
+// A quadric in double precision with its frame's origin, for the points it
+// is measured at.
+struct Quadric_form
+{
+  double xx, xy, xz, yy, yz, zz, x, y, z, c, area;
+  Vec3 o;
+
+  Quadric_form(const Quadric& q, const Vec3& origin)
+    : xx(q.xx), xy(q.xy), xz(q.xz), yy(q.yy), yz(q.yz), zz(q.zz), x(q.x), y(q.y), z(q.z), c(q.c), area(q.area),
+      o(origin)
+  {}
+  // The sum of weighted squared distances from p to the planes.
+  double operator()(const Vec3& p) const
+  {
+    const double dx = p[0] - o[0], dy = p[1] - o[1], dz = p[2] - o[2];
+    const double e = xx * dx * dx + yy * dy * dy + zz * dz * dz + 2 * (xy * dx * dy + xz * dx * dz + yz * dy * dz) +
+                     2 * (x * dx + y * dy + z * dz) + c;
+    return (std::max)(e, 0.0);  // rounding may take a sum of squares below zero
+  }
+  // The cost of moving the vertex to p, which orders the collapses: the mean
+  // squared distance to the planes, their sum divided by their area, as
+  // meshoptimizer orders its collapses. With the converged skeleton
+  // (select_skeleton.h) and no flips, over the 21 pairs with meshoptimizer
+  // there, the median Hausdorff distance was 0.90x meshoptimizer's with this
+  // cost and 0.92x with the area-weighted sum of Garland and Heckbert (which
+  // the old skeleton of one classification preferred); with nothing locked,
+  // 0.86x and 1.00x. The sum keeps the small faces of fine regions
+  // collapsing first, whatever their curvature.
+  double cost(const Vec3& p) const
+  {
+    const double e = (*this)(p);
+    return area > 0 ? e / area : e;
+  }
+  // Adds these planes to `into`, the quadric of the vertex at `at`, in its frame.
+  void add_to(Quadric& into, const Vec3& at) const
+  {
+    const double dx = at[0] - o[0], dy = at[1] - o[1], dz = at[2] - o[2];
+    into.xx = float(into.xx + xx); into.xy = float(into.xy + xy); into.xz = float(into.xz + xz);
+    into.yy = float(into.yy + yy); into.yz = float(into.yz + yz); into.zz = float(into.zz + zz);
+    // b + A.d, and the value at the new origin
+    into.x = float(into.x + x + xx * dx + xy * dy + xz * dz);
+    into.y = float(into.y + y + xy * dx + yy * dy + yz * dz);
+    into.z = float(into.z + z + xz * dx + yz * dy + zz * dz);
+    into.c = float(into.c + (*this)(at));
+    into.area = float(into.area + area);
+  }
+};
+
+// Fetches both cache lines that a quadric (44 bytes) may span ahead of its
+// reading.
 inline void prefetch_quadric(const Quadric& x)
 {
   prefetch(&x);
@@ -80,20 +130,17 @@ inline void prefetch_quadric(const Quadric& x)
 // The quadric of each vertex of m: the planes of its faces weighted by their
 // area, and through each boundary edge a plane perpendicular to
 // the face, weighted by the edge's squared length, so that moving such an
-// edge away from its line costs as much as a face of its size.
+// edge away from its line costs as much as a face of its size. (Each plane
+// goes through the vertex, in its frame: b and c are zero.)
 template <typename Point>
 Large_array<Quadric> vertex_quadrics(const Working_mesh<Point>& m)
 {
   Large_array<Quadric> q(m.number_of_vertices());
-  auto P = [&](Index v) {
-    const Point& p = m.point[v];
-    return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-  };
+  auto P = [&](Index v) { return to_vec3(m.point[v]); };
   for(Index f = 0; f < m.number_of_faces(); ++f) {
     if(m.face_removed[f])
       continue;
-    const std::array<double, 3> a = P(m.corner_vertex[3 * f]), b = P(m.corner_vertex[3 * f + 1]),
-                                c = P(m.corner_vertex[3 * f + 2]);
+    const Vec3 a = P(m.corner_vertex[3 * f]), b = P(m.corner_vertex[3 * f + 1]), c = P(m.corner_vertex[3 * f + 2]);
     const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
     const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
     double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
@@ -103,16 +150,17 @@ Large_array<Quadric> vertex_quadrics(const Working_mesh<Point>& m)
     nx /= length;
     ny /= length;
     nz /= length;
-    Quadric face;
-    face.area = length / 2;
-    face.add_plane(nx, ny, nz, -(nx * a[0] + ny * a[1] + nz * a[2]), face.area);
-    for(Index k = 0; k < 3; ++k)
-      q[m.corner_vertex[3 * f + k]] += face;
+    const double area = length / 2;
+    for(Index k = 0; k < 3; ++k) {
+      Quadric& x = q[m.corner_vertex[3 * f + k]];
+      x.add_plane_through_origin(nx, ny, nz, area);
+      x.area += float(area);
+    }
     for(Index k = 0; k < 3; ++k) {
       const Index c0 = 3 * f + k;
       if(!m.is_border(c0))
         continue;
-      const std::array<double, 3> p = P(m.vertex(c0)), r = P(m.target(c0));
+      const Vec3 p = P(m.vertex(c0)), r = P(m.target(c0));
       const double ex = r[0] - p[0], ey = r[1] - p[1], ez = r[2] - p[2];
       double px = ey * nz - ez * ny, py = ez * nx - ex * nz, pz = ex * ny - ey * nx;
       const double pl = std::sqrt(px * px + py * py + pz * pz);
@@ -121,41 +169,39 @@ Large_array<Quadric> vertex_quadrics(const Working_mesh<Point>& m)
       px /= pl;
       py /= pl;
       pz /= pl;
-      Quadric edge;
-      edge.add_plane(px, py, pz, -(px * p[0] + py * p[1] + pz * p[2]), ex * ex + ey * ey + ez * ez);
-      q[m.vertex(c0)] += edge;
-      q[m.target(c0)] += edge;
+      const double weight = ex * ex + ey * ey + ez * ez;
+      q[m.vertex(c0)].add_plane_through_origin(px, py, pz, weight);
+      q[m.target(c0)].add_plane_through_origin(px, py, pz, weight);
     }
   }
   return q;
 }
 
-// The cost of moving the vertex of quadric q to p, which orders the
-// collapses: the mean squared distance to the planes gathered into q, their
-// sum divided by their area, as meshoptimizer orders its collapses. With the
-// converged skeleton (select_skeleton.h) and no flips, over the 21 pairs with
-// meshoptimizer there, the median Hausdorff distance was 0.90x meshoptimizer's
-// with this cost and 0.92x with the area-weighted sum of Garland and Heckbert
-// (which the old skeleton of one classification preferred); with nothing
-// locked, 0.86x and 1.00x. The sum keeps the small faces of fine regions
-// collapsing first, whatever their curvature.
+// The cost (Quadric_form::cost()) of moving vertex v of m, of quadric q, to p.
 template <typename Point>
-double quadric_cost(const Quadric& q, const Point& p)
+double quadric_cost(const Quadric& q, const Working_mesh<Point>& m, Index v, const Point& p)
 {
-  const double e = q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  return q.area > 0 ? e / q.area : e;
+  return Quadric_form(q, to_vec3(m.point[v])).cost(to_vec3(p));
 }
 
-// The error of moving the vertex of quadric q to p, in mesh units: the
+// The error of moving vertex v of m, of quadric q, to p, in mesh units: the
 // area-weighted root mean square distance from p to the planes of the input
 // faces gathered into q (constraint planes included in the sum, not in the
 // area). It is zero for a vertex of a flat region and bounds no distance to
 // the surface itself (a vertex far from every plane may be near the surface
 // elsewhere and conversely).
 template <typename Point>
-double quadric_error(const Quadric& q, const Point& p)
+double quadric_error(const Quadric& q, const Working_mesh<Point>& m, Index v, const Point& p)
 {
-  return std::sqrt(quadric_cost(q, p));
+  return std::sqrt(quadric_cost(q, m, v, p));
+}
+
+// u's cell gathers v's after the collapse v -> u (or a move): q[u] += q[v],
+// in u's frame.
+template <typename Point>
+void merge_quadrics(Large_array<Quadric>& q, const Working_mesh<Point>& m, Index u, Index v)
+{
+  Quadric_form(q[v], to_vec3(m.point[v])).add_to(q[u], to_vec3(m.point[u]));
 }
 
 struct Completion_settings
@@ -236,9 +282,10 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
   // only along its boundary, so that boundaries stay boundaries.
   auto find_candidates = [&](Index v) {
     candidates.clear();
+    const Quadric_form qv(q[v], to_vec3(m.point[v]));
     m.for_each_neighbor(v, [&](Index u, Index c) {
       if(allowed(v, c))
-        candidates.emplace_back(quadric_cost(q[v], m.point[u]), u);
+        candidates.emplace_back(qv.cost(to_vec3(m.point[u])), u);
     });
     std::sort(candidates.begin(), candidates.end());
   };
@@ -247,11 +294,11 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
   auto best_target = [&](Index v) {
     double best = (std::numeric_limits<double>::infinity)();
     Index best_u = nil;
-    const Quadric& qv = q[v];
+    const Quadric_form qv(q[v], to_vec3(m.point[v]));
     m.for_each_neighbor(v, [&](Index u, Index c) {
       if(!allowed(v, c))
         return;
-      const double cost = quadric_cost(qv, m.point[u]);
+      const double cost = qv.cost(to_vec3(m.point[u]));
       if(cost < best || (cost == best && u < best_u)) {
         best = cost;
         best_u = u;
@@ -314,14 +361,20 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
       Index v, u;
     };
     constexpr int classes = 5;  // the cost 0 (class 0), then 1/8, 1/4, 1/2 and 1 of the bound
-    Large_array<Entry> entries, order;
+    // The entries are gathered from the vertices, by class, without a
+    // first array of them all: 16 bytes a vertex less of fresh pages.
+    Large_array<Entry> order;
     Large_array<double> costs;
     Large_array<double> pass_cost(n);  // of the best target, state[v].target, of each vertex
-    entries.reserve(live);  // grown by doubling, the first pass's were copied and paged in twice
+    costs.reserve(live);  // grown by doubling, the first pass's were copied and paged in twice
+    auto has_entry = [&](Index v) {
+      const State& s = state[v];
+      return !s.locked && m.vertex_corner[v] != nil && s.target != nil;
+    };
     Index pass = 0;
     while(live > pass_until) {
       ++pass;
-      entries.clear();
+      costs.clear();
       // The best target of a vertex depends on its quadric, its neighbours
       // and which of its edges are on the boundary: a collapse v -> u changes
       // them for u and for the neighbours of v alone, which it marks. The
@@ -340,16 +393,12 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
           s.changed = 0;
         }
         if(s.target != nil)
-          entries.push_back({pass_cost[v], v, s.target});
+          costs.push_back(pass_cost[v]);
       }
-      if(entries.empty())
+      if(costs.empty())
         break;
       // The bound, from the cost at the goal of this pass: half the
-      // collapses still wanted (found among the costs alone, a third of the
-      // bytes of the entries).
-      costs.resize(entries.size());
-      for(std::size_t i = 0; i < entries.size(); ++i)
-        costs[i] = entries[i].cost;
+      // collapses still wanted.
       const std::size_t goal = (std::min)(costs.size() - 1, (live - pass_until) / 2);
       std::nth_element(costs.begin(), costs.begin() + goal, costs.end());
       const double bound = 1.5 * costs[goal];
@@ -362,18 +411,18 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
       };
       // A counting sort by class, stable: by vertex number in each class.
       std::array<std::size_t, classes + 1> first{};
-      for(const Entry& e : entries) {
-        const int k = class_of(e.cost);
+      for(Index v = 0; v < n; ++v) {
+        const int k = has_entry(v) ? class_of(pass_cost[v]) : -1;
         if(k >= 0)
           ++first[k + 1];
       }
       for(int k = 0; k < classes; ++k)
         first[k + 1] += first[k];
       order.resize(first[classes]);
-      for(const Entry& e : entries) {
-        const int k = class_of(e.cost);
+      for(Index v = 0; v < n; ++v) {
+        const int k = has_entry(v) ? class_of(pass_cost[v]) : -1;
         if(k >= 0)
-          order[first[k]++] = e;
+          order[first[k]++] = {pass_cost[v], v, state[v].target};
       }
       const std::size_t wanted = live - pass_until;
       std::size_t made = 0;
@@ -410,7 +459,7 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
         if(sv.seen == pass || su.seen == pass || m.vertex_corner[e.v] == nil || m.vertex_corner[e.u] == nil ||
            !engine.try_collapse(e.v, e.u))
           continue;
-        q[e.u] += q[e.v];
+        merge_quadrics(q, m, e.u, e.v);
         sv.seen = pass;
         su.seen = pass;
         su.changed = 1;
@@ -451,7 +500,7 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
     // The further candidates of v have the same area and a higher cost, so
     // a higher error too: v waits for a change of its neighbourhood.
     // (No error is above an infinite bound, not even that of an infinite cost.)
-    if(bounded_error && quadric_error(q[v], m.point[u]) > settings.max_error) {
+    if(bounded_error && quadric_error(q[v], m, v, m.point[u]) > settings.max_error) {
       heap.remove(v);
       continue;
     }
@@ -486,7 +535,7 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
       continue;
     }
     heap.remove(v);
-    q[u] += q[v];
+    merge_quadrics(q, m, u, v);
     --live;
     ++stats.collapses;
     ++collapse_number;
@@ -500,7 +549,7 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
       // A vertex off the boundary may go to any neighbour: if its best was
       // not v, it is the better of that and u.
       if(!s.on_boundary && s.rank == 0 && s.target != v && heap.contains(w)) {
-        const double cost = quadric_cost(q[w], m.point[u]);
+        const double cost = quadric_cost(q[w], m, w, m.point[u]);
         const double best = heap.cost(w);
         if(cost < best || (cost == best && u < s.target)) {
           s.target = u;
@@ -581,10 +630,11 @@ std::size_t move_to_best_cell_vertices(Collapse_engine<Point>& engine, const Lar
   for(Index u = 0; u < n; ++u) {
     if(head[u] == nil || m.vertex_corner[u] == nil || !movable(u) || m.is_border_vertex(u))
       continue;
-    const double here = quadric_cost(q[u], m.point[u]);
+    const Quadric_form qu(q[u], to_vec3(m.point[u]));
+    const double here = qu.cost(qu.o);
     candidates.clear();
     for(Index w = head[u]; w != nil; w = next[w]) {
-      const double cost = quadric_cost(q[u], m.point[w]);
+      const double cost = qu.cost(to_vec3(m.point[w]));
       if(cost < here)
         candidates.emplace_back(cost, w);
     }
