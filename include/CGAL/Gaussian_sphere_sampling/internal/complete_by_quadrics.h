@@ -196,8 +196,7 @@ double quadric_error(const Quadric& q, const Working_mesh<Point>& m, Index v, co
   return std::sqrt(quadric_cost(q, m, v, p));
 }
 
-// u's cell gathers v's after the collapse v -> u (or a move): q[u] += q[v],
-// in u's frame.
+// u's cell gathers v's after the collapse v -> u: q[u] += q[v], in u's frame.
 template <typename Point>
 void merge_quadrics(Large_array<Quadric>& q, const Working_mesh<Point>& m, Index u, Index v)
 {
@@ -362,7 +361,8 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
     };
     constexpr int classes = 5;  // the cost 0 (class 0), then 1/8, 1/4, 1/2 and 1 of the bound
     // The entries are gathered from the vertices, by class, without a
-    // first array of them all: 16 bytes a vertex less of fresh pages.
+    // first array of them all: 16 bytes a vertex less of fresh pages (no
+    // change of the whole call's time could be measured).
     Large_array<Entry> order;
     Large_array<double> costs;
     Large_array<double> pass_cost(n);  // of the best target, state[v].target, of each vertex
