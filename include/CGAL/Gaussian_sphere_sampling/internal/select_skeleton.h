@@ -23,7 +23,12 @@
 // their feature chains kept as polylines. One classification marks the noise
 // of the features as well, and the chains held back the collapses of the
 // smooth regions between them. The iterations remove that noise, as the paper
-// intends them to.
+// intends them to. Persistence does not: locking the vertices that are
+// feature vertices in at least half of 8 rotations (then those at a crease,
+// as below) gave on CGAL's 11 meshes at the error-driven report's 55 targets
+// a median Hausdorff distance 0.92x meshoptimizer's and 1.28x
+// Garland-Heckbert's, against 0.85x and 1.19x with the converged set (higher
+// in 20 outputs, lower in 4).
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_SELECT_SKELETON_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_SELECT_SKELETON_H
