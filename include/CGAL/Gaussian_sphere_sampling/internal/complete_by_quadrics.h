@@ -367,10 +367,6 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
     Large_array<double> costs;
     Large_array<double> pass_cost(n);  // of the best target, state[v].target, of each vertex
     costs.reserve(live);  // grown by doubling, the first pass's were copied and paged in twice
-    auto has_entry = [&](Index v) {
-      const State& s = state[v];
-      return !s.locked && m.vertex_corner[v] != nil && s.target != nil;
-    };
     Index pass = 0;
     while(live > pass_until) {
       ++pass;
@@ -409,10 +405,15 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
           return -1;
         return classes - 1 - (std::min)(std::ilogb(bound / cost), classes - 2);
       };
+      // The class of v's entry; -1 if it has none or is out of the pass.
+      auto class_at = [&](Index v) {
+        const State& s = state[v];
+        return !s.locked && m.vertex_corner[v] != nil && s.target != nil ? class_of(pass_cost[v]) : -1;
+      };
       // A counting sort by class, stable: by vertex number in each class.
       std::array<std::size_t, classes + 1> first{};
       for(Index v = 0; v < n; ++v) {
-        const int k = has_entry(v) ? class_of(pass_cost[v]) : -1;
+        const int k = class_at(v);
         if(k >= 0)
           ++first[k + 1];
       }
@@ -420,7 +421,7 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
         first[k + 1] += first[k];
       order.resize(first[classes]);
       for(Index v = 0; v < n; ++v) {
-        const int k = has_entry(v) ? class_of(pass_cost[v]) : -1;
+        const int k = class_at(v);
         if(k >= 0)
           order[first[k]++] = {pass_cost[v], v, state[v].target};
       }
