@@ -6,11 +6,13 @@
 #include <CGAL/Gaussian_sphere_sampling/internal/complete_by_quadrics.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/partition_faces.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/repair_self_intersections.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/select_skeleton.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Random.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <algorithm>
 #include <cmath>
@@ -421,6 +423,114 @@ TEST_CASE("Input surface: a face across a thin part points against the other she
   // a face lying on the top sheet, and the same face reversed
   CHECK_FALSE(surface.points_against(w, vertex_at(4, 4, t), vertex_at(6, 4, t), vertex_at(6, 6, t)));
   CHECK(surface.points_against(w, vertex_at(4, 4, t), vertex_at(6, 6, t), vertex_at(6, 4, t)));
+}
+
+TEST_CASE("Overlapping boxes: each pair that meets once, slivers and touching boxes too", "[stages][self_intersection]")
+{
+  CGAL::Random rng(11);
+  // Coordinates on a coarse lattice, so that many boxes touch exactly.
+  auto coordinate = [&](double range) { return 0.25 * double(rng.get_int(0, int(4 * range))); };
+  auto random_box = [&](double size) {
+    const double x = coordinate(20), y = coordinate(20), z = coordinate(20);
+    return CGAL::Bbox_3(x, y, z, x + coordinate(size), y + coordinate(size), z + coordinate(size));
+  };
+  for(int trial = 0; trial < 4; ++trial) {
+    std::vector<GSS::internal::Numbered_box> few;
+    std::vector<CGAL::Bbox_3> many;
+    const int few_count = trial == 3 ? 1 : 300;
+    for(int i = 0; i < few_count; ++i)
+      few.push_back({random_box(i % 100 == 0 ? 15 : 1), GSS::internal::Index(i)});
+    for(int j = 0; j < 3000; ++j)  // every 50th a sliver across the others
+      many.push_back(j % 50 == 0 ? random_box(12) : random_box(trial == 2 ? 0 : 1.5));
+    std::vector<char> none(many.size(), 0);
+    for(std::size_t j = 0; j < many.size(); j += 7)
+      none[j] = 1;  // boxes that box_of() says are not there
+    std::vector<std::pair<GSS::internal::Index, GSS::internal::Index>> found, expected;
+    GSS::internal::for_each_overlapping_pair(
+      few, many.size(),
+      [&](std::size_t j, CGAL::Bbox_3& b) {
+        b = many[j];
+        return !none[j];
+      },
+      [&](const GSS::internal::Numbered_box& x, GSS::internal::Index j) { found.emplace_back(x.id, j); });
+    for(const GSS::internal::Numbered_box& x : few)
+      for(std::size_t j = 0; j < many.size(); ++j)
+        if(!none[j] && CGAL::do_overlap(x.box, many[j]))
+          expected.emplace_back(x.id, GSS::internal::Index(j));
+    std::sort(found.begin(), found.end());
+    std::sort(expected.begin(), expected.end());
+    INFO("trial " << trial);
+    CHECK(expected.size() > std::size_t(trial == 3 ? 0 : 100));
+    CHECK(std::adjacent_find(found.begin(), found.end()) == found.end());  // each once
+    CHECK(found == expected);
+  }
+}
+
+TEST_CASE("Self-intersection test: the pairs with a changed face that PMP finds", "[stages][self_intersection]")
+{
+  // triceratops with some vertices thrown about, so that faces cross their
+  // neighbours and faces farther away; the faces around three in four thrown
+  // vertices and every 50th face count as changed, and some faces as removed.
+  const Surface_mesh triceratops = read_data_mesh<Surface_mesh>("triceratops.off");
+  GSS::internal::Working_mesh<Point_3> w;
+  std::vector<SM_vertex> input;
+  GSS::internal::make_working_mesh(triceratops, get(CGAL::vertex_point, triceratops), w, input);
+  CGAL::Random rng(5);
+  const CGAL::Bbox_3 box = CGAL::bbox_3(w.point.begin(), w.point.end());
+  const double reach = 0.02 * (box.xmax() - box.xmin());
+  std::vector<char> changed(w.number_of_faces(), 0);
+  for(GSS::internal::Index f = 0; f < w.number_of_faces(); f += 50)
+    changed[f] = 1;
+  for(int i = 0; i < 60; ++i) {
+    const GSS::internal::Index v = GSS::internal::Index(rng.get_int(0, int(w.number_of_vertices())));
+    w.point[v] = w.point[v] + Vector_3(rng.get_double(-reach, reach), rng.get_double(-reach, reach),
+                                       rng.get_double(-reach, reach));
+    if(i % 4 != 0)  // the others' crossings are the input's, as far as the test knows
+      w.for_each_corner_around(v, [&](GSS::internal::Index c) { changed[GSS::internal::face_of(c)] = 1; });
+  }
+  for(GSS::internal::Index f = 3; f < w.number_of_faces(); f += 97)
+    w.face_removed[f] = 1;
+
+  // The live faces as a soup (face i of the soup is live face live[i]),
+  // whose intersecting pairs PMP gives.
+  Soup soup;
+  soup.points.assign(w.point.begin(), w.point.end());
+  std::vector<GSS::internal::Index> live;
+  for(GSS::internal::Index f = 0; f < w.number_of_faces(); ++f)
+    if(!w.face_removed[f]) {
+      live.push_back(f);
+      const GSS::internal::Index* c = &w.corner_vertex[3 * f];
+      soup.triangles.push_back({{c[0], c[1], c[2]}});
+    }
+  const Surface_mesh thrown = to_mesh<Surface_mesh>(soup);
+  REQUIRE(num_faces(thrown) == live.size());
+  std::vector<std::pair<SM_face, SM_face>> pairs;
+  PMP::self_intersections(thrown, std::back_inserter(pairs));
+  typedef std::array<GSS::internal::Index, 6> Pair;  // the corners of the changed face, then those of the other
+  auto corners = [&](GSS::internal::Index f, GSS::internal::Index g) {
+    const GSS::internal::Index *a = &w.corner_vertex[3 * f], *b = &w.corner_vertex[3 * g];
+    return Pair{{a[0], a[1], a[2], b[0], b[1], b[2]}};
+  };
+  std::vector<Pair> expected;
+  for(const auto& p : pairs) {
+    GSS::internal::Index f = live[std::size_t(p.first)], g = live[std::size_t(p.second)];
+    if(!changed[f] || (changed[g] && g < f))
+      std::swap(f, g);  // the changed one first; of two changed ones, the lower
+    if(changed[f])
+      expected.push_back(corners(f, g));
+  }
+  const std::vector<GSS::internal::Index> result =
+    GSS::internal::vertices_of_new_intersections<CGAL::Sequential_tag>(w, [&](GSS::internal::Index f) { return changed[f] != 0; });
+  REQUIRE(result.size() % 6 == 0);
+  std::vector<Pair> found;
+  for(std::size_t i = 0; i < result.size(); i += 6)
+    found.push_back(Pair{{result[i], result[i + 1], result[i + 2], result[i + 3], result[i + 4], result[i + 5]}});
+  std::sort(found.begin(), found.end());
+  std::sort(expected.begin(), expected.end());
+  INFO(pairs.size() << " pairs, " << expected.size() << " with a changed face");
+  CHECK(expected.size() >= 20);
+  CHECK(pairs.size() > expected.size());  // pairs of unchanged faces are left out
+  CHECK(found == expected);
 }
 
 // fandisk as the error-driven mode collapses it: its working mesh, input

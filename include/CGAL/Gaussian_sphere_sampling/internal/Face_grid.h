@@ -277,10 +277,13 @@ private:
       t[i] = to_vec3(m_.point[m_.corner_vertex[3 * f + i]]);
     return t;
   }
-  // The cell coordinate of x along axis k, clamped to the grid.
+  // The cell coordinate of x along axis k, clamped to the grid. Truncation
+  // is the floor where it is taken, on positive values: std::floor is a
+  // library call without SSE4.1, and on the subdivided bunny at level 3 this
+  // function was a tenth of the flip pass's samples (the grid's searches).
   std::int64_t coordinate(double x, int k) const
   {
-    const double c = std::floor((x - low_[k]) * inverse_size_);
+    const double c = (x - low_[k]) * inverse_size_;
     return c <= 0 ? 0 : (c >= double(1 << 20) ? (1 << 20) : std::int64_t(c));
   }
   Box cells_of_face(Index f) const { return cells_of_triangle(triangle(f)); }

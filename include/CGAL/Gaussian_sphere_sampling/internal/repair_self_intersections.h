@@ -11,9 +11,9 @@
 //
 // Stage 6 of an iteration: the self-intersection test of the contracted mesh.
 // Only the faces that a collapse changed are tested, against every live face
-// near them (a box intersection of the two sets): a pair of faces that the
-// contraction left as they were is no defect of the contraction, the input
-// intersected there already. The cost follows the output's size. The same
+// near them (the pairs of overlapping boxes, Overlapping_boxes.h): a pair of
+// faces that the contraction left as they were is no defect of the
+// contraction, the input intersected there already. The cost follows the output's size. The same
 // faces are tested against the input surface under them (Input_surface.h),
 // and the faces that point against it repaired the same way.
 
@@ -22,10 +22,10 @@
 
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/Overlapping_boxes.h>
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Real_timer.h>
-#include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 
 #include <array>
@@ -57,6 +57,26 @@ bool faces_intersect(const Working_mesh<Point>& w, Index f, Index g)
         gb = j;
       }
   auto P = [&](Index v) -> const Point& { return w.point[v]; };
+  // Whether the corners of one face that it does not share with the other
+  // lie strictly on one side of the other's plane: then the faces meet in
+  // what they share at most. Most pairs of boxes that meet are of faces
+  // around one vertex, and this exact test, first, ends most of them
+  // (CGAL's do_intersect() makes the same test after building the
+  // triangles and segments).
+  auto apart = [&](const Index* x, const Index* y) {
+    CGAL::Orientation side = CGAL::COPLANAR;
+    for(int i = 0; i < 3; ++i) {
+      if(y[i] == x[0] || y[i] == x[1] || y[i] == x[2])
+        continue;
+      const CGAL::Orientation o = CGAL::orientation(P(x[0]), P(x[1]), P(x[2]), P(y[i]));
+      if(o == CGAL::COPLANAR || (side != CGAL::COPLANAR && o != side))
+        return false;
+      side = o;
+    }
+    return side != CGAL::COPLANAR;
+  };
+  if(shared < 2 && (apart(a, b) || apart(b, a)))
+    return false;
   if(shared == 0)
     return CGAL::do_intersect(Triangle(P(a[0]), P(a[1]), P(a[2])), Triangle(P(b[0]), P(b[1]), P(b[2])));
   if(shared == 3)
@@ -84,41 +104,34 @@ bool faces_intersect(const Working_mesh<Point>& w, Index f, Index g)
   return CGAL::coplanar(P(p), P(q), P(r), P(s)) && CGAL::coplanar_orientation(P(p), P(q), P(r), P(s)) == CGAL::POSITIVE;
 }
 
-// Below this many boxes, box_intersection_d() compares all pairs instead of
-// splitting further: the faces of a contracted mesh are few and their boxes
-// overlap their neighbours', and 1000 measured 1.5 to 2 times faster than the
-// default of 10 on the subdivided bunny's iterations.
-constexpr std::ptrdiff_t box_cutoff = 1000;
-
 // The vertices of the faces that intersect, where at least one of the two
 // faces is changed (changed(f), for a face f of w), three by three, face by
 // face.
 template <typename ConcurrencyTag, typename Point, typename Changed>
 std::vector<Index> vertices_of_new_intersections(const Working_mesh<Point>& w, const Changed& changed_face)
 {
-  typedef CGAL::Box_intersection_d::Box_with_info_d<double, 3, Index> Box;
-  std::vector<Box> changed, all;
-  for(Index f = 0; f < w.number_of_faces(); ++f) {
+  auto box_of = [&](std::size_t f, CGAL::Bbox_3& b) {
     if(w.face_removed[f])
-      continue;
-    const CGAL::Bbox_3 b = w.point[w.corner_vertex[3 * f]].bbox() + w.point[w.corner_vertex[3 * f + 1]].bbox() +
-                           w.point[w.corner_vertex[3 * f + 2]].bbox();
-    all.emplace_back(b, f);
-    if(changed_face(f))
-      changed.emplace_back(b, f);
-  }
+      return false;
+    b = w.point[w.corner_vertex[3 * f]].bbox() + w.point[w.corner_vertex[3 * f + 1]].bbox() +
+        w.point[w.corner_vertex[3 * f + 2]].bbox();
+    return true;
+  };
+  std::vector<Numbered_box> changed;
+  CGAL::Bbox_3 b;
+  for(Index f = 0; f < w.number_of_faces(); ++f)
+    if(changed_face(f) && box_of(f, b))
+      changed.push_back({b, f});
   std::vector<Index> result;
-  auto report = [&](const Box& x, const Box& y) {
-    const Index f = x.info(), g = y.info();
+  for_each_overlapping_pair(changed, w.number_of_faces(), box_of, [&](const Numbered_box& x, Index g) {
+    const Index f = x.id;
     // A pair of two changed faces comes twice: keep one.
     if(f == g || (changed_face(g) && g < f) || !faces_intersect(w, f, g))
       return;
     // face by face, as keep_nearest_of_cells() reads them
     result.insert(result.end(), &w.corner_vertex[3 * f], &w.corner_vertex[3 * f] + 3);
     result.insert(result.end(), &w.corner_vertex[3 * g], &w.corner_vertex[3 * g] + 3);
-  };
-  if(!changed.empty())
-    CGAL::box_intersection_d(changed.begin(), changed.end(), all.begin(), all.end(), report, box_cutoff);
+  });
   return result;
 }
 
