@@ -53,20 +53,22 @@ struct Iteration_statistics
 // none when null) that the contraction made; where there are some, the
 // cells of the faces involved are kept as they are and the contraction
 // redone from the iteration's cleaned mesh, until none is left or no vertex is
-// left to keep (the input itself intersects there). `input`, if not null, is
-// the input reference, whose connectivity w may still have
+// left to keep (the input itself intersects there). `g` is the feature graph
+// of the cleaned mesh w: the contraction reads its degrees, which the
+// collapses leave as they were, and each round starts from that mesh again,
+// so that one graph serves every round. `input`, if not null, is the input
+// reference, whose connectivity w may still have
 // (contract_without_new_intersections()).
 template <typename ConcurrencyTag, typename Point>
-void triangulate_partitions(Working_mesh<Point>& w, std::vector<char> is_anchor, const Collapse_bounds& bounds,
-                            const Input_surface<Point>* surface, Iteration_statistics& stats,
-                            const Working_mesh<Point>* input = nullptr)
+void triangulate_partitions(Working_mesh<Point>& w, const Feature_graph<Point>& g, std::vector<char> is_anchor,
+                            const Collapse_bounds& bounds, const Input_surface<Point>* surface,
+                            Iteration_statistics& stats, const Working_mesh<Point>* input = nullptr)
 {
   CGAL::Real_timer timer;
   stats.repair_rounds = contract_without_new_intersections<ConcurrencyTag>(
     w, is_anchor, bounds, surface,
     [&](Collapse_engine<Point>& engine) {
       timer.start();
-      Feature_graph<Point> g(w);
       const Flood flood = flood_from_anchors(g, is_anchor);
       stats.contraction = contract_partitions(engine, g, flood, is_anchor);
       timer.stop();
@@ -113,8 +115,8 @@ Iteration_statistics approximate_once(Working_mesh<Point>& w, const Gauss_sphere
 
   timer.reset();
   std::vector<char> is_anchor;
+  Feature_graph<Point> g(w);
   {
-    Feature_graph<Point> g(w);
     stats.cleanup = clean_feature_graph(g);
     std::vector<Index> partition;
     stats.partitions = partition_faces(w, partition);
@@ -130,7 +132,7 @@ Iteration_statistics approximate_once(Working_mesh<Point>& w, const Gauss_sphere
   }
   stats.seconds_cleanup = timer.time();
 
-  triangulate_partitions<ConcurrencyTag>(w, std::move(is_anchor), options.bounds, surface, stats, input);
+  triangulate_partitions<ConcurrencyTag>(w, g, std::move(is_anchor), options.bounds, surface, stats, input);
   w.compact();
   return stats;
 }
