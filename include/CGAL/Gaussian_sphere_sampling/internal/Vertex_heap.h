@@ -61,6 +61,9 @@ public:
 
   bool empty() const { return heap_.empty(); }
   Index top() const { return heap_.front().v; }
+  // The cost and the payload (set()) of the top.
+  double top_cost() const { return heap_.front().cost; }
+  Index top_payload() const { return heap_.front().payload; }
   // The top after a pop, if nothing else changes: a guess of the next
   // vertex to be read, nil if there is none.
   Index second() const
@@ -73,12 +76,16 @@ public:
   // The cost of v, which must be in the heap.
   double cost(Index v) const { return heap_[position_[v]].cost; }
 
-  // Inserts v with `cost`, or moves it there if it is in the heap.
-  void set(Index v, double cost)
+  // Inserts v with `cost`, or moves it there if it is in the heap. A vertex
+  // inserted carries `payload` with it, which a move keeps: a number that
+  // the caller reads with the top, from the heap's own cache lines (where
+  // the flooding's list of the vertex's neighbours starts, flood_anchors.h),
+  // in what was the padding of the entry.
+  void set(Index v, double cost, Index payload = 0)
   {
     const Index i = position_[v];
     if(i == nil) {
-      heap_.push_back({cost, v});
+      heap_.push_back({cost, v, payload});
       up(Index(heap_.size() - 1));
       return;
     }
@@ -114,7 +121,7 @@ private:
   struct Entry
   {
     double cost;
-    Index v;
+    Index v, payload;
   };
   static bool less(const Entry& a, const Entry& b)
   {

@@ -64,7 +64,7 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
   {
     double distance;
     Index parent;
-    Index first;  // the vertex's neighbours are reachable[first] to reachable[node[v + 1].first - 1]
+    Index first;  // the vertex's neighbours are reachable[first] on, up to a nil
   };
   std::vector<Node> node(n + 1, Node{std::numeric_limits<double>::infinity(), nil, 0});
   std::vector<Index> reachable;
@@ -86,10 +86,12 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
           move(m.target(c), m.vertex(c), c);
       }
     };
+    // Each vertex's list ends with a nil, so that the pops need no second
+    // node to find its end.
     for_each_move([&](Index x, Index) { ++node[x + 1].first; });
     for(std::size_t v = 0; v < n; ++v)
-      node[v + 1].first += node[v].first;
-    reachable.resize(node[n].first);
+      node[v + 1].first += node[v].first + 1;
+    reachable.assign(node[n].first, nil);
     std::vector<Index> end(n);
     for(std::size_t v = 0; v < n; ++v)
       end[v] = node[v].first;
@@ -101,10 +103,15 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
   // (distance, vertex) pairs pushed at each relaxation held about three
   // entries per vertex, the largest allocation of the iteration on 4.8
   // million faces. Ties go to the lower number, as they did in that queue.
+  // Each entry carries its vertex's `first`: what a pop reads then is the
+  // heap's top, its list and its point, and the next top's list and point
+  // are fetched ahead while the neighbours are relaxed (the node of the
+  // vertex popped and its list were the flooding's slowest reads: a third
+  // of its time on the subdivided bunny).
   Vertex_heap<Numbered_ties> queue(n);
   auto seed = [&](Index a) {
     node[a].distance = 0;
-    queue.set(a, 0.0);
+    queue.set(a, 0.0, node[a].first);
   };
   for(Index v = 0; v < n; ++v)
     if(is_anchor[v] && m.vertex_corner[v] != nil)
@@ -113,22 +120,26 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
   for(;;) {
     while(!queue.empty()) {
       const Index x = queue.top();
+      const Index* first = reachable.data() + queue.top_payload();
+      const double dx = queue.top_cost();
       queue.remove(x);
+      if(!queue.empty()) {
+        prefetch(reachable.data() + queue.top_payload());
+        prefetch(&m.point[queue.top()]);
+      }
       flood.order.push_back(x);
-      const Index* first = reachable.data() + node[x].first;
-      const Index* last = reachable.data() + node[x + 1].first;
-      for(const Index* y = first; y != last; ++y) {
-        prefetch(&node[*y]);
-        prefetch(&m.point[*y]);
+      const Index* last = first;
+      for(; *last != nil; ++last) {
+        prefetch(&node[*last]);
+        prefetch(&m.point[*last]);
       }
       const Point& px = m.point[x];
-      const double dx = node[x].distance;
       for(const Index* y = first; y != last; ++y) {
         const double d = dx + CGAL::sqrt(CGAL::to_double(CGAL::squared_distance(px, m.point[*y])));
         if(d < node[*y].distance) {
           node[*y].distance = d;
           node[*y].parent = x;
-          queue.set(*y, d);
+          queue.set(*y, d, node[*y].first);
         }
       }
     }
