@@ -78,8 +78,9 @@ struct Feature_graph
   // (counterclockwise around the partition). A corner is visited when
   // visited[c] == stamp, so that rounds reuse the array with a new stamp
   // instead of clearing it.
-  template <typename Starts, typename F>
-  void for_each_boundary_cycle(const Starts& starts, std::vector<Index>& visited, Index stamp, const F& f) const
+  template <typename Starts, typename Visited, typename F>
+  void for_each_boundary_cycle(const Starts& starts, Visited& visited, typename Visited::value_type stamp,
+                               const F& f) const
   {
     std::vector<Index> cycle;
     for(Index s : starts) {

@@ -98,7 +98,9 @@ Cleanup_statistics clean_feature_graph(Feature_graph<Point>& g)
         ones.push_back(v);
     stats.dangling_edges += remove_dangling_feature_edges(g, std::move(ones), changed);
   }
-  std::vector<Index> visited(m.corner_vertex.size(), 0), touched(m.corner_vertex.size(), 0);
+  // By corner, the round that visited or touched it: in huge pages (two
+  // arrays of 14 MB on the subdivided bunny, fresh in each call).
+  Large_array<Index> visited(m.corner_vertex.size(), 0), touched(m.corner_vertex.size(), 0);
   // The first round starts from every corner, the next ones from `starts`.
   std::vector<Index> starts, removed_path, corners;
   for(Index round = 1; round == 1 ? !m.corner_vertex.empty() : !starts.empty(); ++round) {

@@ -129,11 +129,24 @@ Anchor_statistics select_anchors(const Feature_graph<Point>& g, std::vector<char
       ++stats.feature_vertices;
     }
 
-  std::vector<Index> visited(m.corner_vertex.size(), 0);
+  Large_array<char> visited(m.corner_vertex.size(), 0);
   std::vector<double> arc;
   std::vector<std::size_t> c;
-  g.for_each_boundary_cycle(all_corners(m), visited, 1, [&](const std::vector<Index>& cycle) {
+  g.for_each_boundary_cycle(all_corners(m), visited, char(1), [&](const std::vector<Index>& cycle) {
     const std::size_t n = cycle.size();
+    // Most cycles run inside the mesh and have three feature vertices or
+    // more: nothing below changes them, and they are passed over before
+    // their lengths are measured.
+    {
+      std::size_t anchors = 0;
+      bool border = false;
+      for(std::size_t i = 0; i < n && !border; ++i) {
+        border = m.is_border(cycle[i]);
+        anchors += is_anchor[m.target(cycle[i])];
+      }
+      if(!border && anchors >= 3)
+        return;
+    }
     if(epsilon_degrees > 0)
       for(std::size_t i = 0; i < n; ++i) {
         const Index in = cycle[i], out = cycle[(i + 1) % n];
