@@ -13,9 +13,11 @@
 // Only the faces that a collapse changed are tested, against every live face
 // near them (the pairs of overlapping boxes, Overlapping_boxes.h): a pair of
 // faces that the contraction left as they were is no defect of the
-// contraction, the input intersected there already. The cost follows the output's size. The same
-// faces are tested against the input surface under them (Input_surface.h),
-// and the faces that point against it repaired the same way.
+// contraction, the input intersected there already. The cost follows the
+// output's size: one pass over its faces, and the pairs near the changed
+// ones. The same faces are tested against the input surface under them
+// (Input_surface.h), and the faces that point against it repaired the same
+// way.
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_REPAIR_SELF_INTERSECTIONS_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_REPAIR_SELF_INTERSECTIONS_H
@@ -60,9 +62,8 @@ bool faces_intersect(const Working_mesh<Point>& w, Index f, Index g)
   // Whether the corners of one face that it does not share with the other
   // lie strictly on one side of the other's plane: then the faces meet in
   // what they share at most. Most pairs of boxes that meet are of faces
-  // around one vertex, and this exact test, first, ends most of them
-  // (CGAL's do_intersect() makes the same test after building the
-  // triangles and segments).
+  // around one vertex, and this exact test (orientations only, where
+  // do_intersect() builds triangles and segments first) ends most of them.
   auto apart = [&](const Index* x, const Index* y) {
     CGAL::Orientation side = CGAL::COPLANAR;
     for(int i = 0; i < 3; ++i) {
