@@ -25,6 +25,7 @@
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FACE_GRID_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_FACE_GRID_H
 
+#include <CGAL/Gaussian_sphere_sampling/internal/Grid_cells.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Vec3.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 
@@ -94,7 +95,7 @@ public:
     // would meet many cells: the cells grow until the entries are at most six
     // per face. At most 2^20 cells a side, so that three coordinates fit a key.
     double size = 4 * edges / (3 * double(sampled));
-    size = (std::max)({size, extent / double(1 << 20), (std::numeric_limits<double>::min)()});
+    size = (std::max)({size, extent / double(grid_cells_per_side), (std::numeric_limits<double>::min)()});
     // The entries and the cells are numbered in 32 bits: at most 2^31.
     const std::size_t most_entries = (std::min)(6 * faces, std::size_t(1) << 31);
     // Two passes: count the faces of each cell, then place them. The count
@@ -241,7 +242,7 @@ public:
   }
 
 private:
-  typedef std::array<std::int64_t, 3> Cell;
+  typedef Grid_cell Cell;
   // The box of the unit normals of a cell's faces (zero for a degenerate
   // face), in floats: a margin in all_facing() covers their rounding.
   struct Normal_box
@@ -277,15 +278,8 @@ private:
       t[i] = to_vec3(m_.point[m_.corner_vertex[3 * f + i]]);
     return t;
   }
-  // The cell coordinate of x along axis k, clamped to the grid. Truncation
-  // is the floor where it is taken, on positive values: std::floor is a
-  // library call without SSE4.1, and on the subdivided bunny at level 3 this
-  // function was a tenth of the flip pass's samples (the grid's searches).
-  std::int64_t coordinate(double x, int k) const
-  {
-    const double c = (x - low_[k]) * inverse_size_;
-    return c <= 0 ? 0 : (c >= double(1 << 20) ? (1 << 20) : std::int64_t(c));
-  }
+  // The cell coordinate of x along axis k, clamped to the grid.
+  std::int64_t coordinate(double x, int k) const { return grid_coordinate(x, low_[k], inverse_size_); }
   Box cells_of_face(Index f) const { return cells_of_triangle(triangle(f)); }
   Box cells_of_triangle(const std::array<Vec3, 3>& t) const
   {
@@ -299,28 +293,16 @@ private:
   template <typename F>
   static void for_each_cell(const Box& b, const F& f)
   {
-    Cell c;
-    for(c[0] = b.low[0]; c[0] <= b.high[0]; ++c[0])
-      for(c[1] = b.low[1]; c[1] <= b.high[1]; ++c[1])
-        for(c[2] = b.low[2]; c[2] <= b.high[2]; ++c[2])
-          f(c);
+    for_each_grid_cell(b.low, b.high, f);
   }
 
-  static std::uint64_t key(const Cell& c)
-  {
-    return std::uint64_t(c[0]) | (std::uint64_t(c[1]) << 21) | (std::uint64_t(c[2]) << 42);
-  }
+  static std::uint64_t key(const Cell& c) { return grid_key(c); }
   static Cell cell_of_key(std::uint64_t k)
   {
     const std::uint64_t mask = (std::uint64_t(1) << 21) - 1;
     return {{std::int64_t(k & mask), std::int64_t((k >> 21) & mask), std::int64_t(k >> 42)}};
   }
-  std::size_t slot(std::uint64_t k) const
-  {
-    k ^= k >> 31;  // a multiplicative mix: neighbouring cells spread over the table
-    k *= 0x9e3779b97f4a7c15ULL;
-    return std::size_t(k >> 17) & (keys_.size() - 1);
-  }
+  std::size_t slot(std::uint64_t k) const { return grid_slot(k, keys_.size()); }
   // The cell's number; if it has no face, nil, or with `make` a new number
   // (the number of cells so far).
   // The block of the cell before is remembered: in the faces' order (along

@@ -22,6 +22,7 @@
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_OVERLAPPING_BOXES_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_OVERLAPPING_BOXES_H
 
+#include <CGAL/Gaussian_sphere_sampling/internal/Grid_cells.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Working_mesh.h>
 
 #include <CGAL/Bbox_3.h>
@@ -81,22 +82,15 @@ void for_each_overlapping_pair(const std::vector<Numbered_box>& few, std::size_t
   // iterations 1.2 times slower, by the candidates of more cells; four
   // times, no faster). Cells grow until the few meet at most 8 cells each,
   // so that boxes far longer than the others (slivers) cannot make the grid
-  // quadratic. At most 2^20 cells a side, so that a cell's three
-  // coordinates fit a 64-bit key.
-  double size = (std::max)({2 * extents / double(few.size()), extent / double(1 << 20),
+  // quadratic. Cells are numbered and hashed as in Grid_cells.h.
+  double size = (std::max)({2 * extents / double(few.size()), extent / double(grid_cells_per_side),
                             (std::numeric_limits<double>::min)()});
   double inverse_size = 1 / size;
-  typedef std::array<std::int64_t, 3> Cell;
-  // Truncation is the floor here: the coordinate is positive (std::floor is
-  // a library call without SSE4.1, and this runs six times per box).
-  auto coordinate = [&](double x, int k) {
-    const double c = (x - span.min(k)) * inverse_size;
-    return c <= 0 ? std::int64_t(0) : (c >= double(1 << 20) ? std::int64_t(1 << 20) : std::int64_t(c));
-  };
+  typedef Grid_cell Cell;
   auto cells_of = [&](const CGAL::Bbox_3& b, Cell& low, Cell& high) {
     for(int k = 0; k < 3; ++k) {
-      low[k] = coordinate(b.min(k), k);
-      high[k] = coordinate(b.max(k), k);
+      low[k] = grid_coordinate(b.min(k), span.min(k), inverse_size);
+      high[k] = grid_coordinate(b.max(k), span.min(k), inverse_size);
     }
     return std::size_t(high[0] - low[0] + 1) * std::size_t(high[1] - low[1] + 1) * std::size_t(high[2] - low[2] + 1);
   };
@@ -120,13 +114,8 @@ void for_each_overlapping_pair(const std::vector<Numbered_box>& few, std::size_t
   const std::uint64_t empty = ~std::uint64_t(0);
   std::vector<std::uint64_t> keys(slots, empty);
   std::vector<Index> begin(slots + 1, 0);
-  auto key = [](const Cell& c) {
-    return std::uint64_t(c[0]) | (std::uint64_t(c[1]) << 21) | (std::uint64_t(c[2]) << 42);
-  };
   auto slot_of = [&](std::uint64_t k, bool make) -> std::size_t {
-    std::uint64_t h = k ^ (k >> 31);  // a multiplicative mix: neighbouring cells spread over the table
-    h *= 0x9e3779b97f4a7c15ULL;
-    for(std::size_t s = std::size_t(h >> 17) & (slots - 1);; s = (s + 1) & (slots - 1)) {
+    for(std::size_t s = grid_slot(k, slots);; s = (s + 1) & (slots - 1)) {
       if(keys[s] == k)
         return s;
       if(keys[s] == empty) {
@@ -137,23 +126,17 @@ void for_each_overlapping_pair(const std::vector<Numbered_box>& few, std::size_t
       }
     }
   };
-  auto for_each_cell = [](const Cell& low, const Cell& high, const auto& visit) {
-    Cell c;
-    for(c[0] = low[0]; c[0] <= high[0]; ++c[0])
-      for(c[1] = low[1]; c[1] <= high[1]; ++c[1])
-        for(c[2] = low[2]; c[2] <= high[2]; ++c[2])
-          visit(c);
-  };
   std::vector<Cell> few_low(few.size()), few_high(few.size());
   for(std::size_t i = 0; i < few.size(); ++i) {
     cells_of(few[i].box, few_low[i], few_high[i]);
-    for_each_cell(few_low[i], few_high[i], [&](const Cell& c) { ++begin[slot_of(key(c), true) + 1]; });
+    for_each_grid_cell(few_low[i], few_high[i], [&](const Cell& c) { ++begin[slot_of(grid_key(c), true) + 1]; });
   }
   for(std::size_t s = 0; s < slots; ++s)
     begin[s + 1] += begin[s];
   std::vector<Index> members(entries), next(begin.begin(), begin.end() - 1);
   for(std::size_t i = 0; i < few.size(); ++i)
-    for_each_cell(few_low[i], few_high[i], [&](const Cell& c) { members[next[slot_of(key(c), false)]++] = Index(i); });
+    for_each_grid_cell(few_low[i], few_high[i],
+                       [&](const Cell& c) { members[next[slot_of(grid_key(c), false)]++] = Index(i); });
 
   // Each pair is reported in one cell only: the lowest that both boxes meet.
   // A box of the many that meets more than 27 cells (a sliver among small
@@ -170,8 +153,8 @@ void for_each_overlapping_pair(const std::vector<Numbered_box>& few, std::size_t
       large.push_back({b, Index(j)});
       continue;
     }
-    for_each_cell(low, high, [&](const Cell& c) {
-      const std::size_t s = slot_of(key(c), false);
+    for_each_grid_cell(low, high, [&](const Cell& c) {
+      const std::size_t s = slot_of(grid_key(c), false);
       if(s == slots)
         return;
       for(Index m = begin[s]; m < begin[s + 1]; ++m) {
