@@ -9,8 +9,12 @@ add_executable(test_gaussian_sphere_sampling
   test_feature_detection.cpp
   test_persistence.cpp
   test_approximation_stages.cpp
-  test_approximation.cpp)
+  test_approximation.cpp
+  test_gsa_reading.cpp)
 gss_program(test_gaussian_sphere_sampling)
+# gsa's reading (examples/Gaussian_sphere_sampling/gsa) is tested here too.
+target_include_directories(test_gaussian_sphere_sampling PRIVATE
+  ${PROJECT_SOURCE_DIR}/examples/Gaussian_sphere_sampling/gsa)
 target_link_libraries(test_gaussian_sphere_sampling PRIVATE Catch2::Catch2)
 catch_discover_tests(test_gaussian_sphere_sampling)
 

@@ -1,10 +1,12 @@
 // Mesh input and output of gsa: every format CGAL reads by extension, checked
-// and repaired with CGAL's polygon-soup functions before any algorithm runs,
-// and written through temporary files so that no partial output is left.
+// and repaired with CGAL's polygon-soup functions before any algorithm runs
+// (a soup that needs no repair is built directly, gsa_clean_surface.h), and
+// written through temporary files so that no partial output is left.
 
 #ifndef GSA_IO_H
 #define GSA_IO_H
 
+#include "gsa_clean_surface.h"
 #include "gsa_options.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -113,10 +115,12 @@ inline void check_off_header(const std::string& path, std::uintmax_t file_size)
 // a sign or a word where a number is expected, a number out of range) returns
 // false, and CGAL's reader reads the file instead, with its messages. The
 // same numbers either way (std::from_chars rounds as the stream does), in
-// about a third of the time: 0.8 s instead of 2.5 s for a 1.2 million face
-// mesh.
+// a sixth of the time: 0.42 s instead of 2.5 s for a 1.2 million face mesh.
+// The faces are given as `triangles` when all of them are triangles (as most
+// meshes' are: no allocation a face; with one vector a face, the reading took
+// 0.56 s), as `polygons` otherwise.
 inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, std::vector<Point_3>& points,
-                           std::vector<std::vector<std::size_t>>& polygons)
+                           std::vector<Triangle>& triangles, std::vector<std::vector<std::size_t>>& polygons)
 {
   std::string text(std::size_t(file_size), '\0');
   {
@@ -131,8 +135,8 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
   auto next_line = [&]() {
     while(p < end) {
       begin = p;
-      while(p < end && *p != '\n')
-        ++p;
+      const void* newline = std::memchr(p, '\n', std::size_t(end - p));
+      p = newline == nullptr ? end : static_cast<const char*>(newline);
       finish = p;
       if(p < end)
         ++p;
@@ -177,7 +181,10 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
       return false;
     read_points.emplace_back(x[0], x[1], x[2]);
   }
-  std::vector<std::vector<std::size_t>> read_polygons(counts[1]);
+  // Triangles until a face is not one; from there on, polygons.
+  std::vector<Triangle> read_triangles;
+  read_triangles.reserve(counts[1]);
+  std::vector<std::vector<std::size_t>> read_polygons;
   std::vector<std::size_t> face;
   for(std::size_t f = 0; f < counts[1]; ++f) {
     std::size_t size = 0;
@@ -189,18 +196,31 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
     face.resize(size + 1);
     if(!numbers(face.data(), size + 1))
       return false;
-    read_polygons[f].assign(face.begin() + 1, face.end());
+    if(size == 3 && read_polygons.empty()) {
+      read_triangles.push_back({{face[1], face[2], face[3]}});
+      continue;
+    }
+    if(read_polygons.empty()) {
+      read_polygons.reserve(counts[1]);
+      for(const Triangle& t : read_triangles)
+        read_polygons.emplace_back(t.begin(), t.end());
+      read_triangles = std::vector<Triangle>();
+    }
+    read_polygons.emplace_back(face.begin() + 1, face.end());
   }
   if(next_line())
     return false;
   points = std::move(read_points);
+  triangles = std::move(read_triangles);
   polygons = std::move(read_polygons);
   return true;
 }
 
 // Reads `path` as a polygon soup, checked: every index names a vertex, every
 // coordinate is a finite number of a magnitude double precision can square.
-inline void read_checked_soup(const std::string& path, std::vector<Point_3>& points,
+// The faces are `triangles` if all of them are triangles, `polygons`
+// otherwise.
+inline void read_checked_soup(const std::string& path, std::vector<Point_3>& points, std::vector<Triangle>& triangles,
                               std::vector<std::vector<std::size_t>>& polygons)
 {
   check_mesh_extension(path, "input");
@@ -217,27 +237,40 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
   if(extension_of(path) == ".off")
     check_off_header(path, file_size);
 
-  bool read = extension_of(path) == ".off" && read_plain_off(path, file_size, points, polygons);
+  bool read = extension_of(path) == ".off" && read_plain_off(path, file_size, points, triangles, polygons);
   if(!read) {
     points.clear();
+    triangles.clear();
     polygons.clear();
     try {
       read = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
     } catch(const std::exception&) {
       read = false;
     }
+    if(read && std::all_of(polygons.begin(), polygons.end(), [](const auto& p) { return p.size() == 3; })) {
+      triangles.resize(polygons.size());
+      for(std::size_t f = 0; f < polygons.size(); ++f)
+        triangles[f] = {{polygons[f][0], polygons[f][1], polygons[f][2]}};
+      polygons = std::vector<std::vector<std::size_t>>();
+    }
   }
   if(!read)
     throw Input_error(path + ": not a valid " + extension_of(path).substr(1) + " mesh (cannot parse it)");
-  if(polygons.empty())
+  if(polygons.empty() && triangles.empty())
     throw Input_error(path + ": has " + std::to_string(points.size()) + " points and no faces");
+  auto check_index = [&](std::size_t f, std::size_t i) {
+    if(i >= points.size())
+      // A negative index in the file arrives here converted to a huge one.
+      throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " +
+                        std::to_string(static_cast<long long>(i)) + ", but the vertices are numbered 0 to " +
+                        std::to_string(static_cast<long long>(points.size()) - 1));
+  };
+  for(std::size_t f = 0; f < triangles.size(); ++f)
+    for(std::size_t i : triangles[f])
+      check_index(f, i);
   for(std::size_t f = 0; f < polygons.size(); ++f)
     for(std::size_t i : polygons[f])
-      if(i >= points.size())
-        // A negative index in the file arrives here converted to a huge one.
-        throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " +
-                          std::to_string(static_cast<long long>(i)) + ", but the vertices are numbered 0 to " +
-                          std::to_string(static_cast<long long>(points.size()) - 1));
+      check_index(f, i);
   static const char* const axis[] = {"x", "y", "z"};
   for(std::size_t v = 0; v < points.size(); ++v)
     for(int c = 0; c < 3; ++c) {
@@ -329,106 +362,78 @@ void orient_components(Mesh& mesh, ReversedMap reversed)
     PMP::reverse_face_orientations(to_reverse, mesh);
 }
 
-// Whether the soup is already what the repairs below would make of it: a
-// triangle soup whose points are all distinct and used, with no repeated
-// index in a triangle, no two triangles on the same three points, each
-// directed edge in one triangle only (consistent orientation, at most two
-// triangles on an edge), and the triangles around each point in one fan.
-// Then CGAL's repair and orientation of the soup change nothing, and they
-// are skipped: on a 1.2 million face mesh they took 22 of the reading's 28
-// seconds. Linear but for the sort of the points.
-inline bool is_clean_triangle_surface(const std::vector<Point_3>& points,
-                                      const std::vector<std::vector<std::size_t>>& polygons)
+inline std::string reoriented_note(std::size_t reoriented, std::size_t faces)
 {
-  const std::size_t n = points.size();
-  for(const auto& p : polygons)
-    if(p.size() != 3 || p[0] == p[1] || p[1] == p[2] || p[2] == p[0])
-      return false;
-  // Distinct points, as CGAL's repair compares them (so -0 equals 0).
-  std::vector<std::size_t> order(n);
-  for(std::size_t i = 0; i < n; ++i)
-    order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a] < points[b]; });
-  for(std::size_t i = 1; i < n; ++i)
-    if(points[order[i - 1]] == points[order[i]])
-      return false;
-  // The directed edges leaving each point, as (target, triangle).
-  std::vector<std::size_t> first(n + 1, 0);
-  for(const auto& p : polygons)
-    for(std::size_t v : p)
-      ++first[v + 1];
-  for(std::size_t v = 0; v < n; ++v) {
-    if(first[v + 1] == 0)
-      return false;  // an isolated point
-    first[v + 1] += first[v];
-  }
-  std::vector<std::pair<std::size_t, std::size_t>> out(first[n]);
-  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
-  for(std::size_t t = 0; t < polygons.size(); ++t)
-    for(int k = 0; k < 3; ++k)
-      out[fill[polygons[t][k]]++] = {polygons[t][(k + 1) % 3], t};
-  // The triangle holding the directed edge a -> b, or none.
-  const std::size_t none = std::size_t(-1);
-  auto triangle_of = [&](std::size_t a, std::size_t b) {
-    for(std::size_t i = first[a]; i < first[a + 1]; ++i)
-      if(out[i].first == b)
-        return out[i].second;
-    return none;
-  };
-  auto previous = [&](std::size_t t, std::size_t v) {  // the point before v in triangle t
-    const auto& p = polygons[t];
-    return p[0] == v ? p[2] : p[1] == v ? p[0] : p[1];
-  };
-  for(std::size_t v = 0; v < n; ++v) {
-    const std::size_t degree = first[v + 1] - first[v];
-    std::size_t start = first[v], starts = 0;
-    for(std::size_t i = first[v]; i < first[v + 1]; ++i) {
-      for(std::size_t j = first[v]; j < i; ++j)
-        if(out[j].first == out[i].first)
-          return false;  // a directed edge twice
-      if(triangle_of(out[i].first, v) == none) {
-        start = i;
-        ++starts;
-      }
+  return "reoriented " + std::to_string(reoriented) + " of " + std::to_string(faces) +
+         " faces to orient the surface consistently, closed components outward";
+}
+
+// Zero area everywhere leaves no normal to sample and nothing to sample the
+// distance on.
+inline void check_area(const std::string& path, const Mesh& mesh)
+{
+  if(!(PMP::area(mesh) > 0))
+    throw Input_error(path + ": every face has zero area (collinear or coincident vertices): " +
+                      "no surface to approximate");
+}
+
+// orient_components(), then the number of faces reversed against the input;
+// the map is removed.
+inline std::size_t orient_and_count(Mesh& mesh, Mesh::Property_map<Mesh::Face_index, bool> is_reversed)
+{
+  orient_components(mesh, is_reversed);
+  std::size_t reoriented = 0;
+  for(auto f : faces(mesh))
+    reoriented += get(is_reversed, f);
+  mesh.remove_property_map(is_reversed);
+  return reoriented;
+}
+
+// The mesh of a clean triangle soup (Clean_triangle_surface::check()):
+// nothing to repair; only closed components may need reorienting.
+inline Mesh clean_mesh(const std::string& path, const std::vector<Point_3>& points,
+                       const std::vector<Triangle>& triangles, const Clean_triangle_surface& surface,
+                       const std::function<void(const std::string&)>& note)
+{
+  Mesh mesh;
+  surface.build(points, triangles, mesh);
+  CGAL_assertion(CGAL::is_valid_polygon_mesh(mesh));
+  check_area(path, mesh);
+  const std::pair<std::size_t, std::size_t> components = surface.components();
+  std::size_t reoriented = 0;
+  if(components.first == 1 && components.second == 1) {
+    // What orient_to_bound_a_volume() does with one component, without its
+    // search of nested components.
+    if(!PMP::is_outward_oriented(mesh)) {
+      PMP::reverse_face_orientations(mesh);
+      reoriented = num_faces(mesh);
     }
-    if(starts > 1)
-      return false;
-    // Around v from the start, each triangle to the one across its edge
-    // into v: all of them must be reached.
-    std::size_t t = out[start].second, steps = 1;
-    for(;;) {
-      const std::size_t next = triangle_of(v, previous(t, v));
-      if(next == none || next == out[start].second)
-        break;
-      if(++steps > degree)
-        return false;
-      t = next;
-    }
-    if(steps != degree)
-      return false;
+  } else if(components.second > 0) {
+    reoriented = orient_and_count(mesh, mesh.add_property_map<Mesh::Face_index, bool>("f:gsa_reversed", false).first);
   }
-  // Two triangles on the same three points, oppositely oriented, are glued
-  // along their three edges.
-  for(std::size_t t = 0; t < polygons.size(); ++t) {
-    const auto& p = polygons[t];
-    const std::size_t u = triangle_of(p[1], p[0]);
-    if(u != none && u == triangle_of(p[2], p[1]) && u == triangle_of(p[0], p[2]))
-      return false;
-  }
-  return true;
+  if(reoriented > 0)
+    note(reoriented_note(reoriented, num_faces(mesh)));
+  return mesh;
 }
 
 // Reads `path` as a triangle mesh; `note` receives one line per repair made.
 inline Mesh read_mesh(const std::string& path, const std::function<void(const std::string&)>& note)
 {
   std::vector<Point_3> points;
+  std::vector<Triangle> triangles;
   std::vector<std::vector<std::size_t>> polygons;
-  read_checked_soup(path, points, polygons);
-  const bool clean = is_clean_triangle_surface(points, polygons);
+  read_checked_soup(path, points, triangles, polygons);
+  {
+    Clean_triangle_surface surface;
+    if(!triangles.empty() && surface.check(points, triangles))
+      return clean_mesh(path, points, triangles, surface, note);
+  }
+  for(const Triangle& t : triangles)
+    polygons.emplace_back(t.begin(), t.end());
+  triangles = std::vector<Triangle>();
 
   const std::size_t points_before = points.size(), polygons_before = polygons.size();
-  if(!clean)
-    PMP::repair_polygon_soup(points, polygons);
+  PMP::repair_polygon_soup(points, polygons);
   if(points.size() != points_before || polygons.size() != polygons_before)
     note("repaired: " + std::to_string(points_before - points.size()) +
          " duplicated or isolated vertices merged or removed, " + std::to_string(polygons_before - polygons.size()) +
@@ -444,9 +449,9 @@ inline Mesh read_mesh(const std::string& path, const std::function<void(const st
   std::vector<char> reversed(polygons.size(), 0);
   Reversal_visitor visitor;
   visitor.reversed = &reversed;
-  if(!clean && !PMP::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor)))
+  if(!PMP::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor)))
     note("repaired: vertices duplicated to make the surface manifold");
-  if(!clean && !PMP::is_polygon_soup_a_polygon_mesh(polygons))
+  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
     throw Input_error(path + ": the faces do not form an orientable 2-manifold surface, even after repair");
 
   Mesh mesh;
@@ -475,20 +480,10 @@ inline Mesh read_mesh(const std::string& path, const std::function<void(const st
   }
   if(!CGAL::is_valid_polygon_mesh(mesh))
     throw Input_error(path + ": not a valid polygon mesh after repair");
-  // Zero area everywhere leaves no normal to sample and nothing to sample
-  // the distance on.
-  if(!(PMP::area(mesh) > 0))
-    throw Input_error(path + ": every face has zero area (collinear or coincident vertices): " +
-                      "no surface to approximate");
-
-  orient_components(mesh, is_reversed);
-  std::size_t reoriented = 0;
-  for(auto f : faces(mesh))
-    reoriented += get(is_reversed, f);
-  mesh.remove_property_map(is_reversed);
+  check_area(path, mesh);
+  const std::size_t reoriented = orient_and_count(mesh, is_reversed);
   if(reoriented > 0)
-    note("reoriented " + std::to_string(reoriented) + " of " + std::to_string(num_faces(mesh)) +
-         " faces to orient the surface consistently, closed components outward");
+    note(reoriented_note(reoriented, num_faces(mesh)));
   return mesh;
 }
 

@@ -1,0 +1,158 @@
+// Tests of gsa's fast reading path (gsa_clean_surface.h): which soups it
+// takes, and that the mesh it builds is the one CGAL's conversion builds.
+
+#include "test_meshes.h"
+
+#include "gsa_clean_surface.h"
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+
+#include <string>
+#include <vector>
+
+using namespace gss_test;
+
+namespace {
+
+typedef gsa::Clean_triangle_surface::Point_3 Point;
+typedef gsa::Clean_triangle_surface::Mesh Mesh;
+
+struct Triangle_soup
+{
+  std::vector<Point> points;
+  std::vector<gsa::Triangle> triangles;
+
+  std::vector<std::vector<std::size_t>> polygons() const
+  {
+    std::vector<std::vector<std::size_t>> p;
+    for(const gsa::Triangle& t : triangles)
+      p.emplace_back(t.begin(), t.end());
+    return p;
+  }
+};
+
+Triangle_soup read_soup(const std::string& name)
+{
+  Triangle_soup s;
+  std::vector<std::vector<std::size_t>> polygons;
+  REQUIRE(CGAL::IO::read_polygon_soup(data_file(name), s.points, polygons));
+  for(const auto& p : polygons) {
+    REQUIRE(p.size() == 3);
+    s.triangles.push_back({{p[0], p[1], p[2]}});
+  }
+  return s;
+}
+
+// Whether CGAL's repair of the soup changes nothing (what check() promises).
+bool repair_changes_nothing(const Triangle_soup& s)
+{
+  std::vector<Point> points = s.points;
+  std::vector<std::vector<std::size_t>> polygons = s.polygons();
+  CGAL::Polygon_mesh_processing::repair_polygon_soup(points, polygons);
+  return points == s.points && polygons == s.polygons() &&
+         CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons) && points == s.points &&
+         polygons == s.polygons();
+}
+
+} // namespace
+
+TEST_CASE("the fast reading builds the mesh that CGAL's conversion builds", "[gsa_reading]")
+{
+  // Closed, with boundaries, of several components, of genus one (knot1).
+  for(const std::string name : {"fandisk.off", "triceratops.off", "mech-holes-shark.off", "blobby_3cc.off",
+                                 "knot1.off", "holes.off", "open_cube.off"}) {
+    INFO(name);
+    const Triangle_soup s = read_soup(name);
+    gsa::Clean_triangle_surface surface;
+    REQUIRE(surface.check(s.points, s.triangles));
+    REQUIRE(repair_changes_nothing(s));
+    Mesh fast, cgal;
+    surface.build(s.points, s.triangles, fast);
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(s.points, s.polygons(), cgal);
+    REQUIRE(CGAL::is_valid_polygon_mesh(fast));
+    REQUIRE(num_vertices(fast) == num_vertices(cgal));
+    REQUIRE(num_halfedges(fast) == num_halfedges(cgal));
+    REQUIRE(num_faces(fast) == num_faces(cgal));
+    std::size_t differences = 0;
+    for(auto h : halfedges(cgal))
+      differences += fast.target(h) != cgal.target(h) || fast.next(h) != cgal.next(h) ||
+                     fast.face(h) != cgal.face(h) || fast.opposite(h) != cgal.opposite(h);
+    for(auto f : faces(cgal))
+      differences += fast.halfedge(f) != cgal.halfedge(f);
+    for(auto v : vertices(cgal)) {
+      differences += fast.point(v) != cgal.point(v) || fast.target(fast.halfedge(v)) != v;
+      // a vertex of the border has a border halfedge
+      differences += cgal.is_border(v) != fast.is_border(v, false);
+    }
+    CHECK(differences == 0);
+    std::vector<std::size_t> component(num_faces(cgal));
+    const std::size_t components =
+      CGAL::Polygon_mesh_processing::connected_components(cgal, CGAL::make_property_map(component));
+    std::size_t closed = 0;
+    for(std::size_t c = 0; c < components; ++c) {
+      bool open = false;
+      for(auto h : halfedges(cgal))
+        open = open || (cgal.is_border(h) && component[std::size_t(cgal.face(cgal.opposite(h)))] == c);
+      closed += !open;
+    }
+    CHECK(surface.components() == std::make_pair(components, closed));
+  }
+}
+
+TEST_CASE("the fast reading refuses every soup that CGAL's repair would change", "[gsa_reading]")
+{
+  const Triangle_soup clean = read_soup("triceratops.off");
+  std::vector<Triangle_soup> soups;
+  Triangle_soup s = clean;
+  s.points.push_back(s.points[17]);  // the same point twice, and isolated
+  soups.push_back(s);
+  s = clean;
+  s.points.push_back(Point(1e6, 0, 0));  // an isolated point
+  soups.push_back(s);
+  s = clean;
+  s.points[5] = s.points[9];  // two vertices on one point
+  soups.push_back(s);
+  s = clean;
+  std::swap(s.triangles[100][0], s.triangles[100][1]);  // one face reversed
+  soups.push_back(s);
+  s = clean;
+  s.triangles[7][1] = s.triangles[7][0];  // a repeated index
+  soups.push_back(s);
+  s = clean;
+  s.triangles.push_back(s.triangles[3]);  // a face twice
+  soups.push_back(s);
+  s = clean;
+  s.triangles.push_back({{s.triangles[3][0], s.triangles[3][2], s.triangles[3][1]}});  // glued back to back
+  soups.push_back(s);
+  s = clean;
+  {
+    // Two fans at a vertex: a second triangle touching vertex 0 only.
+    const std::size_t n = s.points.size();
+    s.points.push_back(Point(1e3, 1e3, 1e3));
+    s.points.push_back(Point(1e3, 2e3, 1e3));
+    s.triangles.push_back({{s.triangles[0][0], n, n + 1}});
+  }
+  soups.push_back(s);
+  // and real files that CGAL's repair changes (duplicated points, and with
+  // them a vertex of two fans)
+  for(const std::string name : {"cube-ouvert.off", "elephant-with-holes.off"})
+    soups.push_back(read_soup(name));
+  for(std::size_t i = 0; i < soups.size(); ++i) {
+    INFO("soup " << i);
+    gsa::Clean_triangle_surface surface;
+    CHECK(!surface.check(soups[i].points, soups[i].triangles));
+    CHECK(!repair_changes_nothing(soups[i]));
+  }
+  // and -0 is 0, as CGAL's repair compares points
+  Triangle_soup z;
+  z.points = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(-0.0, 0, 0)};
+  z.triangles = {{{0, 1, 2}}, {{3, 2, 1}}};
+  gsa::Clean_triangle_surface surface;
+  CHECK(!surface.check(z.points, z.triangles));
+  z.points[3] = Point(1, 1, 0);
+  CHECK(surface.check(z.points, z.triangles));
+  CHECK(surface.components() == std::make_pair(std::size_t(1), std::size_t(0)));
+}
