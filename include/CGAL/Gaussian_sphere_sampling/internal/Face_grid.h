@@ -53,7 +53,9 @@ public:
   // set_reference_normals() gives them to the input (zero for a degenerate
   // face): the same as the grid's own, which are then not computed again
   // (the grid of the subdivided bunny: 0.100 -> 0.093 s, medians of 5).
-  explicit Face_grid(const Working_mesh<Point>& m, const Large_array<std::array<float, 3>>* unit_normals = nullptr)
+  // The cells are `edges_a_cell` times the faces' mean edge (see below).
+  explicit Face_grid(const Working_mesh<Point>& m, const Large_array<std::array<float, 3>>* unit_normals = nullptr,
+                     double edges_a_cell = 4)
     : m_(m)
   {
     // The bounding box of the points (those of removed vertices too: they
@@ -88,13 +90,17 @@ public:
     double extent = 0;
     for(int k = 0; k < 3; ++k)
       extent = (std::max)(extent, high_[k] - low_[k]);
-    // Cells of four times the mean edge: a face meets about two of them. On
+    // Cells of four times the mean edge by default, for the searches around
+    // faces of a coarser mesh (Input_surface.h): a face meets about two. On
     // the subdivided bunny (1.2 million faces, level 2), cells of twice the
     // mean edge made the grid 0.45 s instead of 0.29 s, of eight times
-    // 0.22 s but the searches slower by more. Long faces among short ones
+    // 0.22 s but the searches slower by more (since, with the grid at 0.09 s,
+    // cells of one edge made the level-3 call 2.31 -> 2.51 s, and that of
+    // triceratops, 5660 faces, at level 1 60 -> 53 ms, medians of 3 and 11:
+    // the best size depends on how far the searches reach). Long faces among short ones
     // would meet many cells: the cells grow until the entries are at most six
     // per face. At most 2^20 cells a side, so that three coordinates fit a key.
-    double size = 4 * edges / (3 * double(sampled));
+    double size = edges_a_cell * edges / (3 * double(sampled));
     size = (std::max)({size, extent / double(grid_cells_per_side), (std::numeric_limits<double>::min)()});
     // The entries and the cells are numbered in 32 bits: at most 2^31.
     const std::size_t most_entries = (std::min)(6 * faces, std::size_t(1) << 31);

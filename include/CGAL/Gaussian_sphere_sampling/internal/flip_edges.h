@@ -329,9 +329,13 @@ private:
   // face is where it belongs. On the subdivided bunny (1.2 million faces,
   // level 2) this costs about 0.15 s of a 3.5 s call; a search for every
   // sample found 3 % of them nearer elsewhere and added 5 s.
+  // The grid's cells are one mean edge of the output wide: a search reaches
+  // about as far as a face's farthest sample from it, less than its edges,
+  // and in cells of four edges it read a hundred faces (triceratops at level
+  // 4: 49 -> 42 ms a call, medians of 15; the 1.2M-face bunny unchanged).
   void verify_maxima()
   {
-    const Face_grid<Point> grid(m_);
+    const Face_grid<Point> grid(m_, nullptr, 1);
     Large_array<char> moved(distance_.size(), 0);
     std::vector<std::size_t> order;
     for(Index f = 0; f < m_.number_of_faces(); ++f) {

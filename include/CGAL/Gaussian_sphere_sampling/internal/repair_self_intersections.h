@@ -25,6 +25,7 @@
 #include <CGAL/Gaussian_sphere_sampling/internal/Collapse_engine.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Input_surface.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/Overlapping_boxes.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/parallel_for.h>
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Real_timer.h>
@@ -33,6 +34,8 @@
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -107,7 +110,9 @@ bool faces_intersect(const Working_mesh<Point>& w, Index f, Index g)
 
 // The vertices of the faces that intersect, where at least one of the two
 // faces is changed (changed(f), for a face f of w), three by three, face by
-// face.
+// face. With Parallel_tag, the pairs whose boxes meet are gathered, then
+// tested in parallel (the exact test is about half of the time), and the
+// result is in the same order.
 template <typename ConcurrencyTag, typename Point, typename Changed>
 std::vector<Index> vertices_of_new_intersections(const Working_mesh<Point>& w, const Changed& changed_face)
 {
@@ -124,15 +129,32 @@ std::vector<Index> vertices_of_new_intersections(const Working_mesh<Point>& w, c
     if(changed_face(f) && box_of(f, b))
       changed.push_back({b, f});
   std::vector<Index> result;
-  for_each_overlapping_pair(changed, w.number_of_faces(), box_of, [&](const Numbered_box& x, Index g) {
-    const Index f = x.id;
-    // A pair of two changed faces comes twice: keep one.
-    if(f == g || (changed_face(g) && g < f) || !faces_intersect(w, f, g))
-      return;
-    // face by face, as keep_nearest_of_cells() reads them
+  // face by face, as keep_nearest_of_cells() reads them
+  auto add = [&](Index f, Index g) {
     result.insert(result.end(), &w.corner_vertex[3 * f], &w.corner_vertex[3 * f] + 3);
     result.insert(result.end(), &w.corner_vertex[3 * g], &w.corner_vertex[3 * g] + 3);
+  };
+  // A pair of two changed faces comes twice: keep one.
+  auto candidate = [&](Index f, Index g) { return f != g && !(changed_face(g) && g < f); };
+  if(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+    for_each_overlapping_pair(changed, w.number_of_faces(), box_of, [&](const Numbered_box& x, Index g) {
+      if(candidate(x.id, g) && faces_intersect(w, x.id, g))
+        add(x.id, g);
+    });
+    return result;
+  }
+  std::vector<std::pair<Index, Index>> pairs;
+  for_each_overlapping_pair(changed, w.number_of_faces(), box_of, [&](const Numbered_box& x, Index g) {
+    if(candidate(x.id, g))
+      pairs.emplace_back(x.id, g);
   });
+  std::vector<char> intersect(pairs.size(), 0);
+  for_each_index<ConcurrencyTag>(pairs.size(), [&](std::size_t i) {
+    intersect[i] = faces_intersect(w, pairs[i].first, pairs[i].second);
+  });
+  for(std::size_t i = 0; i < pairs.size(); ++i)
+    if(intersect[i])
+      add(pairs[i].first, pairs[i].second);
   return result;
 }
 
@@ -144,21 +166,27 @@ std::vector<Index> vertices_of_new_intersections(const Collapse_engine<Point>& e
 }
 
 // Appends to `corners` the vertices of the faces that the engine's collapses
-// changed and that point against the input surface under them. The faces
-// that no collapse changed are as the iteration found them, which were
-// tested when they were made (or are input faces).
-template <typename Point>
+// changed and that point against the input surface under them, in the
+// faces' order (tested in parallel with Parallel_tag). The faces that no
+// collapse changed are as the iteration found them, which were tested when
+// they were made (or are input faces).
+template <typename ConcurrencyTag, typename Point>
 void add_vertices_of_faces_against_input(const Collapse_engine<Point>& engine, const Input_surface<Point>& surface,
                                          std::vector<Index>& corners)
 {
   const Working_mesh<Point>& w = engine.mesh();
-  for(Index f = 0; f < w.number_of_faces(); ++f) {
-    if(w.face_removed[f] || !engine.changed(f))
-      continue;
-    const Index* c = &w.corner_vertex[3 * f];
-    if(surface.points_against(w, c[0], c[1], c[2]))
-      corners.insert(corners.end(), c, c + 3);
-  }
+  std::vector<Index> tested;
+  for(Index f = 0; f < w.number_of_faces(); ++f)
+    if(!w.face_removed[f] && engine.changed(f))
+      tested.push_back(f);
+  std::vector<char> against(tested.size(), 0);
+  for_each_index<ConcurrencyTag>(tested.size(), [&](std::size_t i) {
+    const Index* c = &w.corner_vertex[3 * tested[i]];
+    against[i] = surface.points_against(w, c[0], c[1], c[2]);
+  });
+  for(std::size_t i = 0; i < tested.size(); ++i)
+    if(against[i])
+      corners.insert(corners.end(), &w.corner_vertex[3 * tested[i]], &w.corner_vertex[3 * tested[i]] + 3);
 }
 
 // Marks as anchors (with `mark`) every vertex of the cells of `corners` (the
@@ -308,7 +336,7 @@ std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vect
     timer.start();
     std::vector<Index> corners = vertices_of_new_intersections<ConcurrencyTag>(engine);
     if(surface != nullptr)
-      add_vertices_of_faces_against_input(engine, *surface, corners);
+      add_vertices_of_faces_against_input<ConcurrencyTag>(engine, *surface, corners);
     const bool found = !corners.empty();
     std::size_t added = 0;
     if(found)
