@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -57,15 +58,41 @@ bool repair_changes_nothing(const Triangle_soup& s)
          polygons == s.polygons();
 }
 
+// A disk of n triangles around its centre, point 0, and a cone over it
+// (closed) if `closed`: points of degree n, whose edges check() sorts.
+Triangle_soup fan(std::size_t n, bool closed)
+{
+  Triangle_soup s;
+  s.points.push_back(Point(0, 0, 0));
+  for(std::size_t i = 0; i < n; ++i) {
+    const double a = 6.283185307179586 * double(i) / double(n);
+    s.points.push_back(Point(std::cos(a), std::sin(a), 0));
+  }
+  for(std::size_t i = 0; i < n; ++i)
+    s.triangles.push_back({{0, 1 + i, 1 + (i + 1) % n}});
+  if(closed) {
+    s.points.push_back(Point(0, 0, -1));
+    for(std::size_t i = 0; i < n; ++i)
+      s.triangles.push_back({{n + 1, 1 + (i + 1) % n, 1 + i}});
+  }
+  return s;
+}
+
 } // namespace
 
 TEST_CASE("the fast reading builds the mesh that CGAL's conversion builds", "[gsa_reading]")
 {
-  // Closed, with boundaries, of several components, of genus one (knot1).
+  // Closed, with boundaries, of several components, of genus one (knot1),
+  // and fans of points of high degree.
+  std::vector<std::pair<std::string, Triangle_soup>> soups;
   for(const std::string name : {"fandisk.off", "triceratops.off", "mech-holes-shark.off", "blobby_3cc.off",
-                                 "knot1.off", "holes.off", "open_cube.off"}) {
-    INFO(name);
-    const Triangle_soup s = read_soup(name);
+                                 "knot1.off", "holes.off", "open_cube.off"})
+    soups.emplace_back(name, read_soup(name));
+  soups.emplace_back("disk of 2000 triangles", fan(2000, false));
+  soups.emplace_back("double cone of 2000 triangles", fan(1000, true));
+  for(const auto& named : soups) {
+    INFO(named.first);
+    const Triangle_soup& s = named.second;
     gsa::Clean_triangle_surface surface;
     REQUIRE(surface.check(s.points, s.triangles));
     REQUIRE(repair_changes_nothing(s));
@@ -146,6 +173,14 @@ TEST_CASE("the fast reading refuses every soup that CGAL's repair would change",
     CHECK(!surface.check(soups[i].points, soups[i].triangles));
     CHECK(!repair_changes_nothing(soups[i]));
   }
+  // A fan with its centre twice, and one with a triangle twice, reversed.
+  s = fan(100, false);
+  s.triangles[50][0] = s.points.size();
+  s.points.push_back(s.points[0]);
+  soups.push_back(s);
+  s = fan(100, false);
+  s.triangles.push_back({{s.triangles[7][0], s.triangles[7][2], s.triangles[7][1]}});
+  soups.push_back(s);
   // and -0 is 0, as CGAL's repair compares points
   Triangle_soup z;
   z.points = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(-0.0, 0, 0)};
@@ -155,4 +190,18 @@ TEST_CASE("the fast reading refuses every soup that CGAL's repair would change",
   z.points[3] = Point(1, 1, 0);
   CHECK(surface.check(z.points, z.triangles));
   CHECK(surface.components() == std::make_pair(std::size_t(1), std::size_t(0)));
+}
+
+TEST_CASE("the fast reading takes a point of a million triangles", "[gsa_reading]")
+{
+  // (CGAL's conversion of this soup searches the centre's edges for each
+  // triangle: a million squared steps.)
+  const Triangle_soup s = fan(1000000, true);
+  gsa::Clean_triangle_surface surface;
+  REQUIRE(surface.check(s.points, s.triangles));
+  Mesh m;
+  surface.build(s.points, s.triangles, m);
+  CHECK(CGAL::is_valid_polygon_mesh(m));
+  CHECK(degree(Mesh::Vertex_index(0), m) == 1000000);
+  CHECK(surface.components() == std::make_pair(std::size_t(1), std::size_t(1)));
 }

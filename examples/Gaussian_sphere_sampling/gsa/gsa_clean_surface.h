@@ -12,6 +12,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -37,7 +38,8 @@ public:
   // repeated index in a triangle, each directed edge in one triangle only
   // (consistent orientation, at most two triangles on an edge), no two
   // triangles on the same three points, and the triangles around each point
-  // in one fan. Every index must name a point. Linear: the points are
+  // in one fan. Every index must name a point. Linear but for the sort of
+  // the edges around points of more than 16 triangles: the points are
   // compared through a hash table.
   bool check(const std::vector<Point_3>& points, const std::vector<Triangle>& triangles)
   {
@@ -67,16 +69,37 @@ public:
       for(std::size_t c = 0; c < corners; ++c)
         out[fill[source(triangles, c)]++] = {std::uint32_t(target(triangles, c)), std::uint32_t(c)};
     }
+    // A long list is sorted by target, and searched by halves: a point with
+    // a fan of a million triangles (a disk's centre) would otherwise take a
+    // million squared steps. The short ones, most, are scanned.
+    constexpr std::uint32_t short_list = 16;
+    auto by_target = [](const Out_edge& x, const Out_edge& y) { return x.target < y.target; };
+    for(std::uint32_t v = 0; v < n; ++v)
+      if(first[v + 1] - first[v] > short_list) {
+        std::sort(out.begin() + first[v], out.begin() + first[v + 1], by_target);
+        if(std::adjacent_find(out.begin() + first[v], out.begin() + first[v + 1],
+                              [](const Out_edge& x, const Out_edge& y) { return x.target == y.target; }) !=
+           out.begin() + first[v + 1])
+          return false;  // a directed edge twice
+      } else {
+        for(std::uint32_t i = first[v]; i < first[v + 1]; ++i)
+          for(std::uint32_t j = first[v]; j < i; ++j)
+            if(out[j].target == out[i].target)
+              return false;  // a directed edge twice
+      }
     twin_.assign(corners, none);
     for(std::uint32_t v = 0; v < n; ++v)
       for(std::uint32_t i = first[v]; i < first[v + 1]; ++i) {
         const std::uint32_t b = out[i].target;
-        for(std::uint32_t j = first[v]; j < i; ++j)
-          if(out[j].target == b)
-            return false;  // a directed edge twice
-        for(std::uint32_t j = first[b]; j < first[b + 1]; ++j)
-          if(out[j].target == v)
-            twin_[out[i].corner] = out[j].corner;
+        if(first[b + 1] - first[b] > short_list) {
+          const auto j = std::lower_bound(out.begin() + first[b], out.begin() + first[b + 1], Out_edge{v, 0}, by_target);
+          if(j != out.begin() + first[b + 1] && j->target == v)
+            twin_[out[i].corner] = j->corner;
+        } else {
+          for(std::uint32_t j = first[b]; j < first[b + 1]; ++j)
+            if(out[j].target == v)
+              twin_[out[i].corner] = out[j].corner;
+        }
       }
     for(std::size_t v = 0; v < n; ++v) {
       // One fan: at most one edge leaving v has no twin (where the fan
