@@ -92,7 +92,8 @@ public:
       for(std::uint32_t i = first[v]; i < first[v + 1]; ++i) {
         const std::uint32_t b = out[i].target;
         if(first[b + 1] - first[b] > short_list) {
-          const auto j = std::lower_bound(out.begin() + first[b], out.begin() + first[b + 1], Out_edge{v, 0}, by_target);
+          const auto j =
+            std::lower_bound(out.begin() + first[b], out.begin() + first[b + 1], Out_edge{v, 0}, by_target);
           if(j != out.begin() + first[b + 1] && j->target == v)
             twin_[out[i].corner] = j->corner;
         } else {

@@ -97,9 +97,10 @@ public:
     // 0.22 s but the searches slower by more (since, with the grid at 0.09 s,
     // cells of one edge made the level-3 call 2.31 -> 2.51 s, and that of
     // triceratops, 5660 faces, at level 1 60 -> 53 ms, medians of 3 and 11:
-    // the best size depends on how far the searches reach). Long faces among short ones
-    // would meet many cells: the cells grow until the entries are at most six
-    // per face. At most 2^20 cells a side, so that three coordinates fit a key.
+    // the best size depends on how far the searches reach). Long faces among
+    // short ones would meet many cells: the cells grow until the entries are
+    // at most six per face. At most 2^20 cells a side, so that three
+    // coordinates fit a key.
     double size = edges_a_cell * edges / (3 * double(sampled));
     size = (std::max)({size, extent / double(grid_cells_per_side), (std::numeric_limits<double>::min)()});
     // The entries and the cells are numbered in 32 bits: at most 2^31.
