@@ -338,6 +338,34 @@ TEST_CASE("A cube keeps exactly its 8 corners at every level", "[approximation][
     }
 }
 
+TEST_CASE("A double cone whose apexes have hundreds of neighbours", "[approximation][synthetic]")
+{
+  // The collapses at an apex compare hundreds of faces around it with their
+  // neighbours (Collapse_engine.h searches them in a sorted list there).
+  const std::size_t n = 400;
+  Soup soup;
+  soup.points.push_back(Point_3(0, 0, 1));
+  soup.points.push_back(Point_3(0, 0, -1));
+  for(std::size_t i = 0; i < n; ++i) {
+    const double a = 6.283185307179586 * double(i) / double(n);
+    soup.points.push_back(Point_3(std::cos(a), std::sin(a), 0));
+  }
+  for(std::size_t i = 0; i < n; ++i) {
+    soup.triangles.push_back({{0, 2 + i, 2 + (i + 1) % n}});
+    soup.triangles.push_back({{1, 2 + (i + 1) % n, 2 + i}});
+  }
+  const Surface_mesh cone = to_mesh<Surface_mesh>(soup);
+  REQUIRE(CGAL::is_closed(cone));
+  for(std::size_t level = 1; level <= 3; ++level) {
+    INFO("level " << level);
+    const Output o = approximate(cone, level, 0);
+    check_output(cone, o, false);
+    // both apexes are kept: the sharpest points of the surface
+    CHECK(std::count(o.anchors.begin(), o.anchors.end(), Point_3(0, 0, 1)) == 1);
+    CHECK(std::count(o.anchors.begin(), o.anchors.end(), Point_3(0, 0, -1)) == 1);
+  }
+}
+
 TEST_CASE("A sphere samples the Gauss sphere, a torus twice as densely", "[approximation][synthetic]")
 {
   // Sample size follows the total absolute Gaussian curvature (paper,

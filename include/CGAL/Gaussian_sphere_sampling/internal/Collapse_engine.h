@@ -34,6 +34,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -241,6 +242,15 @@ public:
       around_.push_back(r);
     }
     // Folds: each new face against its three neighbours after the collapse.
+    // Two of them are among the faces around v: searched in a list sorted by
+    // face where v has many (at the apex of a cone of 100,000 faces, the scans
+    // made one collapse 10^10 steps and the whole call 4.2 s).
+    if(around_.size() > long_ring) {
+      around_by_face_.clear();
+      for(Index i = 0; i < around_.size(); ++i)
+        around_by_face_.emplace_back(around_[i].face, i);
+      std::sort(around_by_face_.begin(), around_by_face_.end());
+    }
     for(const Around& a : around_) {
       const Index c = a.corner;
       // across the edge opposite v, the neighbour keeps its place
@@ -414,15 +424,25 @@ private:
       n.old_normal = n.new_normal = face_normal(face_of(glued));
       return n;
     }
-    for(const Around& a : around_)
-      if(a.face == f) {
-        n.exists = true;
-        n.old_normal = a.old_normal;
-        n.new_normal = a.new_normal;
-        return n;
-      }
+    const Around* found = nullptr;
+    if(around_.size() <= long_ring) {
+      for(const Around& a : around_)
+        if(a.face == f) {
+          found = &a;
+          break;
+        }
+    } else {
+      const auto i = std::lower_bound(around_by_face_.begin(), around_by_face_.end(), std::make_pair(f, Index(0)));
+      if(i != around_by_face_.end() && i->first == f)
+        found = &around_[i->second];
+    }
     n.exists = true;
-    n.old_normal = n.new_normal = face_normal(f);
+    if(found != nullptr) {
+      n.old_normal = found->old_normal;
+      n.new_normal = found->new_normal;
+    } else {
+      n.old_normal = n.new_normal = face_normal(f);
+    }
     return n;
   }
 
@@ -478,6 +498,10 @@ private:
   Large_array<Index> collapsed_into_;
   Large_array<char> changed_;
   std::vector<Around> around_;
+  // around_'s faces with their places, sorted, where there are more than
+  // long_ring of them.
+  static constexpr std::size_t long_ring = 32;
+  std::vector<std::pair<Index, Index>> around_by_face_;
   std::vector<Index> ring_, renamed_;
   double fold_cosine_, change_cosine_, reference_cosine_, min_sine_;
   bool folded_ = false;
