@@ -303,6 +303,18 @@ inline std::vector<Mesh::Face_index> orient_closed_mesh(Mesh& m)
   return reversed;
 }
 
+// What orient_to_bound_a_volume() does with a closed mesh of one component
+// (the same test at the same vertex), without its search of nested
+// components (0.5 s of the reading of a 1.2 million face mesh). Returns
+// whether it reversed every face.
+inline bool orient_one_closed_component(Mesh& m)
+{
+  if(PMP::is_outward_oriented(m))
+    return false;
+  PMP::reverse_face_orientations(m);
+  return true;
+}
+
 // Reverses the connected components of `mesh` that are oriented against the
 // input: a closed component is oriented outward (a cavity inward, as
 // orient_to_bound_a_volume() does), an open one like the majority of its
@@ -330,7 +342,11 @@ void orient_components(Mesh& mesh, ReversedMap reversed)
     reverse[c] = !closed[c] && 2 * reversed_faces[c] > size[c];
 
   const std::size_t closed_components = std::size_t(std::count(closed.begin(), closed.end(), 1));
-  if(closed_components == n) {
+  if(n == 1 && closed_components == 1) {
+    if(orient_one_closed_component(mesh))
+      for(auto f : faces(mesh))
+        put(reversed, f, !get(reversed, f));
+  } else if(closed_components == n) {
     for(auto f : orient_closed_mesh(mesh))
       put(reversed, f, !get(reversed, f));
   } else if(closed_components > 0) {
@@ -401,13 +417,11 @@ inline Mesh clean_mesh(const std::string& path, const std::vector<Point_3>& poin
   check_area(path, mesh);
   const std::pair<std::size_t, std::size_t> components = surface.components();
   std::size_t reoriented = 0;
+  // (Without a closed component, orient_components() would reverse nothing:
+  // no face is reversed against the input.)
   if(components.first == 1 && components.second == 1) {
-    // What orient_to_bound_a_volume() does with one component, without its
-    // search of nested components.
-    if(!PMP::is_outward_oriented(mesh)) {
-      PMP::reverse_face_orientations(mesh);
+    if(orient_one_closed_component(mesh))
       reoriented = num_faces(mesh);
-    }
   } else if(components.second > 0) {
     reoriented = orient_and_count(mesh, mesh.add_property_map<Mesh::Face_index, bool>("f:gsa_reversed", false).first);
   }
