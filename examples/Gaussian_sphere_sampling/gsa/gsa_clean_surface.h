@@ -136,6 +136,97 @@ public:
     return true;
   }
 
+  // Reverses the triangles that PMP::orient_polygon_soup() reverses, where
+  // it needs none of its repairs: every edge in at most two triangles, and
+  // each part of the soup (triangles joined by an edge) orientable. That
+  // walk orients each part like its lowest numbered triangle, and reverses a
+  // triangle with std::reverse(); so does this. `reversed[t]` tells whether
+  // triangle t was reversed. Returns whether any was; false, and the soup
+  // unchanged, where none needs to be or the soup needs a repair (an index
+  // repeated in a triangle or naming no point, an edge of three triangles, a
+  // Moebius band).
+  // Why: a face reversed against its neighbours is the commonest defect of a
+  // mesh, and CGAL's repair and orientation of a 1.2 million face soup with
+  // one such face took 13 s, against 1.1 s for the whole reading of a clean
+  // one. Linear but for the sort of the edges around each point.
+  static bool orient(std::size_t n, std::vector<Triangle>& triangles, std::vector<char>& reversed)
+  {
+    const std::size_t corners = 3 * triangles.size();
+    if(n >= none || corners >= none)
+      return false;
+    for(const Triangle& t : triangles)
+      if(t[0] >= n || t[1] >= n || t[2] >= n || t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
+        return false;
+    // Each edge listed once, at its lower point, with its higher one.
+    auto low = [&](std::uint32_t c) { return std::uint32_t((std::min)(source(triangles, c), target(triangles, c))); };
+    auto high = [&](std::uint32_t c) { return std::uint32_t((std::max)(source(triangles, c), target(triangles, c))); };
+    std::vector<std::uint32_t> first(n + 1, 0);
+    for(std::uint32_t c = 0; c < corners; ++c)
+      ++first[low(c) + 1];
+    for(std::size_t v = 0; v < n; ++v)
+      first[v + 1] += first[v];
+    std::vector<Out_edge> edges(corners);
+    {
+      std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+      for(std::uint32_t c = 0; c < corners; ++c)
+        edges[fill[low(c)]++] = {high(c), c};
+    }
+    // The other triangle's corner on each corner's edge, none on a border:
+    // each point's list sorted by its other point, so that an edge's
+    // entries are together (most lists have a few entries).
+    std::vector<std::uint32_t> mate(corners, none);
+    for(std::uint32_t v = 0; v < n; ++v) {
+      const auto begin = edges.begin() + first[v], end = edges.begin() + first[v + 1];
+      std::sort(begin, end, [](const Out_edge& x, const Out_edge& y) { return x.target < y.target; });
+      for(auto i = begin; i != end;) {
+        auto j = i + 1;
+        while(j != end && j->target == i->target)
+          ++j;
+        if(j - i > 2)
+          return false;  // an edge of three triangles or more
+        if(j - i == 2) {
+          mate[i->corner] = (i + 1)->corner;
+          mate[(i + 1)->corner] = i->corner;
+        }
+        i = j;
+      }
+    }
+    // The walk: a triangle across an edge that runs its way is reversed
+    // against its neighbour.
+    constexpr char unseen = 2;
+    std::vector<char> flip(triangles.size(), unseen);
+    std::vector<std::uint32_t> stack;
+    for(std::uint32_t seed = 0; seed < triangles.size(); ++seed) {
+      if(flip[seed] != unseen)
+        continue;
+      flip[seed] = 0;
+      stack.assign(1, seed);
+      while(!stack.empty()) {
+        const std::uint32_t t = stack.back();
+        stack.pop_back();
+        for(std::uint32_t c = 3 * t; c < 3 * t + 3; ++c) {
+          const std::uint32_t m = mate[c];
+          if(m == none)
+            continue;
+          const char wanted = char(flip[t] ^ (source(triangles, c) == source(triangles, m)));
+          if(flip[m / 3] == unseen) {
+            flip[m / 3] = wanted;
+            stack.push_back(m / 3);
+          } else if(flip[m / 3] != wanted) {
+            return false;  // not orientable
+          }
+        }
+      }
+    }
+    if(std::find(flip.begin(), flip.end(), 1) == flip.end())
+      return false;
+    for(std::size_t t = 0; t < triangles.size(); ++t)
+      if(flip[t])
+        std::reverse(triangles[t].begin(), triangles[t].end());
+    reversed.assign(flip.begin(), flip.end());
+    return true;
+  }
+
   // The Surface_mesh of a soup that check() accepted, as
   // PMP::polygon_soup_to_polygon_mesh() makes it: vertex i is point i, face
   // t is triangle t, its halfedge the one into t[0], and the edges numbered

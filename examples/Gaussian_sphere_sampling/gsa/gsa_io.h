@@ -407,45 +407,42 @@ inline std::size_t orient_and_count(Mesh& mesh, Mesh::Property_map<Mesh::Face_in
 
 // The mesh of a clean triangle soup (Clean_triangle_surface::check()):
 // nothing to repair; only closed components may need reorienting.
+// `reversed`, if not empty, tells which triangles are reversed against the
+// input (Clean_triangle_surface::orient()).
 inline Mesh clean_mesh(const std::string& path, const std::vector<Point_3>& points,
                        const std::vector<Triangle>& triangles, const Clean_triangle_surface& surface,
-                       const std::function<void(const std::string&)>& note)
+                       const std::vector<char>& reversed, const std::function<void(const std::string&)>& note)
 {
   Mesh mesh;
   surface.build(points, triangles, mesh);
   CGAL_assertion(CGAL::is_valid_polygon_mesh(mesh));
   check_area(path, mesh);
   const std::pair<std::size_t, std::size_t> components = surface.components();
-  std::size_t reoriented = 0;
-  // (Without a closed component, orient_components() would reverse nothing:
-  // no face is reversed against the input.)
+  const std::size_t reversed_before = std::size_t(std::count(reversed.begin(), reversed.end(), 1));
+  std::size_t reoriented = reversed_before;
+  // (Without a closed component or a face reversed against the input,
+  // orient_components() would reverse nothing.)
   if(components.first == 1 && components.second == 1) {
     if(orient_one_closed_component(mesh))
-      reoriented = num_faces(mesh);
-  } else if(components.second > 0) {
-    reoriented = orient_and_count(mesh, mesh.add_property_map<Mesh::Face_index, bool>("f:gsa_reversed", false).first);
+      reoriented = num_faces(mesh) - reversed_before;
+  } else if(components.second > 0 || reversed_before > 0) {
+    auto is_reversed = mesh.add_property_map<Mesh::Face_index, bool>("f:gsa_reversed", false).first;
+    for(std::size_t t = 0; t < reversed.size(); ++t)
+      put(is_reversed, Mesh::Face_index(Mesh::size_type(t)), reversed[t] != 0);
+    reoriented = orient_and_count(mesh, is_reversed);
   }
   if(reoriented > 0)
     note(reoriented_note(reoriented, num_faces(mesh)));
   return mesh;
 }
 
-// Reads `path` as a triangle mesh; `note` receives one line per repair made.
-inline Mesh read_mesh(const std::string& path, const std::function<void(const std::string&)>& note)
+// The mesh of the soup read from `path` through CGAL's repair, orientation
+// and conversion of a soup, with a note for each repair made: the path of a
+// soup that is not clean, whose faces may be polygons.
+inline Mesh repaired_mesh(const std::string& path, std::vector<Point_3>& points,
+                          std::vector<std::vector<std::size_t>>& polygons,
+                          const std::function<void(const std::string&)>& note)
 {
-  std::vector<Point_3> points;
-  std::vector<Triangle> triangles;
-  std::vector<std::vector<std::size_t>> polygons;
-  read_checked_soup(path, points, triangles, polygons);
-  {
-    Clean_triangle_surface surface;
-    if(!triangles.empty() && surface.check(points, triangles))
-      return clean_mesh(path, points, triangles, surface, note);
-  }
-  for(const Triangle& t : triangles)
-    polygons.emplace_back(t.begin(), t.end());
-  triangles = std::vector<Triangle>();
-
   const std::size_t points_before = points.size(), polygons_before = polygons.size();
   PMP::repair_polygon_soup(points, polygons);
   if(points.size() != points_before || polygons.size() != polygons_before)
@@ -499,6 +496,36 @@ inline Mesh read_mesh(const std::string& path, const std::function<void(const st
   if(reoriented > 0)
     note(reoriented_note(reoriented, num_faces(mesh)));
   return mesh;
+}
+
+// Reads `path` as a triangle mesh; `note` receives one line per repair made.
+inline Mesh read_mesh(const std::string& path, const std::function<void(const std::string&)>& note)
+{
+  std::vector<Point_3> points;
+  std::vector<Triangle> triangles;
+  std::vector<std::vector<std::size_t>> polygons;
+  read_checked_soup(path, points, triangles, polygons);
+  if(!triangles.empty()) {
+    Clean_triangle_surface surface;
+    if(surface.check(points, triangles))
+      return clean_mesh(path, points, triangles, surface, {}, note);
+    // Faces reversed against their neighbours, turned as CGAL's orientation
+    // of the soup turns them: if that is all the soup needs, CGAL's path
+    // would build the same mesh, and say the same (no repair, the faces
+    // reoriented), in a tenth of the time or less.
+    std::vector<char> reversed;
+    if(Clean_triangle_surface::orient(points.size(), triangles, reversed)) {
+      if(surface.check(points, triangles))
+        return clean_mesh(path, points, triangles, surface, reversed, note);
+      for(std::size_t t = 0; t < triangles.size(); ++t)  // CGAL's path starts from the soup as read
+        if(reversed[t])
+          std::reverse(triangles[t].begin(), triangles[t].end());
+    }
+  }
+  for(const Triangle& t : triangles)
+    polygons.emplace_back(t.begin(), t.end());
+  triangles = std::vector<Triangle>();
+  return repaired_mesh(path, points, polygons, note);
 }
 
 inline void check_output_folder(const std::string& path)
