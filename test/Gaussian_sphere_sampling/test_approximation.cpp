@@ -818,6 +818,55 @@ TEST_CASE("The flips lower the distance to the input vertices and raise no maxim
   }
 }
 
+TEST_CASE("The output does not depend on the input's unit", "[approximation][generic]")
+{
+  // triceratops scaled by powers of two, which is exact, from 2^-300 to
+  // 2^300 (about 1e-90 to 1e90): the same faces of the same input vertices,
+  // in both modes, with the error bound scaled too, and the output's points
+  // are the input's own. The computations take fourth powers of lengths:
+  // without a scaling of their own, meshes of about 1e80 came back as they
+  // were, and the error-driven mode stopped at three times the count asked
+  // for on a mesh of 2^60 (1e18).
+  const Surface_mesh m = read_data_mesh<Surface_mesh>("triceratops.off");
+  const double d = diagonal(m);
+  auto run = [&](int k, int mode) {
+    Surface_mesh s = m;
+    for(SM_vertex v : vertices(s))
+      s.point(v) = Point_3(std::ldexp(s.point(v).x(), k), std::ldexp(s.point(v).y(), k), std::ldexp(s.point(v).z(), k));
+    std::vector<Point_3> points;
+    std::vector<SM_vertex> vertices_of_input;
+    std::vector<std::array<std::size_t, 3>> triangles;
+    auto np = params::anchors(std::back_inserter(points))
+                .anchor_vertices(std::back_inserter(vertices_of_input))
+                .triangles(std::back_inserter(triangles));
+    const bool valid = mode == 0   ? GSS::approximate_triangle_mesh(s, np.gauss_sphere_level(2))
+                       : mode == 1 ? GSS::approximate_triangle_mesh(s, np.target_number_of_vertices(300))
+                                   : GSS::approximate_triangle_mesh(s, np.max_error(std::ldexp(0.005 * d, k)));
+    REQUIRE(valid);
+    std::size_t moved = 0;
+    for(std::size_t i = 0; i < points.size(); ++i)
+      moved += !(points[i] == s.point(vertices_of_input[i]));
+    CHECK(moved == 0);
+    std::set<std::array<std::size_t, 3>> faces;
+    for(const auto& t : triangles) {
+      std::array<std::size_t, 3> f{{vertices_of_input[t[0]].idx(), vertices_of_input[t[1]].idx(),
+                                    vertices_of_input[t[2]].idx()}};
+      std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+      faces.insert(f);
+    }
+    return faces;
+  };
+  for(int mode : {0, 1, 2}) {
+    const auto unit = run(0, mode);
+    if(mode == 1)
+      CHECK(unit.size() == 596);  // 300 vertices, genus 0
+    for(int k : {-300, -100, -20, 20, 60, 100, 300}) {
+      INFO("mode " << mode << ", scaled by 2^" << k);
+      CHECK(run(k, mode) == unit);
+    }
+  }
+}
+
 TEST_CASE("The error-driven mode: a target below the skeleton, an error bound, bad values",
           "[approximation][error_driven]")
 {

@@ -385,10 +385,17 @@ inline std::string reoriented_note(std::size_t reoriented, std::size_t faces)
 }
 
 // Zero area everywhere leaves no normal to sample and nothing to sample the
-// distance on.
+// distance on. Decided exactly (a face whose corners are not collinear), not
+// by the area in double, which underflows to zero on a mesh of coordinates
+// below 1e-77 that the library approximates as it does any other.
 inline void check_area(const std::string& path, const Mesh& mesh)
 {
-  if(!(PMP::area(mesh) > 0))
+  const bool some_area = std::any_of(faces(mesh).begin(), faces(mesh).end(), [&](Mesh::Face_index f) {
+    const Mesh::Halfedge_index h = mesh.halfedge(f);
+    return !CGAL::collinear(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                            mesh.point(mesh.target(mesh.next(h))));
+  });
+  if(!some_area)
     throw Input_error(path + ": every face has zero area (collinear or coincident vertices): " +
                       "no surface to approximate");
 }

@@ -14,6 +14,7 @@
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -58,12 +59,51 @@ struct Distances
   double mean_percent;       // mean of the two directions, same unit
 };
 
-inline Distances distances(const Mesh& a, const Mesh& b)
+inline Distances distances_as_they_are(const Mesh& a, const Mesh& b)
 {
   const double d = diagonal(a);
   const double h = PMP::bounded_error_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(a, b, 1e-4 * d);
   const double mean = 0.5 * (mean_distance(a, b) + mean_distance(b, a));
   return {100 * h / d, 100 * mean / d};
+}
+
+// The power of two that brings a's diagonal between 1/2 and 1, 0 where it is
+// already within [2^-16, 2^16].
+inline int unit_exponent(const Mesh& a)
+{
+  const CGAL::Bbox_3 b = PMP::bbox(a);
+  // halved: the difference of two coordinates of 1e150 is squared below
+  const double half = (std::max)({b.xmax() / 2 - b.xmin() / 2, b.ymax() / 2 - b.ymin() / 2,
+                                  b.zmax() / 2 - b.zmin() / 2});
+  if(!(half > 0) || !std::isfinite(half))
+    return 0;
+  const int e = std::ilogb(half) + 3;  // the diagonal is below 2^e
+  return e >= -16 && e <= 16 ? 0 : -e;
+}
+
+// The mesh with its points multiplied by 2^k, which is exact (the library
+// does the same, Exact_rescaling.h).
+inline Mesh scaled(const Mesh& m, int k)
+{
+  Mesh s = m;
+  for(auto v : vertices(s)) {
+    const Point_3& p = s.point(v);
+    s.point(v) = Point_3(std::ldexp(p.x(), k), std::ldexp(p.y(), k), std::ldexp(p.z(), k));
+  }
+  return s;
+}
+
+// Percents of a's diagonal, which do not depend on the unit: measured in one
+// where the meshes are neither very large nor very small. CGAL's measures
+// take squared areas, which overflow or underflow beyond about 1e77 and below
+// 1e-77: a mesh of coordinates of 1e81 crashed them, and at 1e60 the
+// Hausdorff distance came out three times too large.
+inline Distances distances(const Mesh& a, const Mesh& b)
+{
+  const int k = unit_exponent(a);
+  if(k == 0)
+    return distances_as_they_are(a, b);
+  return distances_as_they_are(scaled(a, k), scaled(b, k));
 }
 
 // A perceptual colour map (viridis, by linear interpolation of five of its

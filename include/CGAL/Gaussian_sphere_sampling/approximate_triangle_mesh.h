@@ -12,6 +12,7 @@
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_APPROXIMATE_TRIANGLE_MESH_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_APPROXIMATE_TRIANGLE_MESH_H
 
+#include <CGAL/Gaussian_sphere_sampling/internal/Exact_rescaling.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/approximation_iteration.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/check_input.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/complete_by_quadrics.h>
@@ -212,6 +213,9 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
   // in Morton order they are near in memory (sort_spatially() needs no
   // valid mesh, and keeps an invalid one invalid).
   sort_spatially(result.mesh, result.input_vertices);
+  // In a unit where the input is neither very large nor very small; its
+  // points come back in the result (Exact_rescaling.h).
+  const Exact_rescaling<typename Geom_traits::Point_3> rescaling(result.mesh);
   if(!has_consistent_faces(result.mesh))
     throw std::invalid_argument("approximate_triangle_mesh: the input is not a valid polygon mesh");
   if(has_pinched_vertex(result.mesh))
@@ -250,7 +254,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     const double seconds_skeleton = timer.time();
     Completion_settings settings;
     settings.target_vertices = target;
-    settings.max_error = error_bound;
+    settings.max_error = rescaling.length(error_bound);
     // A user who gave the level asked for its skeleton; otherwise the target
     // comes first, even below the coarsest skeleton.
     settings.release_skeleton = !level_given;
@@ -269,6 +273,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
                 << skeleton.iterations << " iterations), " << report.vertices << " vertices, " << report.faces
                 << " faces, " << report.seconds << " s" << (c.skeleton_released ? ", skeleton released" : "")
                 << (c.target_reached ? "" : ", target not reached") << "\n";
+    rescaling.restore(result.mesh);
     return result;
   }
 
@@ -301,6 +306,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
     if(converged)
       break;
   }
+  rescaling.restore(result.mesh);
   return result;
 }
 
@@ -339,7 +345,9 @@ iteration removes fewer than `min_removed_fraction` of the vertices) or
 Unlike the paper, no hole is ever filled, and the output keeps the topology of
 the input: each connected component keeps its Euler characteristic and its
 boundary cycles. Every output vertex is an input vertex, with the same
-coordinates. A boundary cycle with fewer than three feature vertices gets
+coordinates. The output does not depend on the input's unit: scaled by a
+power of two, the input gives the same output vertices (`max_error` scaled
+alike). A boundary cycle with fewer than three feature vertices gets
 vertices promoted until it has three, and the stretches of the mesh boundary
 between two output vertices are subdivided where they deviate from their chord
 by more than the sagitta of an arc turning by \f$ \epsilon \f$; a boundary

@@ -289,6 +289,28 @@ ok "$gsa" approximate in.off err.off --max-error 0.01 --quiet
 expect 1 "--vertices" o.off -- "$gsa" approximate in.off o.off --vertices 2
 expect 1 "--max-error" o.off -- "$gsa" approximate in.off o.off --max-error -1
 
+# --- the unit does not matter: the mesh scaled by 2^270 and 2^-270 (about
+# 1e81 and 1e-81; exact in doubles, as awk doubles 270 times) gives the same
+# output vertices and the same Hausdorff distance. (The approximation came back
+# unchanged at 1e81; --measure and distance crashed there, and the tiny one was
+# refused as of zero area.)
+scale_off() {  # scale_off FACTOR IN OUT
+  awk -v f="$1" 'NR == 1 || NF == 0 { print; next } !counts { counts = 1; n = $1; print; next }
+    seen < n { ++seen; printf "%.17g %.17g %.17g\n", $1 * f, $2 * f, $3 * f; next } { print }' "$2" > "$3"
+}
+big=$(awk 'BEGIN { s = 1; for(i = 0; i < 270; ++i) s *= 2; printf "%.17g", s }')
+tiny=$(awk 'BEGIN { s = 1; for(i = 0; i < 270; ++i) s /= 2; printf "%.17g", s }')
+"$gsa" approximate in.off unit.off --level 2 --quiet --measure > unit.txt 2>&1
+for factor in "$big" "$tiny"; do
+  scale_off "$factor" in.off scaled_in.off
+  "$gsa" approximate scaled_in.off scaled_out.off --level 2 --quiet --measure > scaled.txt 2>&1; rc=$?
+  scale_off "$factor" unit.off unit_scaled.off
+  if [ "$rc" -eq 0 ] && cmp -s unit_scaled.off scaled_out.off &&
+     [ "$(grep Hausdorff unit.txt | cut -d'(' -f1)" = "$(grep Hausdorff scaled.txt | cut -d'(' -f1)" ]; then pass
+  else fail "scaled by $factor: exit $rc, $(grep -h Hausdorff unit.txt scaled.txt | tr '\n' ' ')"; fi
+  ok "$gsa" distance scaled_in.off scaled_out.off --quiet
+done
+
 # --- an interrupted run leaves no file: SIGTERM while --measure runs, after
 # the output was staged (a temporary file exists)
 "$gsa" approximate "$data/bunny00.off" cut.off --quiet --measure & pid=$!
