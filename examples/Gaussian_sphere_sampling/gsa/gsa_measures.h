@@ -67,8 +67,8 @@ inline Distances distances_as_they_are(const Mesh& a, const Mesh& b)
   return {100 * h / d, 100 * mean / d};
 }
 
-// The power of two that brings a's diagonal between 1/2 and 1, 0 where it is
-// already within [2^-16, 2^16].
+// The exponent of the power of two that brings a's diagonal between 1/4 and
+// 1, 0 where it is within [2^-16, 2^16] already.
 inline int unit_exponent(const Mesh& a)
 {
   const CGAL::Bbox_3 b = PMP::bbox(a);

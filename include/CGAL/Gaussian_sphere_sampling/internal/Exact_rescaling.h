@@ -12,16 +12,15 @@
 // The working mesh's points scaled by a power of two where the input is very
 // large or very small, so that the approximation does not depend on the
 // input's unit. The computations take up to fourth powers of lengths (squared
-// areas, normals normalized; the error-driven quadrics, in float, squared
-// areas times squared distances): a mesh of coordinates beyond about 1e77 or
-// below 1e-77 came back unchanged or coarser than asked without a word, and
-// one of coordinates of 1e15 stopped the error-driven mode at three times
-// the vertex count asked for. A scaling by a power of two is exact and
-// commutes with every rounded operation (but where one underflows or
-// overflows): the result is the one of the same mesh in a unit where its
-// bounding box's largest side is between 1/2 and 1. The input's own points come
-// back at the end, so that the output's coordinates are the input's bit for
-// bit.
+// areas, normals normalized, the error-driven quadrics' area-weighted squared
+// distances, in float): a mesh of coordinates beyond about 1e77 or below
+// 1e-77 came back unchanged or coarser than asked without a word, and one of
+// coordinates of 1e15 stopped the error-driven mode at three times the vertex
+// count asked for. A scaling by a power of two is exact and commutes with
+// every rounded operation (but where one underflows or overflows): the result
+// is the one of the same mesh in a unit where its bounding box's largest side
+// is between 1/2 and 1. The input's own points come back at the end, so that
+// the output's coordinates are the input's bit for bit.
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_EXACT_RESCALING_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_EXACT_RESCALING_H
