@@ -52,23 +52,15 @@ public:
     if(!distinct(points))
       return false;
     // The directed edges leaving each point, as corners.
-    std::vector<std::uint32_t> first(n + 1, 0);
-    for(const Triangle& t : triangles)
-      for(std::size_t v : t)
-        ++first[v + 1];
-    for(std::size_t v = 0; v < n; ++v) {
-      if(first[v + 1] == 0)
-        return false;  // an isolated point
-      first[v + 1] += first[v];
-    }
     // Each with its target, so that the search of the twins reads the lists
     // only (through the triangles, it missed the cache at every step).
-    std::vector<Out_edge> out(corners);
-    {
-      std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-      for(std::size_t c = 0; c < corners; ++c)
-        out[fill[source(triangles, c)]++] = {std::uint32_t(target(triangles, c)), std::uint32_t(c)};
-    }
+    std::vector<Out_edge> out;
+    const std::vector<std::uint32_t> first = list_corners(
+      n, corners, [&](std::size_t c) { return source(triangles, c); },
+      [&](std::size_t c) { return target(triangles, c); }, out);
+    for(std::size_t v = 0; v < n; ++v)
+      if(first[v + 1] == first[v])
+        return false;  // an isolated point
     // A long list is sorted by target, and searched by halves: a point with
     // a fan of a million triangles (a disk's centre) would otherwise take a
     // million squared steps. The short ones, most, are scanned.
@@ -160,17 +152,8 @@ public:
     // Each edge listed once, at its lower point, with its higher one.
     auto low = [&](std::uint32_t c) { return std::uint32_t((std::min)(source(triangles, c), target(triangles, c))); };
     auto high = [&](std::uint32_t c) { return std::uint32_t((std::max)(source(triangles, c), target(triangles, c))); };
-    std::vector<std::uint32_t> first(n + 1, 0);
-    for(std::uint32_t c = 0; c < corners; ++c)
-      ++first[low(c) + 1];
-    for(std::size_t v = 0; v < n; ++v)
-      first[v + 1] += first[v];
-    std::vector<Out_edge> edges(corners);
-    {
-      std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-      for(std::uint32_t c = 0; c < corners; ++c)
-        edges[fill[low(c)]++] = {high(c), c};
-    }
+    std::vector<Out_edge> edges;
+    const std::vector<std::uint32_t> first = list_corners(n, corners, low, high, edges);
     // The other triangle's corner on each corner's edge, none on a border:
     // each point's list sorted by its other point, so that an edge's
     // entries are together (most lists have a few entries).
@@ -220,11 +203,18 @@ public:
     }
     if(std::find(flip.begin(), flip.end(), 1) == flip.end())
       return false;
-    for(std::size_t t = 0; t < triangles.size(); ++t)
-      if(flip[t])
-        std::reverse(triangles[t].begin(), triangles[t].end());
+    reverse_marked(triangles, flip);
     reversed.assign(flip.begin(), flip.end());
     return true;
+  }
+
+  // Reverses, as orient() does, the triangles t for which marked[t] is set
+  // (so that a second call undoes the first).
+  static void reverse_marked(std::vector<Triangle>& triangles, const std::vector<char>& marked)
+  {
+    for(std::size_t t = 0; t < triangles.size(); ++t)
+      if(marked[t])
+        std::reverse(triangles[t].begin(), triangles[t].end());
   }
 
   // The Surface_mesh of a soup that check() accepted, as
@@ -371,6 +361,24 @@ private:
   {
     std::uint32_t target, corner;
   };
+  // The corners listed by a point of theirs, at(c), each with another point,
+  // other(c), in compressed rows: the list of point v is lists[first[v]] to
+  // lists[first[v + 1] - 1], in the corners' order. Returns first.
+  template <typename At, typename Other>
+  static std::vector<std::uint32_t> list_corners(std::size_t n, std::size_t corners, const At& at, const Other& other,
+                                                 std::vector<Out_edge>& lists)
+  {
+    std::vector<std::uint32_t> first(n + 1, 0);
+    for(std::size_t c = 0; c < corners; ++c)
+      ++first[at(c) + 1];
+    for(std::size_t v = 0; v < n; ++v)
+      first[v + 1] += first[v];
+    lists.resize(corners);
+    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+    for(std::size_t c = 0; c < corners; ++c)
+      lists[fill[at(c)]++] = {std::uint32_t(other(c)), std::uint32_t(c)};
+    return first;
+  }
   std::vector<std::uint32_t> twin_;
 };
 

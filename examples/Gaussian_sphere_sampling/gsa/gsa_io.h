@@ -524,9 +524,7 @@ inline Mesh read_mesh(const std::string& path, const std::function<void(const st
     if(Clean_triangle_surface::orient(points.size(), triangles, reversed)) {
       if(surface.check(points, triangles))
         return clean_mesh(path, points, triangles, surface, reversed, note);
-      for(std::size_t t = 0; t < triangles.size(); ++t)  // CGAL's path starts from the soup as read
-        if(reversed[t])
-          std::reverse(triangles[t].begin(), triangles[t].end());
+      Clean_triangle_surface::reverse_marked(triangles, reversed);  // CGAL's path starts from the soup as read
     }
   }
   for(const Triangle& t : triangles)
