@@ -10,9 +10,10 @@ add_executable(test_gaussian_sphere_sampling
   test_persistence.cpp
   test_approximation_stages.cpp
   test_approximation.cpp
-  test_gsa_reading.cpp)
+  test_gsa_reading.cpp
+  test_gsa_measures.cpp)
 gss_program(test_gaussian_sphere_sampling)
-# gsa's reading (examples/Gaussian_sphere_sampling/gsa) is tested here too.
+# gsa's reading and measures (examples/Gaussian_sphere_sampling/gsa) are tested here too.
 target_include_directories(test_gaussian_sphere_sampling PRIVATE
   ${PROJECT_SOURCE_DIR}/examples/Gaussian_sphere_sampling/gsa)
 target_link_libraries(test_gaussian_sphere_sampling PRIVATE Catch2::Catch2)

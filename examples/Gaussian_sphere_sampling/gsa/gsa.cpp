@@ -80,7 +80,8 @@ const char* approximate_help =
   "  --measure        measures the symmetric Hausdorff distance and the mean distance between\n"
   "                   INPUT and OUTPUT (percent of INPUT's bounding-box diagonal), printed and\n"
   "                   written to --stats; without it nothing is measured (it can take longer\n"
-  "                   than the approximation)\n"
+  "                   than the approximation). The Hausdorff distance is one attained, at most\n"
+  "                   1e-4 of the diagonal below the true one, or the bound is printed\n"
   "  --stats F.json   writes counts, level, epsilon, seed, per-iteration vertices, seconds per\n"
   "                   stage, read_seconds, algorithm_seconds (the library call alone),\n"
   "                   write_seconds, measure_seconds (with --measure) and total_seconds\n"
@@ -101,7 +102,7 @@ const char* persistence_help =
 const char* distance_help =
   "gsa distance A B [--quiet]\n"
   "  Prints the symmetric Hausdorff distance and the mean distance between A and B, in\n"
-  "  percent of the diagonal of A's bounding box.\n";
+  "  percent of the diagonal of A's bounding box, as --measure does.\n";
 
 std::size_t level_option(const Arguments& args)
 {
@@ -256,7 +257,7 @@ int approximate(const Arguments& args)
   }
   writing.stop();
 
-  Distances d{0, 0};
+  Distances d{0, 0, 0};
   CGAL::Real_timer measuring;
   if(measure) {
     if(!quiet)
@@ -297,6 +298,7 @@ int approximate(const Arguments& args)
     json << "  \"total_seconds\": " << total.time();
     if(measure)
       json << ",\n  \"hausdorff_percent_of_diagonal\": " << d.hausdorff_percent
+           << ",\n  \"hausdorff_precision_percent_of_diagonal\": " << d.precision_percent
            << ",\n  \"mean_distance_percent_of_diagonal\": " << d.mean_percent;
     json << "\n}\n";
     writing.start();
@@ -314,7 +316,8 @@ int approximate(const Arguments& args)
             << seed << "\n"
             << "iterations: " << reports.size() << "\n";
   if(measure)
-    std::cout << "Hausdorff:  " << d.hausdorff_percent << " % of the diagonal (mean " << d.mean_percent << " %)\n";
+    std::cout << "Hausdorff:  " << d.hausdorff_percent << " % of the diagonal (mean " << d.mean_percent << " %)"
+              << within(d) << "\n";
   std::cout << "time:       " << total.time() << " s (read " << read_seconds << ", algorithm " << algorithm.time()
             << ", write " << writing.time();
   if(measure)
@@ -389,7 +392,7 @@ int distance(const Arguments& args)
   const Mesh a = read_input(args.positional[0], args.has("--quiet"));
   const Mesh b = read_input(args.positional[1], args.has("--quiet"));
   const Distances d = distances(a, b);
-  std::cout << "Hausdorff: " << d.hausdorff_percent << " % of the diagonal of " << args.positional[0] << "\n"
+  std::cout << "Hausdorff: " << d.hausdorff_percent << " % of the diagonal of " << args.positional[0] << within(d) << "\n"
             << "mean:      " << d.mean_percent << " %\n";
   return success;
 }

@@ -18,6 +18,13 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
+#include <sstream>
+#include <string>
+#include <limits>
+#include <optional>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace gsa {
@@ -29,11 +36,81 @@ inline double diagonal(const Mesh& m)
                    CGAL::square(b.zmax() - b.zmin()));
 }
 
-// Mean distance from points sampled uniformly on a to b.
-inline double mean_distance(const Mesh& a, const Mesh& b)
+// Distances from points to the surface b: exact ones by an AABB tree, and
+// the distance to one given face of b, which bounds them from above.
+class Surface_distance
 {
   typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
+
+public:
+  typedef Mesh::Face_index Face;
+
+  explicit Surface_distance(const Mesh& b) : b_(b), tree_(faces(b).first, faces(b).second, b)
+  {
+    tree_.accelerate_distance_queries();
+  }
+
+  // The distance from p to b, and the face of b where it is attained.
+  std::pair<double, Face> nearest(const Point_3& p) const
+  {
+    const auto q = tree_.closest_point_and_primitive(p);
+    return {std::sqrt(CGAL::squared_distance(p, q.first)), q.second};
+  }
+
+  double to_face(const Point_3& p, Face f) const
+  {
+    const Mesh::Halfedge_index h = b_.halfedge(f);
+    const K::Triangle_3 t(b_.point(b_.target(h)), b_.point(b_.target(b_.next(h))),
+                          b_.point(b_.source(h)));
+    return std::sqrt(CGAL::squared_distance(p, t));
+  }
+
+  // The plane through the edge that f and g share and along their mean
+  // normal, oriented towards f: it separates the two faces. Nothing where f and
+  // g share no edge.
+  std::optional<K::Plane_3> separating_plane(Face f, Face g) const
+  {
+    for(auto h : halfedges_around_face(b_.halfedge(f), b_)) {
+      if(b_.face(b_.opposite(h)) != g)
+        continue;
+      const Point_3 &p = b_.point(b_.source(h)), &q = b_.point(b_.target(h));
+      const K::Vector_3 normals = unit_normal(f) + unit_normal(g);
+      const K::Vector_3 towards_f = CGAL::cross_product(normals, q - p);
+      if(!(towards_f.squared_length() > 0))
+        return std::nullopt;
+      return K::Plane_3(p, towards_f);
+    }
+    return std::nullopt;
+  }
+
+private:
+  K::Vector_3 unit_normal(Face f) const
+  {
+    const Mesh::Halfedge_index h = b_.halfedge(f);
+    const K::Vector_3 n = CGAL::normal(b_.point(b_.source(h)), b_.point(b_.target(h)),
+                                       b_.point(b_.target(b_.next(h))));
+    const double l = std::sqrt(n.squared_length());
+    return l > 0 ? n / l : n;
+  }
+
+  const Mesh& b_;
+  Tree tree_;
+};
+
+struct Sampled_distances
+{
+  double mean;
+  double max;  // a lower bound of the Hausdorff distance from a to b
+};
+
+// Distances from points sampled uniformly on a to b. At most 100,000 points:
+// the mean's standard error is then 0.3 % of the distances' spread, and on
+// coplanar meshes a query can read hundreds of boxes of long faces that
+// contain the point (67 microseconds each, a flat grid of 1M faces against
+// its output).
+inline Sampled_distances sampled_distances(const Mesh& a, const Surface_distance& b)
+{
   std::vector<Point_3> samples;
   // Area-weighted sampling never ends on a surface of zero area: its
   // vertices stand for it.
@@ -43,28 +120,303 @@ inline double mean_distance(const Mesh& a, const Mesh& b)
   else
     PMP::sample_triangle_mesh(
       a, std::back_inserter(samples),
-      CGAL::parameters::number_of_points_on_faces((std::max)(std::size_t(20000), std::size_t(num_faces(a))))
+      CGAL::parameters::number_of_points_on_faces(
+        std::clamp(std::size_t(num_faces(a)), std::size_t(20000), std::size_t(100000)))
         .do_sample_vertices(false).do_sample_edges(false));
-  Tree tree(faces(b).first, faces(b).second, b);
-  tree.accelerate_distance_queries();
-  double sum = 0;
-  for(const Point_3& p : samples)
-    sum += std::sqrt(tree.squared_distance(p));
-  return samples.empty() ? 0 : sum / samples.size();
+  double sum = 0, max = 0;
+  for(const Point_3& p : samples) {
+    const double d = b.nearest(p).first;
+    sum += d;
+    max = (std::max)(max, d);
+  }
+  return {samples.empty() ? 0 : sum / samples.size(), max};
 }
+
+struct Distance_bracket
+{
+  double lower, upper;
+};
+
+// The one-sided Hausdorff distance from a to b, max over p in a of d(p, b),
+// bracketed within `error`, or nothing where more than `budget` pieces had
+// to be split. A branch and bound over a's triangles, with three upper bounds
+// of d over a piece of corners c_i:
+// - max_i d(c_i) + longest edge / sqrt(3): d is 1-Lipschitz, and every point
+//   of a triangle is that close to a corner;
+// - max_i d(c_i, f) for one face f of b nearest a corner: the distance to a
+//   triangle is convex, so its maximum over the piece is at a corner;
+// - the same on each side of the plane between two faces f and g of b that
+//   share an edge, where the corners are nearest f or g.
+// The lower bound is the largest distance found, at sampled points, corners
+// and the points the splits make. CGAL's bounded-error Hausdorff distance has
+// the first two: there, a flat output over a flat input splits every piece
+// that crosses an edge of the input down to the error bound, which ran for 50
+// minutes and grew to 12.9 GB on a flat grid of 1M faces. The corners' d are
+// upper bounds of d(c_i, b), exact only where they could raise the lower
+// bound: on coplanar meshes the tree's queries are slow, and the distance to
+// the face nearest a neighbour is then most often zero.
+class One_sided_hausdorff
+{
+  typedef Surface_distance::Face Face;
+  struct Corner
+  {
+    Point_3 p;
+    double d;  // at least d(p, b)
+    Face f;    // d(p, f) = d
+  };
+  typedef std::array<Corner, 3> Piece;
+
+public:
+  One_sided_hausdorff(const Mesh& a, const Surface_distance& b, double lower) : a_(a), b_(b), lower_(lower) {}
+
+  std::optional<Distance_bracket> operator()(double error, std::size_t budget)
+  {
+    error_ = error;
+    if(corners_.empty())
+      bound_corners();
+    double upper = lower_;
+    std::size_t splits = 0;
+    std::vector<Piece> stack;
+    for(auto f : faces(a_)) {
+      const Mesh::Halfedge_index h = a_.halfedge(f);
+      stack.push_back({corners_[std::size_t(a_.source(h))], corners_[std::size_t(a_.target(h))],
+                       corners_[std::size_t(a_.target(a_.next(h)))]});
+      while(!stack.empty()) {
+        const Piece piece = stack.back();
+        stack.pop_back();
+        const double bound = upper_bound(piece);
+        if(bound <= lower_ + error_) {
+          upper = (std::max)(upper, bound);
+          continue;
+        }
+        if(++splits > budget)
+          return std::nullopt;
+        split(piece, stack);
+      }
+    }
+    return Distance_bracket{lower_, (std::max)(upper, lower_)};
+  }
+
+private:
+  // Each vertex bounded by the faces nearest its neighbours already bounded,
+  // where that cannot raise the lower bound; by the tree otherwise.
+  void bound_corners()
+  {
+    corners_.resize(a_.num_vertices());
+    std::vector<bool> done(a_.num_vertices(), false);
+    for(auto v : vertices(a_)) {
+      Corner c{a_.point(v), std::numeric_limits<double>::infinity(), Face()};
+      if(a_.halfedge(v) != Mesh::null_halfedge())
+        for(auto h : halfedges_around_target(a_.halfedge(v), a_))
+          if(done[std::size_t(a_.source(h))])
+            settle_on(c, corners_[std::size_t(a_.source(h))].f);
+      exact_if_needed(c);
+      corners_[std::size_t(v)] = c;
+      done[std::size_t(v)] = true;
+    }
+  }
+
+  void settle_on(Corner& c, Face f) const
+  {
+    const double d = b_.to_face(c.p, f);
+    if(d < c.d) {
+      c.d = d;
+      c.f = f;
+    }
+  }
+
+  // A quarter of the error is left to the corners' bounds.
+  void exact_if_needed(Corner& c)
+  {
+    if(c.d <= lower_ + error_ / 4)
+      return;
+    std::tie(c.d, c.f) = b_.nearest(c.p);
+    lower_ = (std::max)(lower_, c.d);
+  }
+
+  double upper_bound(const Piece& t) const
+  {
+    double corner_max = 0, longest = 0;
+    for(int i = 0; i < 3; ++i) {
+      corner_max = (std::max)(corner_max, t[i].d);
+      longest = (std::max)(longest, CGAL::squared_distance(t[i].p, t[(i + 1) % 3].p));
+    }
+    double bound = corner_max + std::sqrt(longest / 3);
+    for(int i = 0; i < 3; ++i) {
+      double over_face = t[i].d;
+      for(int j = 1; j < 3 && over_face < bound; ++j) {
+        const Corner& c = t[(i + j) % 3];
+        over_face = (std::max)(over_face, c.f == t[i].f ? c.d : b_.to_face(c.p, t[i].f));
+      }
+      bound = (std::min)(bound, over_face);
+    }
+    if(bound > lower_ + error_)
+      bound = (std::min)(bound, over_two_faces(t));
+    return bound;
+  }
+
+  // Where the corners are nearest two faces f and g of b that share an edge:
+  // the piece cut by the plane between them, the part on f's side bounded by
+  // its distance to f at its corners, the other by g. A piece of a flat output
+  // across an edge of a flat input is then bounded by zero.
+  double over_two_faces(const Piece& t) const
+  {
+    const Face f = t[0].f;
+    const Face g = t[1].f != f ? t[1].f : t[2].f;
+    if(g == f || (t[2].f != f && t[2].f != g))
+      return std::numeric_limits<double>::infinity();
+    const std::optional<K::Plane_3> plane = b_.separating_plane(f, g);
+    if(!plane)
+      return std::numeric_limits<double>::infinity();
+    std::array<double, 3> side;
+    for(int i = 0; i < 3; ++i)
+      side[i] = plane->a() * t[i].p.x() + plane->b() * t[i].p.y() + plane->c() * t[i].p.z() + plane->d();
+    double bound = 0;
+    for(int i = 0; i < 3; ++i) {
+      if(side[i] >= 0)
+        bound = (std::max)(bound, b_.to_face(t[i].p, f));
+      if(side[i] <= 0)
+        bound = (std::max)(bound, b_.to_face(t[i].p, g));
+      const int j = (i + 1) % 3;
+      if((side[i] < 0) != (side[j] < 0) && side[i] != side[j]) {
+        const Point_3 x = t[i].p + (t[j].p - t[i].p) * (side[i] / (side[i] - side[j]));
+        bound = (std::max)({bound, b_.to_face(x, f), b_.to_face(x, g)});
+      }
+    }
+    return bound;
+  }
+
+  // Where two corners are nearest faces f and g of b that share an edge, the
+  // piece is cut by the plane between them, each point of the cut bounded by f
+  // on f's side and by g on the other: around a vertex of a flat b, the pieces
+  // then tend to the overlay of a with b's edges and end by convexity, where
+  // halving them goes on down to the error. Elsewhere the longest edge is
+  // halved.
+  void split(const Piece& t, std::vector<Piece>& stack)
+  {
+    // Only where the corners' faces are around one edge or one vertex of b:
+    // cut far from b's edge, the piece would leave slivers along the plane.
+    int adjacent = 0, distinct = 0;
+    for(int i = 0; i < 3; ++i) {
+      const Face f = t[i].f, g = t[(i + 1) % 3].f;
+      if(f != g) {
+        ++distinct;
+        adjacent += b_.separating_plane(f, g) ? 1 : 0;
+      }
+    }
+    if(distinct > 0 && adjacent + 1 >= distinct)
+      for(int i = 0; i < 3; ++i)
+        if(t[i].f != t[(i + 1) % 3].f && cut(t, t[i].f, t[(i + 1) % 3].f, stack))
+          return;
+    halve(t, stack);
+  }
+
+  bool cut(const Piece& t, Face f, Face g, std::vector<Piece>& stack)
+  {
+    const std::optional<K::Plane_3> plane = b_.separating_plane(f, g);
+    if(!plane)
+      return false;
+    const K::Vector_3 n = plane->orthogonal_vector();
+    const double length = std::sqrt(n.squared_length());
+    std::array<double, 3> side;
+    double longest = 0;
+    for(int i = 0; i < 3; ++i) {
+      side[i] = (n * (t[i].p - plane->point())) / length;
+      longest = (std::max)(longest, CGAL::squared_distance(t[i].p, t[(i + 1) % 3].p));
+    }
+    // Only a cut that leaves corners well on both sides: a corner on the plane
+    // would cut again and again.
+    const double tolerance = 1e-9 * std::sqrt(longest);
+    const bool both = (std::max)({side[0], side[1], side[2]}) > tolerance &&
+                      (std::min)({side[0], side[1], side[2]}) < -tolerance;
+    if(!both)
+      return false;
+    std::vector<Corner> on_f, on_g;
+    for(int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      if(side[i] >= 0)
+        on_f.push_back(t[i]);
+      if(side[i] <= 0)
+        on_g.push_back(t[i]);
+      if((side[i] < 0 && side[j] > 0) || (side[i] > 0 && side[j] < 0)) {
+        const Point_3 x = t[i].p + (t[j].p - t[i].p) * (side[i] / (side[i] - side[j]));
+        Corner to_f{x, b_.to_face(x, f), f}, to_g{x, b_.to_face(x, g), g};
+        exact_if_needed(to_f);
+        exact_if_needed(to_g);
+        on_f.push_back(to_f);
+        on_g.push_back(to_g);
+      }
+    }
+    for(const std::vector<Corner>* polygon : {&on_f, &on_g})
+      for(std::size_t k = 1; k + 1 < polygon->size(); ++k)
+        stack.push_back({(*polygon)[0], (*polygon)[k], (*polygon)[k + 1]});
+    return true;
+  }
+
+  void halve(const Piece& t, std::vector<Piece>& stack)
+  {
+    int i = 0;
+    double longest = -1;
+    for(int k = 0; k < 3; ++k) {
+      const double l = CGAL::squared_distance(t[k].p, t[(k + 1) % 3].p);
+      if(l > longest) {
+        longest = l;
+        i = k;
+      }
+    }
+    const Corner& a = t[i];
+    const Corner& b = t[(i + 1) % 3];
+    const Corner& c = t[(i + 2) % 3];
+    Corner m{CGAL::midpoint(a.p, b.p), std::numeric_limits<double>::infinity(), Face()};
+    for(const Corner& n : t)
+      settle_on(m, n.f);
+    exact_if_needed(m);
+    stack.push_back({a, m, c});
+    stack.push_back({m, b, c});
+  }
+
+  const Mesh& a_;
+  const Surface_distance& b_;
+  double lower_, error_ = 0;
+  std::vector<Corner> corners_;
+};
 
 struct Distances
 {
-  double hausdorff_percent;  // symmetric, percent of a's bounding-box diagonal
+  double hausdorff_percent;  // symmetric, percent of a's diagonal: a distance attained, as CGAL's
   double mean_percent;       // mean of the two directions, same unit
+  double precision_percent;  // the true Hausdorff distance is at most this much more
 };
 
+// The symmetric Hausdorff distance to 1e-4 of a's diagonal, the accuracy the
+// benchmarks ask of CGAL's bounded-error Hausdorff distance, coarser by
+// factors of 4 where that would split more than 32 pieces a face (a flat
+// output over a flat input of 1M faces: 4e-4); the mean distance both ways.
 inline Distances distances_as_they_are(const Mesh& a, const Mesh& b)
 {
   const double d = diagonal(a);
-  const double h = PMP::bounded_error_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(a, b, 1e-4 * d);
-  const double mean = 0.5 * (mean_distance(a, b) + mean_distance(b, a));
-  return {100 * h / d, 100 * mean / d};
+  const Surface_distance to_a(a), to_b(b);
+  const Sampled_distances ab = sampled_distances(a, to_b), ba = sampled_distances(b, to_a);
+  One_sided_hausdorff from_a(a, to_b, ab.max), from_b(b, to_a, ba.max);
+  const std::size_t budget = 32 * (num_faces(a) + num_faces(b)) + 100000;
+  std::optional<Distance_bracket> x, y;
+  for(double error = 1e-4 * d; !x; error *= 4)
+    x = from_a(error, budget);
+  for(double error = 1e-4 * d; !y; error *= 4)
+    y = from_b(error, budget);
+  const double lower = (std::max)(x->lower, y->lower), upper = (std::max)(x->upper, y->upper);
+  return {100 * lower / d, 100 * 0.5 * (ab.mean + ba.mean) / d, 100 * (upper - lower) / d};
+}
+
+// What gsa prints after a Hausdorff distance measured more coarsely than to
+// 1e-4 of the diagonal.
+inline std::string within(const Distances& d)
+{
+  if(!(d.precision_percent > 0.01))
+    return std::string();
+  std::ostringstream s;
+  s << ", to within " << std::setprecision(2) << d.precision_percent << " % (finer would take too long)";
+  return s.str();
 }
 
 // The exponent of the power of two that brings a's diagonal between 1/4 and

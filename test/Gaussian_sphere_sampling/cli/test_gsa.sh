@@ -80,6 +80,22 @@ for f in plain.json measured.json; do
   else fail "$f: read $r + algorithm $a + write $w + measure $m do not add up to total $t"; fi
 done
 [ -n "$(seconds measure measured.json)" ] && pass || fail "no measure_seconds with --measure"
+grep -qE '"hausdorff_precision_percent_of_diagonal": [0-9.e-]+' measured.json && pass ||
+  fail "no hausdorff_precision_percent_of_diagonal with --measure"
+
+# a flat output over a flat input measures as zero (CGAL's bounded-error
+# Hausdorff distance took 47 s on this grid of 20,000 faces, 12.9 GB and 50
+# minutes at 1M faces); distance says the same
+awk -v n=100 'BEGIN {
+  printf "OFF\n%d %d 0\n", (n + 1) * (n + 1), 2 * n * n
+  for(j = 0; j <= n; ++j) for(i = 0; i <= n; ++i) printf "%d %d 0\n", i, j
+  for(j = 0; j < n; ++j) for(i = 0; i < n; ++i) {
+    a = j * (n + 1) + i
+    printf "3 %d %d %d\n3 %d %d %d\n", a, a + 1, a + n + 2, a, a + n + 2, a + n + 1 } }' > flat.off
+out=$("$gsa" approximate flat.off flat_out.off --vertices 300 --quiet --measure)
+grep -qE '^Hausdorff: +0 % of the diagonal \(mean 0 %\)$' <<<"$out" && pass || fail "flat grid: '$out'"
+out=$("$gsa" distance flat.off flat_out.off --quiet)
+grep -qE '^Hausdorff: 0 % of the diagonal of flat.off$' <<<"$out" && pass || fail "flat grid distance: '$out'"
 
 # without --iterations, the library's default cap: the same iterations as the
 # library's own example (fandisk at level 4 needs more than 32)
