@@ -166,6 +166,40 @@ class One_sided_hausdorff
   };
   typedef std::array<Corner, 3> Piece;
 
+  // The squared length of t's longest edge, which runs from corner *from.
+  static double longest_edge(const Piece& t, int* from = nullptr)
+  {
+    double longest = -1;
+    for(int i = 0; i < 3; ++i) {
+      const double l = CGAL::squared_distance(t[i].p, t[(i + 1) % 3].p);
+      if(l > longest) {
+        longest = l;
+        if(from)
+          *from = i;
+      }
+    }
+    return longest;
+  }
+
+  // The signed distances of t's corners to the plane, positive on f's side.
+  static std::array<double, 3> sides(const Piece& t, const K::Plane_3& plane)
+  {
+    const K::Vector_3 n = plane.orthogonal_vector();
+    const double length = std::sqrt(n.squared_length());
+    std::array<double, 3> side;
+    for(int i = 0; i < 3; ++i)
+      side[i] = (n * (t[i].p - plane.point())) / length;
+    return side;
+  }
+
+  // Where the edge from corner i to corner j crosses the plane, or nothing.
+  static std::optional<Point_3> crossing(const Piece& t, const std::array<double, 3>& side, int i, int j)
+  {
+    if(!((side[i] < 0 && side[j] > 0) || (side[i] > 0 && side[j] < 0)))
+      return std::nullopt;
+    return t[i].p + (t[j].p - t[i].p) * (side[i] / (side[i] - side[j]));
+  }
+
 public:
   One_sided_hausdorff(const Mesh& a, const Surface_distance& b, double lower) : a_(a), b_(b), lower_(lower) {}
 
@@ -236,12 +270,8 @@ private:
 
   double upper_bound(const Piece& t) const
   {
-    double corner_max = 0, longest = 0;
-    for(int i = 0; i < 3; ++i) {
-      corner_max = (std::max)(corner_max, t[i].d);
-      longest = (std::max)(longest, CGAL::squared_distance(t[i].p, t[(i + 1) % 3].p));
-    }
-    double bound = corner_max + std::sqrt(longest / 3);
+    const double corner_max = (std::max)({t[0].d, t[1].d, t[2].d});
+    double bound = corner_max + std::sqrt(longest_edge(t) / 3);
     for(int i = 0; i < 3; ++i) {
       double over_face = t[i].d;
       for(int j = 1; j < 3 && over_face < bound; ++j) {
@@ -268,20 +298,15 @@ private:
     const std::optional<K::Plane_3> plane = b_.separating_plane(f, g);
     if(!plane)
       return std::numeric_limits<double>::infinity();
-    std::array<double, 3> side;
-    for(int i = 0; i < 3; ++i)
-      side[i] = plane->a() * t[i].p.x() + plane->b() * t[i].p.y() + plane->c() * t[i].p.z() + plane->d();
+    const std::array<double, 3> side = sides(t, *plane);
     double bound = 0;
     for(int i = 0; i < 3; ++i) {
       if(side[i] >= 0)
         bound = (std::max)(bound, b_.to_face(t[i].p, f));
       if(side[i] <= 0)
         bound = (std::max)(bound, b_.to_face(t[i].p, g));
-      const int j = (i + 1) % 3;
-      if((side[i] < 0) != (side[j] < 0) && side[i] != side[j]) {
-        const Point_3 x = t[i].p + (t[j].p - t[i].p) * (side[i] / (side[i] - side[j]));
-        bound = (std::max)({bound, b_.to_face(x, f), b_.to_face(x, g)});
-      }
+      if(const std::optional<Point_3> x = crossing(t, side, i, (i + 1) % 3))
+        bound = (std::max)({bound, b_.to_face(*x, f), b_.to_face(*x, g)});
     }
     return bound;
   }
@@ -316,31 +341,22 @@ private:
     const std::optional<K::Plane_3> plane = b_.separating_plane(f, g);
     if(!plane)
       return false;
-    const K::Vector_3 n = plane->orthogonal_vector();
-    const double length = std::sqrt(n.squared_length());
-    std::array<double, 3> side;
-    double longest = 0;
-    for(int i = 0; i < 3; ++i) {
-      side[i] = (n * (t[i].p - plane->point())) / length;
-      longest = (std::max)(longest, CGAL::squared_distance(t[i].p, t[(i + 1) % 3].p));
-    }
+    const std::array<double, 3> side = sides(t, *plane);
     // Only a cut that leaves corners well on both sides: a corner on the plane
     // would cut again and again.
-    const double tolerance = 1e-9 * std::sqrt(longest);
+    const double tolerance = 1e-9 * std::sqrt(longest_edge(t));
     const bool both = (std::max)({side[0], side[1], side[2]}) > tolerance &&
                       (std::min)({side[0], side[1], side[2]}) < -tolerance;
     if(!both)
       return false;
     std::vector<Corner> on_f, on_g;
     for(int i = 0; i < 3; ++i) {
-      const int j = (i + 1) % 3;
       if(side[i] >= 0)
         on_f.push_back(t[i]);
       if(side[i] <= 0)
         on_g.push_back(t[i]);
-      if((side[i] < 0 && side[j] > 0) || (side[i] > 0 && side[j] < 0)) {
-        const Point_3 x = t[i].p + (t[j].p - t[i].p) * (side[i] / (side[i] - side[j]));
-        Corner to_f{x, b_.to_face(x, f), f}, to_g{x, b_.to_face(x, g), g};
+      if(const std::optional<Point_3> x = crossing(t, side, i, (i + 1) % 3)) {
+        Corner to_f{*x, b_.to_face(*x, f), f}, to_g{*x, b_.to_face(*x, g), g};
         exact_if_needed(to_f);
         exact_if_needed(to_g);
         on_f.push_back(to_f);
@@ -356,14 +372,7 @@ private:
   void halve(const Piece& t, std::vector<Piece>& stack)
   {
     int i = 0;
-    double longest = -1;
-    for(int k = 0; k < 3; ++k) {
-      const double l = CGAL::squared_distance(t[k].p, t[(k + 1) % 3].p);
-      if(l > longest) {
-        longest = l;
-        i = k;
-      }
-    }
+    longest_edge(t, &i);
     const Corner& a = t[i];
     const Corner& b = t[(i + 1) % 3];
     const Corner& c = t[(i + 2) % 3];
@@ -446,10 +455,11 @@ inline Mesh scaled(const Mesh& m, int k)
 }
 
 // Percents of a's diagonal, which do not depend on the unit: measured in one
-// where the meshes are neither very large nor very small. CGAL's measures
-// take squared areas, which overflow or underflow beyond about 1e77 and below
-// 1e-77: a mesh of coordinates of 1e81 crashed them, and at 1e60 the
-// Hausdorff distance came out three times too large.
+// where the meshes are neither very large nor very small. The sampling takes
+// squared areas, the distances squared lengths, which overflow or underflow
+// beyond about 1e77 and below 1e-77: a mesh of coordinates of 1e81 crashed
+// CGAL's measures, and at 1e60 its Hausdorff distance came out three times
+// too large.
 inline Distances distances(const Mesh& a, const Mesh& b)
 {
   const int k = unit_exponent(a);
