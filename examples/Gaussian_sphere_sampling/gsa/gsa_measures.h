@@ -321,27 +321,27 @@ private:
   {
     // Only where the corners' faces are around one edge or one vertex of b:
     // cut far from b's edge, the piece would leave slivers along the plane.
+    std::array<std::optional<K::Plane_3>, 3> planes;  // between corners i and i + 1
     int adjacent = 0, distinct = 0;
     for(int i = 0; i < 3; ++i) {
       const Face f = t[i].f, g = t[(i + 1) % 3].f;
       if(f != g) {
         ++distinct;
-        adjacent += b_.separating_plane(f, g) ? 1 : 0;
+        planes[i] = b_.separating_plane(f, g);
+        adjacent += planes[i] ? 1 : 0;
       }
     }
     if(distinct > 0 && adjacent + 1 >= distinct)
       for(int i = 0; i < 3; ++i)
-        if(t[i].f != t[(i + 1) % 3].f && cut(t, t[i].f, t[(i + 1) % 3].f, stack))
+        if(planes[i] && cut(t, t[i].f, t[(i + 1) % 3].f, *planes[i], stack))
           return;
     halve(t, stack);
   }
 
-  bool cut(const Piece& t, Face f, Face g, std::vector<Piece>& stack)
+  // Cuts t by the plane between f and g, oriented towards f.
+  bool cut(const Piece& t, Face f, Face g, const K::Plane_3& plane, std::vector<Piece>& stack)
   {
-    const std::optional<K::Plane_3> plane = b_.separating_plane(f, g);
-    if(!plane)
-      return false;
-    const std::array<double, 3> side = sides(t, *plane);
+    const std::array<double, 3> side = sides(t, plane);
     // Only a cut that leaves corners well on both sides: a corner on the plane
     // would cut again and again.
     const double tolerance = 1e-9 * std::sqrt(longest_edge(t));
