@@ -9,9 +9,9 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/IO/Color.h>
+#include <CGAL/Random.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
-#include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <algorithm>
@@ -104,6 +104,45 @@ struct Sampled_distances
   double max;  // a lower bound of the Hausdorff distance from a to b
 };
 
+// Points uniformly distributed on m's area, n of them, the same at every run:
+// CGAL 5.5's sample_triangle_mesh() draws the point in each triangle from its
+// default generator, seeded by the time, whatever seed it is given, and the
+// samples' largest distance is a lower bound of the Hausdorff distance, so
+// that the same meshes measured twice differed in the fourth digit. Where the
+// area is zero, the vertices stand for it.
+inline std::vector<Point_3> uniform_samples(const Mesh& m, std::size_t n)
+{
+  std::vector<Mesh::Face_index> ids;
+  std::vector<double> cumulated;  // areas
+  double total = 0;
+  for(auto f : faces(m)) {
+    total += PMP::face_area(f, m);
+    ids.push_back(f);
+    cumulated.push_back(total);
+  }
+  std::vector<Point_3> samples;
+  if(!(total > 0)) {
+    for(auto v : vertices(m))
+      samples.push_back(m.point(v));
+    return samples;
+  }
+  CGAL::Random random(0);
+  samples.reserve(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    const auto k = std::upper_bound(cumulated.begin(), cumulated.end(), random.get_double(0, total)) -
+                   cumulated.begin();
+    const Mesh::Halfedge_index h = m.halfedge(ids[std::min<std::size_t>(k, ids.size() - 1)]);
+    const Point_3 &p = m.point(m.source(h)), &q = m.point(m.target(h)), &r = m.point(m.target(m.next(h)));
+    double u = random.get_double(), v = random.get_double();
+    if(u + v > 1) {  // the other half of the parallelogram, folded back
+      u = 1 - u;
+      v = 1 - v;
+    }
+    samples.push_back(p + (q - p) * u + (r - p) * v);
+  }
+  return samples;
+}
+
 // Distances from points sampled uniformly on a to b. At most 100,000 points:
 // the mean's standard error is then 0.3 % of the distances' spread, and on
 // coplanar meshes a query can read hundreds of boxes of long faces that
@@ -111,18 +150,8 @@ struct Sampled_distances
 // its output).
 inline Sampled_distances sampled_distances(const Mesh& a, const Surface_distance& b)
 {
-  std::vector<Point_3> samples;
-  // Area-weighted sampling never ends on a surface of zero area: its
-  // vertices stand for it.
-  if(!(PMP::area(a) > 0))
-    for(auto v : vertices(a))
-      samples.push_back(a.point(v));
-  else
-    PMP::sample_triangle_mesh(
-      a, std::back_inserter(samples),
-      CGAL::parameters::number_of_points_on_faces(
-        std::clamp(std::size_t(num_faces(a)), std::size_t(20000), std::size_t(100000)))
-        .do_sample_vertices(false).do_sample_edges(false));
+  const std::vector<Point_3> samples =
+    uniform_samples(a, std::clamp(std::size_t(num_faces(a)), std::size_t(20000), std::size_t(100000)));
   double sum = 0, max = 0;
   for(const Point_3& p : samples) {
     const double d = b.nearest(p).first;
