@@ -84,6 +84,41 @@ public:
     return std::nullopt;
   }
 
+  // Where f and g share a vertex and no edge: the face next to f across one
+  // of its edges at that vertex, on the shorter way around it to g (at most
+  // `most` faces). Nothing otherwise.
+  std::optional<Face> toward(Face f, Face g, int most = 32) const
+  {
+    for(auto h : halfedges_around_face(b_.halfedge(f), b_)) {
+      const Mesh::Vertex_index v = b_.target(h);
+      // around v both ways from f: first across f's edge h, then across the other one
+      const Mesh::Halfedge_index ways[2] = {b_.opposite(h), b_.opposite(b_.next(h))};
+      bool shares = false;
+      for(auto k : halfedges_around_target(b_.halfedge(v), b_))
+        shares = shares || b_.face(k) == g;
+      if(!shares)
+        continue;
+      std::optional<Face> best;
+      int fewest = most + 1;
+      for(int way = 0; way < 2; ++way) {
+        Mesh::Halfedge_index k = ways[way];
+        for(int steps = 1; steps <= most && !b_.is_border(k); ++steps) {
+          if(b_.face(k) == g) {
+            if(steps < fewest) {
+              fewest = steps;
+              best = b_.face(ways[way]);
+            }
+            break;
+          }
+          // the next face around v: across the other edge of k's face at v
+          k = way == 0 ? b_.opposite(b_.prev(k)) : b_.opposite(b_.next(k));
+        }
+      }
+      return best;
+    }
+    return std::nullopt;
+  }
+
 private:
   K::Vector_3 unit_normal(Face f) const
   {
@@ -238,7 +273,8 @@ public:
     if(corners_.empty())
       bound_corners();
     double upper = lower_;
-    std::size_t splits = 0;
+    std::size_t& splits = splits_;
+    splits = 0;
     std::vector<Piece> stack;
     for(auto f : faces(a_)) {
       const Mesh::Halfedge_index h = a_.halfedge(f);
@@ -259,6 +295,9 @@ public:
     }
     return Distance_bracket{lower_, (std::max)(upper, lower_)};
   }
+
+  // The pieces split by the last call.
+  std::size_t splits() const { return splits_; }
 
 private:
   // Each vertex bounded by the faces nearest its neighbours already bounded,
@@ -364,6 +403,19 @@ private:
       for(int i = 0; i < 3; ++i)
         if(planes[i] && cut(t, t[i].f, t[(i + 1) % 3].f, *planes[i], stack))
           return;
+    // Corners nearest two faces that share only a vertex: the cut along the
+    // edge of the first towards the other, one face nearer the overlay (on a
+    // flat grid of 1M faces, the halving around b's vertices split about 30
+    // pieces each and needed a coarser bound).
+    for(int i = 0; i < 3; ++i) {
+      const Face f = t[i].f, g = t[(i + 1) % 3].f;
+      if(f == g || planes[i])
+        continue;
+      if(const std::optional<Face> h = b_.toward(f, g))
+        if(const std::optional<K::Plane_3> plane = b_.separating_plane(f, *h))
+          if(cut(t, f, *h, *plane, stack))
+            return;
+    }
     halve(t, stack);
   }
 
@@ -416,6 +468,7 @@ private:
   const Mesh& a_;
   const Surface_distance& b_;
   double lower_, error_ = 0;
+  std::size_t splits_ = 0;
   std::vector<Corner> corners_;
 };
 
