@@ -154,10 +154,11 @@ int approximate(const Arguments& args)
   // Checked here, before any work; used only when given (see below).
   const std::size_t iterations = std::size_t(args.integer("--iterations", 0, 1, 1000));
   const unsigned seed = seed_option(args);
-  const double min_removed = args.has("--min-removed") ? args.number("--min-removed", -1, 1)
+  const std::string fraction = "a fraction from 0 to below 1";
+  const double min_removed = args.has("--min-removed") ? args.number("--min-removed", -1, 1, fraction)
                                                        : GSS::internal::default_min_removed_fraction;
   if(!(min_removed >= 0 && min_removed < 1))
-    throw Usage_error("--min-removed takes a fraction from 0 to below 1, not '" + args.text("--min-removed") + "'");
+    throw Usage_error("--min-removed takes " + fraction + ", not '" + args.text("--min-removed") + "'");
   const long threads = args.integer("--threads", 1, 1, 256);
   const std::size_t target = std::size_t(args.integer("--vertices", 0, 3, LONG_MAX));
   const double max_error = args.has("--max-error") ? args.number("--max-error", 0, HUGE_VAL) : 0;

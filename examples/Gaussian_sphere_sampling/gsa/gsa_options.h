@@ -5,9 +5,11 @@
 #define GSA_OPTIONS_H
 
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -66,20 +68,32 @@ public:
     errno = 0;
     const long v = std::strtol(s.c_str(), &end, 10);
     if(s.empty() || *end != '\0' || errno != 0 || v < lo || v > hi)
-      throw Usage_error(flag + " takes an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
+      throw Usage_error(flag + " takes an integer " +
+                        (hi == LONG_MAX ? "of at least " + std::to_string(lo)
+                                        : "from " + std::to_string(lo) + " to " + std::to_string(hi)) +
                         ", not '" + s + "'");
     return v;
   }
 
-  // A number in (lo, hi].
-  double number(const std::string& flag, double lo, double hi) const
+  // A number in (lo, hi]; `expected` says which, in the error message (by
+  // default "a number greater than lo and at most hi").
+  double number(const std::string& flag, double lo, double hi, const std::string& expected = std::string()) const
   {
     const std::string& s = flags.at(flag);
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
-    if(s.empty() || *end != '\0' || !std::isfinite(v) || !(v > lo) || v > hi)
-      throw Usage_error(flag + " takes a number greater than " + std::to_string(lo) + " and at most " +
-                        std::to_string(hi) + ", not '" + s + "'");
+    if(s.empty() || *end != '\0' || !std::isfinite(v) || !(v > lo) || v > hi) {
+      auto text = [](double x) {
+        std::ostringstream out;
+        out << x;
+        return out.str();
+      };
+      throw Usage_error(flag + " takes " +
+                        (!expected.empty() ? expected
+                                           : "a number greater than " + text(lo) +
+                                               (std::isfinite(hi) ? " and at most " + text(hi) : std::string())) +
+                        ", not '" + s + "'");
+    }
     return v;
   }
 

@@ -283,6 +283,8 @@ grep -q "iteration cap" conv.err && fail "a notice although the vertex set conve
 grep -q '"converged": true' conv.json && pass || fail "--stats does not say the vertex set converged"
 expect 1 "--min-removed" o.off -- "$gsa" approximate in.off o.off --min-removed 1
 expect 1 "--min-removed" o.off -- "$gsa" approximate in.off o.off --min-removed -0.5
+# A flag's message says what it takes as the flag's own rule, in plain numbers.
+expect 1 "^gsa: error: --min-removed takes a fraction from 0 to below 1, not 'abc'$" o.off -- "$gsa" approximate in.off o.off --min-removed abc
 ok "$gsa" approximate in.off min0.off --level 2 --min-removed 0 --quiet
 ok "$gsa" approximate "$data/triceratops.off" merged.off --level 1 --merge-single-faces --quiet
 ok "$gsa" approximate "$data/triceratops.off" plain.off --level 1 --quiet
@@ -303,7 +305,9 @@ grep -q "its vertices were released" v20.err && pass || fail "no notice when the
 grep -q '"skeleton_released": true' v20.json && pass || fail "--stats does not say the skeleton was released"
 ok "$gsa" approximate in.off err.off --max-error 0.01 --quiet
 expect 1 "--vertices" o.off -- "$gsa" approximate in.off o.off --vertices 2
-expect 1 "--max-error" o.off -- "$gsa" approximate in.off o.off --max-error -1
+expect 1 "^gsa: error: --max-error takes a number greater than 0, not '-1'$" o.off -- "$gsa" approximate in.off o.off --max-error -1
+expect 1 "^gsa: error: --max-angle takes a number greater than 0 and at most 90, not '100'$" o.off -- "$gsa" approximate in.off o.off --max-angle 100
+expect 1 "^gsa: error: --vertices takes an integer of at least 3, not '0'$" o.off -- "$gsa" approximate in.off o.off --vertices 0
 
 # --- the unit does not matter: the mesh scaled by 2^270 and 2^-270 (about
 # 1e81 and 1e-81; exact in doubles, as awk doubles 270 times) gives the same
