@@ -273,8 +273,7 @@ public:
     if(corners_.empty())
       bound_corners();
     double upper = lower_;
-    std::size_t& splits = splits_;
-    splits = 0;
+    splits_ = 0;
     std::vector<Piece> stack;
     for(auto f : faces(a_)) {
       const Mesh::Halfedge_index h = a_.halfedge(f);
@@ -288,7 +287,7 @@ public:
           upper = (std::max)(upper, bound);
           continue;
         }
-        if(++splits > budget)
+        if(++splits_ > budget)
           return std::nullopt;
         split(piece, stack);
       }
