@@ -11,12 +11,19 @@ add_executable(test_gaussian_sphere_sampling
   test_approximation_stages.cpp
   test_approximation.cpp
   test_gsa_reading.cpp
-  test_gsa_measures.cpp)
+  test_gsa_measures.cpp
+  test_openmesh.cpp)
 gss_program(test_gaussian_sphere_sampling)
 # gsa's reading and measures (examples/Gaussian_sphere_sampling/gsa) are tested here too.
 target_include_directories(test_gaussian_sphere_sampling PRIVATE
   ${PROJECT_SOURCE_DIR}/examples/Gaussian_sphere_sampling/gsa)
-target_link_libraries(test_gaussian_sphere_sampling PRIVATE Catch2::Catch2)
+# OpenMesh through CGAL's graph adaptors (test_openmesh.cpp): OpenMesh's own
+# package config, not CGAL's FindOpenMesh module.
+find_package(OpenMesh CONFIG REQUIRED)
+target_link_libraries(test_gaussian_sphere_sampling PRIVATE Catch2::Catch2 OpenMeshCore)
+# With CGAL's and the package's assertions, whatever the build type: a user's
+# debug build has them, and a Release build of the tests would never run them.
+target_compile_options(test_gaussian_sphere_sampling PRIVATE -UNDEBUG)
 catch_discover_tests(test_gaussian_sphere_sampling)
 
 # The installed package, found by another project with find_package: with CGAL

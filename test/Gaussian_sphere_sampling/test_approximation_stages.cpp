@@ -428,8 +428,9 @@ TEST_CASE("Input surface: a face across a thin part points against the other she
 TEST_CASE("Overlapping boxes: each pair that meets once, slivers and touching boxes too", "[stages][self_intersection]")
 {
   CGAL::Random rng(11);
-  // Coordinates on a coarse lattice, so that many boxes touch exactly.
-  auto coordinate = [&](double range) { return 0.25 * double(rng.get_int(0, int(4 * range))); };
+  // Coordinates on a coarse lattice, so that many boxes touch exactly: 0 to
+  // `range` in quarters (get_int's upper bound is excluded).
+  auto coordinate = [&](double range) { return 0.25 * double(rng.get_int(0, int(4 * range) + 1)); };
   auto random_box = [&](double size) {
     const double x = coordinate(20), y = coordinate(20), z = coordinate(20);
     return CGAL::Bbox_3(x, y, z, x + coordinate(size), y + coordinate(size), z + coordinate(size));
@@ -488,8 +489,16 @@ TEST_CASE("Self-intersection test: the pairs with a changed face that PMP finds"
     if(i % 4 != 0)  // the others' crossings are the input's, as far as the test knows
       w.for_each_corner_around(v, [&](GSS::internal::Index c) { changed[GSS::internal::face_of(c)] = 1; });
   }
-  for(GSS::internal::Index f = 3; f < w.number_of_faces(); f += 97)
+  // At most one removed face at each vertex, so that the live faces are a
+  // polygon mesh (polygon_soup_to_polygon_mesh()'s precondition below).
+  std::vector<char> lost_a_face(w.number_of_vertices(), 0);
+  for(GSS::internal::Index f = 3; f < w.number_of_faces(); f += 97) {
+    const GSS::internal::Index* c = &w.corner_vertex[3 * f];
+    if(lost_a_face[c[0]] || lost_a_face[c[1]] || lost_a_face[c[2]])
+      continue;
     w.face_removed[f] = 1;
+    lost_a_face[c[0]] = lost_a_face[c[1]] = lost_a_face[c[2]] = 1;
+  }
 
   // The live faces as a soup (face i of the soup is live face live[i]),
   // whose intersecting pairs PMP gives.

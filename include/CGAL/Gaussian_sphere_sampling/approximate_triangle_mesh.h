@@ -627,10 +627,9 @@ the result into `output`, which is cleared first.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
 \tparam TriangleMesh a model of `FaceListGraph`
-\tparam OutputMesh a model of `MutableFaceGraph` with an internal vertex point
-property map, which receives the points of the output vertices (converted to
-its point type by `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()`)
+\tparam OutputMesh a model of `MutableFaceGraph`
 \tparam NamedParameters a sequence of <a href="https://doc.cgal.org/latest/BGL/group__bgl__namedparameters.html">Named Parameters</a>
+\tparam NamedParametersOut a sequence of <a href="https://doc.cgal.org/latest/BGL/group__bgl__namedparameters.html">Named Parameters</a>
 
 \param tm the input triangle mesh, as for `approximate_triangle_mesh()`
 \param output the mesh that receives the approximation; it may not be `tm`
@@ -640,6 +639,20 @@ its point type by `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()
 `random_seed`, `visitor`, `verbose_level`,
 `vertex_point_map` and `geom_traits`, with the same meanings and defaults
 (`anchors`, `triangles` and `anchor_vertices` are ignored)
+\param np_out an optional sequence of named parameters among the ones listed below
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{vertex_point_map}
+    \cgalParamDescription{a property map that receives the points of the vertices of `output`}
+    \cgalParamType{a model of `WritablePropertyMap` with `boost::graph_traits<OutputMesh>::%vertex_descriptor`
+                   as key type and a point type that the input's points convert to as value type}
+    \cgalParamDefault{`boost::get(CGAL::vertex_point, output)`}
+    \cgalParamExtra{The points are the input's, and written exactly where the map stores them in
+                    the same precision. CGAL 5.5's default map of an OpenMesh mesh does not: it
+                    rounds each coordinate to `float`, whatever the mesh's point type; give a map
+                    that writes the mesh's own point type to keep the coordinates.}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
 
 \returns `true` if `output` is a valid, 2-manifold, oriented triangle mesh with
 no non-manifold vertex.
@@ -653,9 +666,11 @@ That of `approximate_triangle_mesh()`, plus a copy of the output.
 template <typename ConcurrencyTag = CGAL::Sequential_tag,
           typename TriangleMesh,
           typename OutputMesh,
-          typename CGAL_NP_TEMPLATE_PARAMETERS>
+          typename CGAL_NP_TEMPLATE_PARAMETERS,
+          typename CGAL_NP_TEMPLATE_PARAMETERS_1>
 bool approximate_triangle_mesh_into(const TriangleMesh& tm, OutputMesh& output,
-                                    const CGAL_NP_CLASS& np = parameters::default_values())
+                                    const CGAL_NP_CLASS& np = parameters::default_values(),
+                                    const CGAL_NP_CLASS_1& np_out = parameters::default_values())
 {
   const auto a = internal::approximate<ConcurrencyTag>(tm, np);
   const auto& w = a.mesh;
@@ -664,7 +679,8 @@ bool approximate_triangle_mesh_into(const TriangleMesh& tm, OutputMesh& output,
   for(std::size_t f = 0; f < triangles.size(); ++f)
     triangles[f] = {{w.corner_vertex[3 * f], w.corner_vertex[3 * f + 1], w.corner_vertex[3 * f + 2]}};
   clear(output);
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, output);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, output,
+                                                              parameters::default_values(), np_out);
   return internal::is_valid_approximation(a);
 }
 

@@ -77,7 +77,10 @@ struct Feature_graph
   // `starts` that is not yet visited, the cycle being its corners in order
   // (counterclockwise around the partition). A corner is visited when
   // visited[c] == stamp, so that rounds reuse the array with a new stamp
-  // instead of clearing it.
+  // instead of clearing it. f may remove feature edges (clean_feature_graph.h):
+  // the cycles walked after are those of the graph as it is then, and one of
+  // them may go through corners of a cycle walked before, whose partition it
+  // was merged with.
   template <typename Starts, typename Visited, typename F>
   void for_each_boundary_cycle(const Starts& starts, Visited& visited, typename Visited::value_type stamp,
                                const F& f) const
@@ -89,7 +92,6 @@ struct Feature_graph
       cycle.clear();
       Index c = s;
       do {
-        CGAL_assertion(visited[c] != stamp);
         visited[c] = stamp;
         cycle.push_back(c);
         c = next_on_boundary(c);

@@ -173,10 +173,11 @@ struct Working_mesh
       const Index to = new_corner[c];
       if(to == nil)
         continue;
+      // (read before the entry is written: `to` may be c)
+      CGAL_assertion(opposite[c] == nil || new_corner[opposite[c]] != nil);
       corner_vertex[to] = new_vertex[corner_vertex[c]];
       opposite[to] = opposite[c] == nil ? nil : new_corner[opposite[c]];
       feature[to] = feature[c];
-      CGAL_assertion(opposite[c] == nil || new_corner[opposite[c]] != nil);
     }
     for(std::size_t f = 0; f < face_removed.size(); ++f)
       if(!face_removed[f])

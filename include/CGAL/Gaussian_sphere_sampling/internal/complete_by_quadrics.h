@@ -678,7 +678,6 @@ Completion_statistics collapse_without_new_intersections(Working_mesh<Point>& m,
                                                          const Completion_settings& settings,
                                                          const Input_surface<Point>* surface)
 {
-  CGAL::Real_timer timer;
   Collapse_bounds bounds;
   bounds.max_reference_deviation_degrees = settings.max_normal_degrees;
   Completion_statistics stats;
@@ -695,7 +694,7 @@ Completion_statistics collapse_without_new_intersections(Working_mesh<Point>& m,
   const std::size_t rounds = contract_without_new_intersections<ConcurrencyTag>(
     m, locked, bounds, surface,
     [&](Collapse_engine<Point>& engine) {
-      timer.reset();
+      CGAL::Real_timer timer;  // a new one each round: start() on a running timer is a precondition violation
       timer.start();
       // m is the input here, as at each redo: its quadrics are computed
       // again rather than copied, a copy as slow as the computation.
