@@ -92,6 +92,8 @@ struct Feature_graph
       cycle.clear();
       Index c = s;
       do {
+        // next_on_boundary() permutes the feature corners: the walk comes back to s
+        CGAL_assertion(cycle.size() < mesh.corner_vertex.size());
         visited[c] = stamp;
         cycle.push_back(c);
         c = next_on_boundary(c);
