@@ -87,10 +87,10 @@ TEST_CASE("gsa measures a flat output over a flat input as zero", "[gsa_measures
     // The pieces are cut along the grid's edges, around its vertices too:
     // halving them where their corners are nearest faces that share only a
     // vertex split 9.5 pieces a face of the grid towards the output and 21.6
-    // the other way (10.4 and 1.1 with the cuts).
+    // the other way (1.1 and 10.4 with the cuts).
     const double error = 1e-4 * gsa::diagonal(mesh);
-    const gsa::Surface_distance to_mesh_(mesh), to_out(out);
-    gsa::One_sided_hausdorff from_mesh(mesh, to_out, 0), from_out(out, to_mesh_, 0);
+    const gsa::Surface_distance to_grid(mesh), to_out(out);
+    gsa::One_sided_hausdorff from_mesh(mesh, to_out, 0), from_out(out, to_grid, 0);
     const auto x = from_mesh(error, std::size_t(-1)), y = from_out(error, std::size_t(-1));
     REQUIRE(x);
     REQUIRE(y);

@@ -85,30 +85,35 @@ std::pair<Point_3, Point_3> end_points(const Mesh& m, typename boost::graph_trai
   return {p, q};
 }
 
+// A value by edge, keyed by the edge's end points.
+typedef std::map<std::pair<Point_3, Point_3>, double> Edge_values;
+
 template <typename Mesh>
-std::map<std::pair<Point_3, Point_3>, double> edge_values(const Mesh& m, bool persistence)
+Edge_values feature_flags(const Mesh& m)
 {
-  typedef typename boost::graph_traits<Mesh>::edge_descriptor edge_descriptor;
-  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
-  std::map<std::pair<Point_3, Point_3>, double> values;
-  if(persistence) {
-    auto edge_map = get(CGAL::dynamic_edge_property_t<double>(), m);
-    auto vertex_map = get(CGAL::dynamic_vertex_property_t<double>(), m);
-    GSS::compute_feature_persistence(m, edge_map, vertex_map, params::number_of_iterations(20).random_seed(3));
-    for(edge_descriptor e : edges(m))
-      values[end_points(m, e)] = get(edge_map, e);
-    double vertex_sum = 0;
-    for(vertex_descriptor v : vertices(m))
-      vertex_sum += get(vertex_map, v);
-    values[{Point_3(0, 0, 0), Point_3(0, 0, 0)}] = vertex_sum;  // the vertices' too, as one value
-    return values;
-  }
   auto feature = get(CGAL::dynamic_edge_property_t<bool>(), m);
   const std::size_t count = GSS::detect_feature_edges(m, feature, params::gauss_sphere_level(2).random_seed(7));
   REQUIRE(count > 0);
-  for(edge_descriptor e : edges(m))
+  Edge_values values;
+  for(auto e : edges(m))
     values[end_points(m, e)] = get(feature, e) ? 1 : 0;
   return values;
+}
+
+// The edges' persistence, and the vertices' summed.
+template <typename Mesh>
+std::pair<Edge_values, double> persistence(const Mesh& m)
+{
+  auto edge_map = get(CGAL::dynamic_edge_property_t<double>(), m);
+  auto vertex_map = get(CGAL::dynamic_vertex_property_t<double>(), m);
+  GSS::compute_feature_persistence(m, edge_map, vertex_map, params::number_of_iterations(20).random_seed(3));
+  Edge_values values;
+  for(auto e : edges(m))
+    values[end_points(m, e)] = get(edge_map, e);
+  double vertex_sum = 0;
+  for(auto v : vertices(m))
+    vertex_sum += get(vertex_map, v);
+  return {values, vertex_sum};
 }
 
 } // namespace
@@ -117,10 +122,16 @@ TEST_CASE("OpenMesh: the same feature edges and persistence as a Surface_mesh", 
 {
   const Surface_mesh sm = read_data_mesh<Surface_mesh>("fandisk.off");
   const Open_mesh om = to_open_mesh(sm);
-  for(const bool persistence : {false, true}) {
-    INFO((persistence ? "persistence" : "feature edges"));
-    const auto a = edge_values(sm, persistence), b = edge_values(om, persistence);
-    REQUIRE(a.size() == num_edges(sm) + (persistence ? 1 : 0));
+  {
+    INFO("feature edges");
+    const Edge_values a = feature_flags(sm), b = feature_flags(om);
+    REQUIRE(a.size() == num_edges(sm));
+    CHECK(a == b);
+  }
+  {
+    INFO("persistence");
+    const auto a = persistence(sm), b = persistence(om);
+    REQUIRE(a.first.size() == num_edges(sm));
     CHECK(a == b);
   }
 }

@@ -19,10 +19,10 @@
 #include <cmath>
 #include <cstdint>
 #include <iomanip>
-#include <sstream>
-#include <string>
 #include <limits>
 #include <optional>
+#include <sstream>
+#include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -489,12 +489,14 @@ inline Distances distances_as_they_are(const Mesh& a, const Mesh& b)
   const Sampled_distances ab = sampled_distances(a, to_b), ba = sampled_distances(b, to_a);
   One_sided_hausdorff from_a(a, to_b, ab.max), from_b(b, to_a, ba.max);
   const std::size_t budget = 32 * (num_faces(a) + num_faces(b)) + 100000;
-  std::optional<Distance_bracket> x, y;
-  for(double error = 1e-4 * d; !x; error *= 4)
-    x = from_a(error, budget);
-  for(double error = 1e-4 * d; !y; error *= 4)
-    y = from_b(error, budget);
-  const double lower = (std::max)(x->lower, y->lower), upper = (std::max)(x->upper, y->upper);
+  auto bracket = [&](One_sided_hausdorff& one_way) {
+    std::optional<Distance_bracket> r;
+    for(double error = 1e-4 * d; !r; error *= 4)
+      r = one_way(error, budget);
+    return *r;
+  };
+  const Distance_bracket x = bracket(from_a), y = bracket(from_b);
+  const double lower = (std::max)(x.lower, y.lower), upper = (std::max)(x.upper, y.upper);
   return {100 * lower / d, 100 * 0.5 * (ab.mean + ba.mean) / d, 100 * (upper - lower) / d};
 }
 
