@@ -540,6 +540,75 @@ TEST_CASE("Self-intersection test: the pairs with a changed face that PMP finds"
   CHECK(expected.size() >= 20);
   CHECK(pairs.size() > expected.size());  // pairs of unchanged faces are left out
   CHECK(found == expected);
+
+  // A redone round tests only some faces (fresh: two in three changed faces,
+  // every 7th unchanged one): the pairs with a changed face and a fresh one.
+  auto fresh = [&](GSS::internal::Index f) { return (changed[f] && f % 3 != 0) || (!changed[f] && f % 7 == 0); };
+  std::set<std::pair<GSS::internal::Index, GSS::internal::Index>> expected_fresh, found_fresh;
+  for(const auto& p : pairs) {
+    const GSS::internal::Index f = live[std::size_t(p.first)], g = live[std::size_t(p.second)];
+    if((changed[f] || changed[g]) && (fresh(f) || fresh(g)))
+      expected_fresh.emplace((std::min)(f, g), (std::max)(f, g));
+  }
+  const std::vector<GSS::internal::Index> faces = GSS::internal::new_intersections<CGAL::Sequential_tag>(
+    w, [&](GSS::internal::Index f) { return changed[f] != 0; }, fresh);
+  REQUIRE(faces.size() % 2 == 0);
+  for(std::size_t i = 0; i < faces.size(); i += 2)
+    CHECK(found_fresh.emplace((std::min)(faces[i], faces[i + 1]), (std::max)(faces[i], faces[i + 1])).second);
+  INFO(expected_fresh.size() << " pairs with a changed face and a fresh one");
+  CHECK(expected_fresh.size() >= 10);
+  CHECK(expected_fresh.size() < expected.size());
+  CHECK(found_fresh == expected_fresh);
+}
+
+TEST_CASE("Repair rounds: a redone contraction tests only the faces it made anew", "[stages][self_intersection]")
+{
+  Grid g;
+  const GSS::internal::Working_mesh<Point_3> before = g.mesh;
+  // Round 1: two collapses; one of the faces they made is found in a defect.
+  GSS::internal::Tested_faces<Point_3> tested;
+  std::vector<std::array<Index, 3>> corners(g.mesh.number_of_faces());
+  std::vector<char> changed(g.mesh.number_of_faces(), 0), removed(g.mesh.number_of_faces(), 0);
+  Index defective = GSS::internal::nil;
+  {
+    GSS::internal::Collapse_engine<Point_3> engine(g.mesh);
+    REQUIRE(engine.try_collapse(grid_vertex(2, 2), grid_vertex(2, 3)));
+    REQUIRE(engine.try_collapse(grid_vertex(6, 6), grid_vertex(6, 5)));
+    for(Index f = 0; f < g.mesh.number_of_faces(); ++f) {
+      CHECK(tested.fresh(engine, f) == engine.changed(f));  // nothing recorded yet
+      corners[f] = {{g.mesh.corner_vertex[3 * f], g.mesh.corner_vertex[3 * f + 1], g.mesh.corner_vertex[3 * f + 2]}};
+      changed[f] = engine.changed(f);
+      removed[f] = g.mesh.face_removed[f];
+      const Index* c = &g.mesh.corner_vertex[3 * f];
+      const bool at_first = c[0] == grid_vertex(2, 3) || c[1] == grid_vertex(2, 3) || c[2] == grid_vertex(2, 3);
+      if(changed[f] && !g.mesh.face_removed[f] && at_first && defective == GSS::internal::nil)
+        defective = f;  // a face of the first collapse
+    }
+    REQUIRE(defective != GSS::internal::nil);
+    tested.record(engine, {defective});
+    for(Index f = 0; f < g.mesh.number_of_faces(); ++f)
+      CHECK(tested.fresh(engine, f) == (g.mesh.face_removed[f] || f == defective));
+  }
+  // Round 2, from the mesh as it was: only the second collapse, and another.
+  g.mesh = before;
+  GSS::internal::Collapse_engine<Point_3> engine(g.mesh);
+  REQUIRE(engine.try_collapse(grid_vertex(6, 6), grid_vertex(6, 5)));
+  REQUIRE(engine.try_collapse(grid_vertex(4, 2), grid_vertex(4, 3)));
+  // A face is as before if it was there, in no defect, changed by the
+  // collapses as before or not, with the same corners; the two faces that
+  // the first collapse removed are back, but were never tested.
+  std::size_t fresh = 0, same = 0;
+  for(Index f = 0; f < g.mesh.number_of_faces(); ++f) {
+    const bool as_before = !g.mesh.face_removed[f] && !removed[f] && f != defective &&
+                           changed[f] == char(engine.changed(f)) &&
+                           corners[f] == std::array<Index, 3>{{g.mesh.corner_vertex[3 * f], g.mesh.corner_vertex[3 * f + 1],
+                                                               g.mesh.corner_vertex[3 * f + 2]}};
+    CHECK(tested.fresh(engine, f) == !as_before);
+    fresh += engine.changed(f) && !as_before;
+    same += engine.changed(f) && as_before;
+  }
+  CHECK(same >= 4);   // the faces of the collapse at (6, 6), made again
+  CHECK(fresh >= 4);  // those of the collapse at (4, 2), and those that (2, 2) no longer changes
 }
 
 // fandisk as the error-driven mode collapses it: its working mesh, input

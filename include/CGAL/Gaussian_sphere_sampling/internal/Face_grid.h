@@ -146,6 +146,7 @@ public:
     faces_.resize(begin_.back());
     Large_array<Index> next(begin_.begin(), begin_.end() - 1);
     normals_.assign(count.size(), Normal_box());
+    quantized_normals_.assign(m.number_of_faces(), Quantized_normal{{0, 0, 0, 0}});
     for(Index f = 0; f < m.number_of_faces(); ++f)
       if(!m.face_removed[f]) {
         const std::array<Vec3, 3> t = triangle(f);
@@ -157,6 +158,8 @@ public:
           unit_face_normal(m, f, u);  // zero for a degenerate face
           n = {{float(u[0]), float(u[1]), float(u[2])}};
         }
+        for(int k = 0; k < 3; ++k)
+          quantized_normals_[f][k] = std::int8_t(std::lround(127 * (std::max)(-1.f, (std::min)(1.f, n[k]))));
         for_each_cell(cells_of_triangle(t), [&](const Cell& c) {
           const Index id = number(c, false);
           faces_[next[id]++] = f;
@@ -186,6 +189,8 @@ public:
     auto in_cell = [&](const Cell& c, Index id) {
       for(Index i = begin_[id]; i < begin_[id + 1]; ++i) {
         const Index f = faces_[i];
+        if(facing != nullptr && surely_facing(f, *facing))
+          continue;
         const std::array<Vec3, 3> t = triangle(f);
         double squared = 0;
         bool own_cell = true;
@@ -276,6 +281,23 @@ private:
   {
     Cell low, high;
   };
+  // A face's unit normal rounded to 127ths (the fourth byte pads): four
+  // bytes a face, read in place of its three points to leave out most faces
+  // of a search with `facing`. Most faces of a cell face the way of a face
+  // above them: on triceratops at level 1, the searches read 100 faces each
+  // and were a fifth of the call. (The normal boxes of the cells leave out
+  // none there: a cell of four edges holds faces of many directions.)
+  typedef std::array<std::int8_t, 4> Quantized_normal;
+  // Whether face f's normal is surely at less than 90 degrees from d, a unit
+  // vector: each rounded component is within 1/254 of the float normal,
+  // which is within 1e-6 of the face's, so that the dot product of the
+  // rounded normal with d is within 0.007 of the face's; a margin of 0.01
+  // covers it. (A degenerate face, of zero normal, is never left out.)
+  bool surely_facing(Index f, const Vec3& d) const
+  {
+    const Quantized_normal& q = quantized_normals_[f];
+    return d[0] * q[0] + d[1] * q[1] + d[2] * q[2] > 0.01 * 127;
+  }
   static constexpr std::uint64_t empty_key = ~std::uint64_t(0);
 
   std::array<Vec3, 3> triangle(Index f) const
@@ -402,6 +424,7 @@ private:
   // their normals in normals_[i].
   Large_array<Index> begin_, faces_;
   Large_array<Normal_box> normals_;
+  Large_array<Quantized_normal> quantized_normals_;
 };
 
 } // namespace internal

@@ -135,14 +135,20 @@ public:
   // than 90 degrees from its own. The search starts at the vertex that a
   // descent from the start nearest to the centroid (among `starts`, its
   // corners) ends at, the vertex nearest to the centroid that no neighbour
-  // improves on, and measures the faces of its two rings: the nearest face of
-  // the whole input but where a thin part brings another sheet nearer than
-  // any face the descent reaches. Their least distance then bounds a search
-  // of the grid (Face_grid.h), which finds such a sheet. (Descents from all
-  // three corners were 1.5 times slower on the subdivided bunny, and missed
-  // the other sheet as well.) Faces at the least distance up to rounding
-  // (the two faces of the edge nearest to the centroid, across a crease) all
-  // count: the one nearest for another measure may be either.
+  // improves on, and measures the faces around it: most often the nearest
+  // face of the whole input, but a thin part may bring another sheet nearer.
+  // Their least distance then bounds a search of the grid (Face_grid.h) for
+  // a face as near that points against the triangle, which finds any such
+  // face, of another sheet or of the ring beyond; only if there is one are
+  // all faces within that distance measured. The faces around the vertex
+  // thus only set the search's radius: measuring its second ring too, as
+  // before, gave the same answers (the outputs of 11 of CGAL's meshes at
+  // levels 1 to 3, bit for bit), and on triceratops at level 1 the walks
+  // were a sixth of the call. (Descents from all three corners were 1.5
+  // times slower on the subdivided bunny, and missed the other sheet as
+  // well.) Faces at the least distance up to rounding (the two faces of the
+  // edge nearest to the centroid, across a crease) all count: the one
+  // nearest for another measure may be either.
   bool points_against(const Vec3& a, const Vec3& b, const Vec3& c, std::initializer_list<Index> starts) const
   {
     const Vec3 n = cross3(sub3(b, a), sub3(c, a));
@@ -177,20 +183,7 @@ public:
         tie = (std::max)(tie, margin);
       }
     };
-    // The faces already measured: a face of the second ring is around two or
-    // three of the ring's vertices.
-    std::array<Index, 64> seen;
-    std::size_t seen_count = 0;
-    auto visit = [&](Index corner) {
-      const Index g = face_of(corner);
-      if(std::find(seen.begin(), seen.begin() + seen_count, g) != seen.begin() + seen_count)
-        return;
-      if(seen_count < seen.size())
-        seen[seen_count++] = g;
-      measure(g);
-    };
-    in_.for_each_corner_around(v, visit);
-    in_.for_each_neighbor(v, [&](Index w, Index) { in_.for_each_corner_around(w, visit); });
+    in_.for_each_corner_around(v, [&](Index corner) { measure(face_of(corner)); });
     if(!against) {
       // Most faces lie over one sheet of the input, whose faces all face
       // their way: only the cells that may hold a face against them are

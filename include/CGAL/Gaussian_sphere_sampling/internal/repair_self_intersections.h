@@ -17,7 +17,7 @@
 // output's size: one pass over its faces, and the pairs near the changed
 // ones. The same faces are tested against the input surface under them
 // (Input_surface.h), and the faces that point against it repaired the same
-// way.
+// way. A redone contraction tests only what it made anew (Tested_faces).
 
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_REPAIR_SELF_INTERSECTIONS_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_REPAIR_SELF_INTERSECTIONS_H
@@ -108,13 +108,14 @@ bool faces_intersect(const Working_mesh<Point>& w, Index f, Index g)
   return CGAL::coplanar(P(p), P(q), P(r), P(s)) && CGAL::coplanar_orientation(P(p), P(q), P(r), P(s)) == CGAL::POSITIVE;
 }
 
-// The vertices of the faces that intersect, where at least one of the two
-// faces is changed (changed(f), for a face f of w), three by three, face by
-// face. With Parallel_tag, the pairs whose boxes meet are gathered, then
-// tested in parallel (the exact test is about half of the time), and the
-// result is in the same order.
-template <typename ConcurrencyTag, typename Point, typename Changed>
-std::vector<Index> vertices_of_new_intersections(const Working_mesh<Point>& w, const Changed& changed_face)
+// The faces that intersect, two by two, where at least one of the two is
+// changed (changed(f), for a face f of w) and at least one is to be tested
+// (fresh(f)): the faces that a contraction changed, or in a redone one those
+// not known from the round before (Tested_faces, below). With Parallel_tag,
+// the pairs whose boxes meet are gathered, then tested in parallel (the exact
+// test is about half of the time), and the result is in the same order.
+template <typename ConcurrencyTag, typename Point, typename Changed, typename Fresh>
+std::vector<Index> new_intersections(const Working_mesh<Point>& w, const Changed& changed_face, const Fresh& fresh)
 {
   auto box_of = [&](std::size_t f, CGAL::Bbox_3& b) {
     if(w.face_removed[f])
@@ -123,28 +124,28 @@ std::vector<Index> vertices_of_new_intersections(const Working_mesh<Point>& w, c
         w.point[w.corner_vertex[3 * f + 2]].bbox();
     return true;
   };
-  std::vector<Numbered_box> changed;
+  std::vector<Numbered_box> tested;
   CGAL::Bbox_3 b;
   for(Index f = 0; f < w.number_of_faces(); ++f)
-    if(changed_face(f) && box_of(f, b))
-      changed.push_back({b, f});
+    if(fresh(f) && box_of(f, b))
+      tested.push_back({b, f});
   std::vector<Index> result;
-  // face by face, as keep_nearest_of_cells() reads them
-  auto add = [&](Index f, Index g) {
-    result.insert(result.end(), &w.corner_vertex[3 * f], &w.corner_vertex[3 * f] + 3);
-    result.insert(result.end(), &w.corner_vertex[3 * g], &w.corner_vertex[3 * g] + 3);
+  // Two faces of the input as it was are no defect of the contraction; a
+  // pair of two tested faces comes twice: keep one.
+  auto candidate = [&](Index f, Index g) {
+    return f != g && (changed_face(f) || changed_face(g)) && !(fresh(g) && g < f);
   };
-  // A pair of two changed faces comes twice: keep one.
-  auto candidate = [&](Index f, Index g) { return f != g && !(changed_face(g) && g < f); };
   if(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
-    for_each_overlapping_pair(changed, w.number_of_faces(), box_of, [&](const Numbered_box& x, Index g) {
-      if(candidate(x.id, g) && faces_intersect(w, x.id, g))
-        add(x.id, g);
+    for_each_overlapping_pair(tested, w.number_of_faces(), box_of, [&](const Numbered_box& x, Index g) {
+      if(candidate(x.id, g) && faces_intersect(w, x.id, g)) {
+        result.push_back(x.id);
+        result.push_back(g);
+      }
     });
     return result;
   }
   std::vector<std::pair<Index, Index>> pairs;
-  for_each_overlapping_pair(changed, w.number_of_faces(), box_of, [&](const Numbered_box& x, Index g) {
+  for_each_overlapping_pair(tested, w.number_of_faces(), box_of, [&](const Numbered_box& x, Index g) {
     if(candidate(x.id, g))
       pairs.emplace_back(x.id, g);
   });
@@ -153,41 +154,111 @@ std::vector<Index> vertices_of_new_intersections(const Working_mesh<Point>& w, c
     intersect[i] = faces_intersect(w, pairs[i].first, pairs[i].second);
   });
   for(std::size_t i = 0; i < pairs.size(); ++i)
-    if(intersect[i])
-      add(pairs[i].first, pairs[i].second);
+    if(intersect[i]) {
+      result.push_back(pairs[i].first);
+      result.push_back(pairs[i].second);
+    }
   return result;
 }
 
-// The same, for the faces that the engine's collapses changed.
-template <typename ConcurrencyTag, typename Point>
-std::vector<Index> vertices_of_new_intersections(const Collapse_engine<Point>& engine)
+// The corners of `faces`, three by three, face by face.
+template <typename Point>
+std::vector<Index> corners_of_faces(const Working_mesh<Point>& w, const std::vector<Index>& faces)
 {
-  return vertices_of_new_intersections<ConcurrencyTag>(engine.mesh(), [&](Index f) { return engine.changed(f); });
+  std::vector<Index> corners;
+  corners.reserve(3 * faces.size());
+  for(Index f : faces)
+    corners.insert(corners.end(), &w.corner_vertex[3 * f], &w.corner_vertex[3 * f] + 3);
+  return corners;
 }
 
-// Appends to `corners` the vertices of the faces that the engine's collapses
-// changed and that point against the input surface under them, in the
+// The vertices of the faces that intersect where at least one of the two is
+// changed, three by three, face by face (as keep_nearest_of_cells() reads
+// them).
+template <typename ConcurrencyTag, typename Point, typename Changed>
+std::vector<Index> vertices_of_new_intersections(const Working_mesh<Point>& w, const Changed& changed_face)
+{
+  return corners_of_faces(w, new_intersections<ConcurrencyTag>(w, changed_face, changed_face));
+}
+
+// The faces that the engine's collapses changed, that are to be tested
+// (fresh(f)) and that point against the input surface under them, in the
 // faces' order (tested in parallel with Parallel_tag). The faces that no
 // collapse changed are as the iteration found them, which were tested when
 // they were made (or are input faces).
-template <typename ConcurrencyTag, typename Point>
-void add_vertices_of_faces_against_input(const Collapse_engine<Point>& engine, const Input_surface<Point>& surface,
-                                         std::vector<Index>& corners)
+template <typename ConcurrencyTag, typename Point, typename Fresh>
+std::vector<Index> faces_against_input(const Collapse_engine<Point>& engine, const Input_surface<Point>& surface,
+                                       const Fresh& fresh)
 {
   const Working_mesh<Point>& w = engine.mesh();
   std::vector<Index> tested;
   for(Index f = 0; f < w.number_of_faces(); ++f)
-    if(!w.face_removed[f] && engine.changed(f))
+    if(!w.face_removed[f] && engine.changed(f) && fresh(f))
       tested.push_back(f);
   std::vector<char> against(tested.size(), 0);
   for_each_index<ConcurrencyTag>(tested.size(), [&](std::size_t i) {
     const Index* c = &w.corner_vertex[3 * tested[i]];
     against[i] = surface.points_against(w, c[0], c[1], c[2]);
   });
+  std::vector<Index> result;
   for(std::size_t i = 0; i < tested.size(); ++i)
     if(against[i])
-      corners.insert(corners.end(), &w.corner_vertex[3 * tested[i]], &w.corner_vertex[3 * tested[i]] + 3);
+      result.push_back(tested[i]);
+  return result;
 }
+
+// What a round of the repair loop tested, for the next one: a redone
+// contraction remakes most faces as they were, and a face that is the same
+// (the same corners in the same order, changed or not by the collapses as
+// before) and was in no defect is one whose tests would give the same
+// answers. Against the input: the points do not move, nor does the input.
+// Against the other faces: two faces known from the round before were tested
+// together then, if either was changed, or are two faces of the
+// iteration's mesh, never tested. So a redone round tests only the faces
+// that it made anew or that a defect involved, and the pairs that one of
+// them is in. On triceratops at level 1, the redone rounds were a third of
+// the tests' time.
+template <typename Point>
+class Tested_faces
+{
+public:
+  bool empty() const { return corners_.empty(); }
+
+  // Records the faces of the engine's mesh after the tests of a round that
+  // found `defective` (face numbers).
+  void record(const Collapse_engine<Point>& engine, const std::vector<Index>& defective)
+  {
+    const Working_mesh<Point>& w = engine.mesh();
+    const Index n = w.number_of_faces();
+    corners_.resize(n);
+    state_.assign(n, removed);
+    for(Index f = 0; f < n; ++f)
+      if(!w.face_removed[f]) {
+        corners_[f] = {{w.corner_vertex[3 * f], w.corner_vertex[3 * f + 1], w.corner_vertex[3 * f + 2]}};
+        state_[f] = engine.changed(f) ? clean_changed : clean_unchanged;
+      }
+    for(Index f : defective)
+      state_[f] = removed;
+  }
+
+  // Whether face f of the engine's mesh is to be tested: it is not the same
+  // as in the round recorded, or was in a defect then. Before any round is
+  // recorded: whether the collapses changed it.
+  bool fresh(const Collapse_engine<Point>& engine, Index f) const
+  {
+    if(empty())
+      return engine.changed(f);
+    const Working_mesh<Point>& w = engine.mesh();
+    const char state = engine.changed(f) ? clean_changed : clean_unchanged;
+    return w.face_removed[f] || state_[f] != state || corners_[f][0] != w.corner_vertex[3 * f] ||
+           corners_[f][1] != w.corner_vertex[3 * f + 1] || corners_[f][2] != w.corner_vertex[3 * f + 2];
+  }
+
+private:
+  enum : char { removed, clean_changed, clean_unchanged };
+  Large_array<std::array<Index, 3>> corners_;
+  Large_array<char> state_;
+};
 
 // Marks as anchors (with `mark`) every vertex of the cells of `corners` (the
 // vertices that were collapsed into them, directly or not: `cell`, as
@@ -312,7 +383,9 @@ enum class Repair_unit { cells, nearest_vertex };
 // when null), what `repair` says is kept (marked in `keep` with `mark`, the
 // policy's anchors or locked vertices) and the contraction is redone from w
 // as it was, until no such face is left or no vertex is left to keep (the
-// input itself intersects there). `contract` changes w only through the engine's
+// input itself intersects there); each round after the first tests only the
+// faces that differ from the round before's, or that a defect involved
+// (Tested_faces). `contract` changes w only through the engine's
 // collapses. Returns the number of rounds that found such faces;
 // `seconds_test` receives the time of the tests. `input`, if not null, is the
 // input reference, which w's connectivity may still be (then w is restored
@@ -330,19 +403,31 @@ std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vect
   // The engine tests the faces it makes against the input only in the
   // paper's contraction, whose faces stray from their reference normals.
   const Input_surface<Point>* engine_surface = repair == Repair_unit::cells ? surface : nullptr;
+  Tested_faces<Point> tested;
   for(;;) {
     Collapse_engine<Point> engine(w, bounds, engine_surface);
     contract(engine);
     timer.start();
-    std::vector<Index> corners = vertices_of_new_intersections<ConcurrencyTag>(engine);
-    if(surface != nullptr)
-      add_vertices_of_faces_against_input<ConcurrencyTag>(engine, *surface, corners);
-    const bool found = !corners.empty();
+    std::vector<char> fresh(w.number_of_faces());
+    for(Index f = 0; f < w.number_of_faces(); ++f)
+      fresh[f] = tested.fresh(engine, f);
+    auto is_fresh = [&](Index f) { return fresh[f] != 0; };
+    std::vector<Index> defective =
+      new_intersections<ConcurrencyTag>(w, [&](Index f) { return engine.changed(f); }, is_fresh);
+    if(surface != nullptr) {
+      const std::vector<Index> against = faces_against_input<ConcurrencyTag>(engine, *surface, is_fresh);
+      defective.insert(defective.end(), against.begin(), against.end());
+    }
+    const bool found = !defective.empty();
     std::size_t added = 0;
-    if(found)
+    if(found) {
+      const std::vector<Index> corners = corners_of_faces(w, defective);
       added = repair == Repair_unit::nearest_vertex
                 ? keep_nearest_of_cells(w, engine.cell_roots(), corners, keep, mark)
                 : keep_cells(engine.cell_roots(), corners, keep, mark);
+      if(added > 0)
+        tested.record(engine, defective);
+    }
     timer.stop();
     if(!found)
       break;
