@@ -698,7 +698,7 @@ def paper_tables(rows, mode):
             body.append([mesh, r["note"].replace("level ", ""), r["setting"], r["iterations"], r["vertices"],
                          fixed(number(r, "hausdorff_pct"), 3), fixed(number(r, "mean_pct"), 4)])
     out.append("**Figure 10** (error and vertex count against iteration; a series stops once an iteration "
-               "removes no vertex):\n\n" + table(
+               "removes fewer than 0.1 % of the vertices):\n\n" + table(
                    ["mesh", "level", "iteration cap", "iterations run", "vertices", "Hausdorff %", "mean %"],
                    [":---", "---:", "---:", "---:", "---:", "---:", "---:"], body))
     return "\n\n".join(out)
@@ -1089,7 +1089,8 @@ def write_report(out, mode_name, mode, rows, processes, plots, pictures, reports
            "`bunny00.off` Loop-subdivided S times by CGAL's `Subdivision_method_3`.",
            "- **Ours**: `approximate_triangle_mesh()` with `Sequential_tag`, `random_seed(0)`, at levels "
            f"{', '.join(str(l) for l in mode.levels)} (more levels and `max_normal_deviation` below), "
-           "at most 100 iterations, stopping at the first that removes no vertex. Its time is that of the whole "
+           "at most 100 iterations, stopping at the first that removes fewer than 0.1 % of the vertices (the "
+           "default `min_removed_fraction`). Its time is that of the whole "
            "call, which includes the copy of the input into its working mesh and the validity checks.",
            "- **Peers, driven to our vertex count at each level**: CGAL VSA (`HIERARCHICAL` seeding, 30 "
            f"iterations; `max_number_of_proxies` searched, at most {mode.vsa_tries} runs, until its anchors are "
