@@ -210,14 +210,14 @@ std::vector<Index> faces_against_input(const Collapse_engine<Point>& engine, con
 // What a round of the repair loop tested, for the next one: a redone
 // contraction remakes most faces as they were, and a face that is the same
 // (the same corners in the same order, changed or not by the collapses as
-// before) and was in no defect is one whose tests would give the same
-// answers. Against the input: the points do not move, nor does the input.
-// Against the other faces: two faces known from the round before were tested
-// together then, if either was changed, or are two faces of the
-// iteration's mesh, never tested. So a redone round tests only the faces
-// that it made anew or that a defect involved, and the pairs that one of
-// them is in. On triceratops at level 1, the redone rounds were a third of
-// the tests' time.
+// before) and was in no defect is one whose tests would give the same answers.
+// Against the input: the points do not move, nor does the input. Against the
+// other faces: two faces known from the round before were tested together then
+// (or in a round before it, where both were known then too), if either was
+// changed, or are two faces of the iteration's mesh, never tested. So a redone
+// round tests only the faces that it made anew or that a defect involved, and
+// the pairs that one of them is in. On triceratops at level 1, the redone
+// rounds were a third of the tests' time.
 template <typename Point>
 class Tested_faces
 {
@@ -231,14 +231,14 @@ public:
     const Working_mesh<Point>& w = engine.mesh();
     const Index n = w.number_of_faces();
     corners_.resize(n);
-    state_.assign(n, removed);
+    state_.assign(n, unknown);
     for(Index f = 0; f < n; ++f)
       if(!w.face_removed[f]) {
         corners_[f] = {{w.corner_vertex[3 * f], w.corner_vertex[3 * f + 1], w.corner_vertex[3 * f + 2]}};
         state_[f] = engine.changed(f) ? clean_changed : clean_unchanged;
       }
     for(Index f : defective)
-      state_[f] = removed;
+      state_[f] = unknown;
   }
 
   // Whether face f of the engine's mesh is to be tested: it is not the same
@@ -255,7 +255,9 @@ public:
   }
 
 private:
-  enum : char { removed, clean_changed, clean_unchanged };
+  // What a face was after the round recorded: removed or in a defect
+  // (unknown), or else changed by the collapses or not.
+  enum : char { unknown, clean_changed, clean_unchanged };
   Large_array<std::array<Index, 3>> corners_;
   Large_array<char> state_;
 };
