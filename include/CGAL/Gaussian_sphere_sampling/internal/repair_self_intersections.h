@@ -230,13 +230,11 @@ public:
   {
     const Working_mesh<Point>& w = engine.mesh();
     const Index n = w.number_of_faces();
-    corners_.resize(n);
+    corners_ = w.corner_vertex;
     state_.assign(n, unknown);
     for(Index f = 0; f < n; ++f)
-      if(!w.face_removed[f]) {
-        corners_[f] = {{w.corner_vertex[3 * f], w.corner_vertex[3 * f + 1], w.corner_vertex[3 * f + 2]}};
+      if(!w.face_removed[f])
         state_[f] = engine.changed(f) ? clean_changed : clean_unchanged;
-      }
     for(Index f : defective)
       state_[f] = unknown;
   }
@@ -250,15 +248,15 @@ public:
       return engine.changed(f);
     const Working_mesh<Point>& w = engine.mesh();
     const char state = engine.changed(f) ? clean_changed : clean_unchanged;
-    return w.face_removed[f] || state_[f] != state || corners_[f][0] != w.corner_vertex[3 * f] ||
-           corners_[f][1] != w.corner_vertex[3 * f + 1] || corners_[f][2] != w.corner_vertex[3 * f + 2];
+    return w.face_removed[f] || state_[f] != state || corners_[3 * f] != w.corner_vertex[3 * f] ||
+           corners_[3 * f + 1] != w.corner_vertex[3 * f + 1] || corners_[3 * f + 2] != w.corner_vertex[3 * f + 2];
   }
 
 private:
   // What a face was after the round recorded: removed or in a defect
   // (unknown), or else changed by the collapses or not.
   enum : char { unknown, clean_changed, clean_unchanged };
-  Large_array<std::array<Index, 3>> corners_;
+  Large_array<Index> corners_;  // the corner_vertex array of the round recorded
   Large_array<char> state_;
 };
 
@@ -410,10 +408,7 @@ std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vect
     Collapse_engine<Point> engine(w, bounds, engine_surface);
     contract(engine);
     timer.start();
-    std::vector<char> fresh(w.number_of_faces());
-    for(Index f = 0; f < w.number_of_faces(); ++f)
-      fresh[f] = tested.fresh(engine, f);
-    auto is_fresh = [&](Index f) { return fresh[f] != 0; };
+    auto is_fresh = [&](Index f) { return tested.fresh(engine, f); };
     std::vector<Index> defective =
       new_intersections<ConcurrencyTag>(w, [&](Index f) { return engine.changed(f); }, is_fresh);
     if(surface != nullptr) {
