@@ -347,6 +347,109 @@ TEST_CASE("Contraction: a flat square with four corner anchors becomes two trian
 
 namespace {
 
+// The flood of `anchor` by blocks of `block` vertices, and whether it could
+// (it leaves the flood to the one heap otherwise).
+bool flood_by_blocks(const Graph& g, std::vector<char>& anchor, Index block, GSS::internal::Flood& flood)
+{
+  namespace F = GSS::internal::flooding;
+  std::vector<F::Node> node;
+  const std::vector<Index> reachable = F::moves(g, anchor, node);
+  const bool done = F::flood_by_blocks(g.mesh, reachable, node, anchor, flood.order, flood.unreached, block);
+  for(Index v = 0; v < g.mesh.number_of_vertices(); ++v) {
+    flood.distance.push_back(node[v].distance);
+    flood.parent.push_back(node[v].parent);
+  }
+  return done;
+}
+
+// The floods by blocks of each size and by one heap: the same distances to
+// the last bit, parents, order and anchors added.
+void check_floods_by_blocks(const Graph& g, const std::vector<char>& anchor, std::initializer_list<Index> blocks)
+{
+  std::vector<char> one_heap_anchor = anchor;
+  const Index one_block = Index(2 * g.mesh.number_of_vertices());  // more than the vertices: the one heap
+  const GSS::internal::Flood one_heap = GSS::internal::flood_from_anchors(g, one_heap_anchor, one_block);
+  REQUIRE(one_heap.order.size() > 0);
+  for(Index block : blocks) {
+    INFO("blocks of " << block << " vertices");
+    std::vector<char> block_anchor = anchor;
+    GSS::internal::Flood by_blocks;
+    REQUIRE(flood_by_blocks(g, block_anchor, block, by_blocks));
+    CHECK(by_blocks.distance == one_heap.distance);
+    CHECK(by_blocks.parent == one_heap.parent);
+    CHECK(by_blocks.order == one_heap.order);
+    CHECK(by_blocks.unreached == one_heap.unreached);
+    CHECK(block_anchor == one_heap_anchor);
+  }
+}
+
+} // namespace
+
+TEST_CASE("Flooding by blocks: the one heap's flood, ties and parts unreached included", "[stages][triangulation]")
+{
+  SECTION("A flat grid from its corners: equal distances everywhere")
+  {
+    Grid g;
+    std::vector<char> anchor(g.mesh.number_of_vertices(), 0);
+    for(Index v : {grid_vertex(0, 0), grid_vertex(0, 8), grid_vertex(8, 0), grid_vertex(8, 8)})
+      anchor[v] = 1;
+    check_floods_by_blocks(g.graph, anchor, {1, 4, 16, 64});
+  }
+  SECTION("A grid with no anchor: one part, seeded at its first vertex")
+  {
+    Grid g;
+    const std::vector<char> anchor(g.mesh.number_of_vertices(), 0);
+    check_floods_by_blocks(g.graph, anchor, {1, 8, 32});
+    std::vector<char> a = anchor;
+    CHECK(GSS::internal::flood_from_anchors(g.graph, a, 8).unreached == 1);
+    CHECK(a[0] == 1);
+  }
+  SECTION("Real meshes at levels 1 to 3, their anchors as the iteration chooses them")
+  {
+    for(const char* name : {"fandisk.off", "triceratops.off"}) {
+      const Surface_mesh m = read_data_mesh<Surface_mesh>(name);
+      for(std::size_t level = 1; level <= 3; ++level) {
+        INFO(name << " at level " << level);
+        Classified c = classify(m, level, 7);
+        Graph g(c.mesh);
+        GSS::internal::clean_feature_graph(g);
+        std::vector<char> anchor;
+        GSS::internal::select_anchors(g, anchor);
+        check_floods_by_blocks(g, anchor, {1, 64, 1024});
+      }
+    }
+  }
+  SECTION("Where the parents would need the one heap's history, the one heap floods")
+  {
+    // A feature cycle with no anchor, inside a grid flooded from its
+    // corners: the part that its first vertex floods reaches the vertices
+    // around it, reached before at a greater distance.
+    Grid loop;
+    loop.add_path({{3, 3}, {3, 4}, {3, 5}, {4, 5}, {5, 5}, {5, 4}, {5, 3}, {4, 3}, {3, 3}});
+    // Two points that coincide: a move that adds nothing to its distance.
+    Grid coincident;
+    coincident.mesh.point[grid_vertex(4, 4)] = coincident.mesh.point[grid_vertex(4, 5)];
+    for(Grid* g : {&loop, &coincident}) {
+      std::vector<char> anchor(g->mesh.number_of_vertices(), 0);
+      for(Index v : {grid_vertex(0, 0), grid_vertex(0, 8), grid_vertex(8, 0), grid_vertex(8, 8)})
+        anchor[v] = 1;
+      std::vector<char> block_anchor = anchor;
+      GSS::internal::Flood unused;
+      CHECK(!flood_by_blocks(g->graph, block_anchor, 4, unused));
+      CHECK(block_anchor == anchor);  // the anchors it added, taken back
+      std::vector<char> a = anchor, b = anchor;
+      const GSS::internal::Flood by_blocks = GSS::internal::flood_from_anchors(g->graph, a, 4);
+      const GSS::internal::Flood one_heap = GSS::internal::flood_from_anchors(g->graph, b, 1024);
+      CHECK(by_blocks.distance == one_heap.distance);
+      CHECK(by_blocks.parent == one_heap.parent);
+      CHECK(by_blocks.order == one_heap.order);
+      CHECK(a == b);
+    }
+  }
+}
+
+namespace {
+
 // A slab [0,10] x [0,10] x [0,t], its top and bottom sheets n x n grids.
 GSS::internal::Working_mesh<Point_3> slab(double t, std::vector<SM_vertex>& input, int n = 10)
 {
