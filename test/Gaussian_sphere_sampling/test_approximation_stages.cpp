@@ -354,7 +354,9 @@ bool flood_by_blocks(const Graph& g, std::vector<char>& anchor, Index block, GSS
   namespace F = GSS::internal::flooding;
   std::vector<F::Node> node;
   const std::vector<Index> reachable = F::moves(g, anchor, node);
-  const bool done = F::flood_by_blocks(g.mesh, reachable, node, anchor, flood.order, flood.unreached, block);
+  const bool done = F::flood_by_blocks(g.mesh, reachable, node, anchor, flood.unreached, block);
+  if(done)
+    F::order_by_cells(node, flood.order);
   for(Index v = 0; v < g.mesh.number_of_vertices(); ++v) {
     flood.distance.push_back(node[v].distance);
     flood.parent.push_back(node[v].parent);

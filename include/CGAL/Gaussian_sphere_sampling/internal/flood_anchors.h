@@ -275,8 +275,7 @@ inline void order_by_cells(const std::vector<Node>& node, std::vector<Index>& or
 // heap's order and parents depend on its history.
 template <typename Point>
 bool flood_by_blocks(const Working_mesh<Point>& m, const std::vector<Index>& reachable, std::vector<Node>& node,
-                     std::vector<char>& is_anchor, std::vector<Index>& order, std::size_t& unreached,
-                     Index block)
+                     std::vector<char>& is_anchor, std::size_t& unreached, Index block)
 {
   const std::size_t n = m.number_of_vertices();
   const double infinity = std::numeric_limits<double>::infinity();
@@ -369,7 +368,6 @@ bool flood_by_blocks(const Working_mesh<Point>& m, const std::vector<Index>& rea
     flood();
   }
   if(exact) {
-    order_by_cells(node, order);
     unreached = added.size();
     return true;
   }
@@ -400,11 +398,12 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
   std::vector<Node> node;
   std::vector<Index> reachable = moves(g, is_anchor, node);
   Flood flood;
-  const bool by_blocks =
-    n / 16 > block && flood_by_blocks(m, reachable, node, is_anchor, flood.order, flood.unreached, block);
+  const bool by_blocks = n / 16 > block && flood_by_blocks(m, reachable, node, is_anchor, flood.unreached, block);
   if(!by_blocks)
     flood_with_one_heap(m, reachable, node, is_anchor, flood.order, flood.unreached);
-  reachable = std::vector<Index>();  // freed before the copies below
+  reachable = std::vector<Index>();  // freed before the arrays below
+  if(by_blocks)
+    order_by_cells(node, flood.order);  // the contraction's order already
   flood.distance.resize(n);
   flood.parent.resize(n);
   for(Index v = 0; v < n; ++v) {
@@ -412,7 +411,7 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
     flood.parent[v] = node[v].parent;
   }
   if(by_blocks)
-    return flood;  // flood.order is the contraction's order already
+    return flood;
   // Pop order is by increasing distance, a parent before its children.
   // Grouped by anchor (a counting sort, stable) and reversed, it is the
   // contraction's order with no sort: farthest first within each cell, and one
