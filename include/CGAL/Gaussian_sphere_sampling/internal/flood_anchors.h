@@ -198,10 +198,30 @@ void flood_with_one_heap(const Working_mesh<Point>& m, const std::vector<Index>&
   }
 }
 
-// The contraction's order of a flood whose pops came in the order of
+// The contraction's order from the one heap's pop order `order`, by
+// increasing distance, a parent before its children: grouped by anchor (a
+// counting sort, stable) and reversed, farthest first within each cell, and
+// one cell after the other, so that the collapses of a cell touch memory that
+// is close together; no sort.
+inline void group_pops_by_cells(const std::vector<Node>& node, std::vector<Index>& order)
+{
+  const std::size_t n = node.size() - 1;
+  std::vector<Index> root(n, nil), start(n + 1, 0);
+  for(Index x : order) {
+    root[x] = node[x].parent == nil ? x : root[node[x].parent];
+    ++start[root[x] + 1];
+  }
+  for(std::size_t i = 0; i < n; ++i)
+    start[i + 1] += start[i];
+  std::vector<Index> grouped(order.size());
+  for(auto it = order.rbegin(); it != order.rend(); ++it)
+    grouped[start[root[*it]]++] = *it;
+  order.swap(grouped);
+}
+
+// The same order for a flood whose pops would have come in the order of
 // (distance, vertex) pairs (flood_by_blocks()), from its distances and
-// parents alone: the pop order reversed and grouped by anchor (cell), that is
-// by decreasing (distance, vertex) within each cell.
+// parents alone: within each cell, by decreasing (distance, vertex).
 inline void order_by_cells(const std::vector<Node>& node, std::vector<Index>& order)
 {
   const std::size_t n = node.size() - 1;
@@ -385,9 +405,10 @@ bool flood_by_blocks(const Working_mesh<Point>& m, const std::vector<Index>& rea
 // Every vertex is given to an anchor: the distance to it along the flood
 // tree, its parent in the tree, and the contraction's order, a vertex after
 // the subtree that hangs from it (flood_by_blocks(), or on a mesh of 16
-// blocks or fewer, or one where it cannot tell, flood_with_one_heap()). A part that no
-// anchor reaches (a closed component whose partitions all merged away) gets
-// the lowest of its vertices as anchor, which `is_anchor` receives.
+// blocks or fewer, or one where it cannot tell, flood_with_one_heap()). A
+// part that no anchor reaches (a closed component whose partitions all
+// merged away) gets the lowest of its vertices as anchor, which `is_anchor`
+// receives.
 template <typename Point>
 Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_anchor,
                          Index block = default_flood_block)
@@ -403,31 +424,15 @@ Flood flood_from_anchors(const Feature_graph<Point>& g, std::vector<char>& is_an
     flood_with_one_heap(m, reachable, node, is_anchor, flood.order, flood.unreached);
   reachable = std::vector<Index>();  // freed before the arrays below
   if(by_blocks)
-    order_by_cells(node, flood.order);  // the contraction's order already
+    order_by_cells(node, flood.order);
+  else
+    group_pops_by_cells(node, flood.order);
   flood.distance.resize(n);
   flood.parent.resize(n);
   for(Index v = 0; v < n; ++v) {
     flood.distance[v] = node[v].distance;
     flood.parent[v] = node[v].parent;
   }
-  if(by_blocks)
-    return flood;
-  // Pop order is by increasing distance, a parent before its children.
-  // Grouped by anchor (a counting sort, stable) and reversed, it is the
-  // contraction's order with no sort: farthest first within each cell, and one
-  // cell after the other, so that the collapses of a cell touch memory that is
-  // close together.
-  std::vector<Index> root(n, nil), start(n + 1, 0);
-  for(Index x : flood.order) {
-    root[x] = flood.parent[x] == nil ? x : root[flood.parent[x]];
-    ++start[root[x] + 1];
-  }
-  for(std::size_t i = 0; i < n; ++i)
-    start[i + 1] += start[i];
-  std::vector<Index> grouped(flood.order.size());
-  for(auto it = flood.order.rbegin(); it != flood.order.rend(); ++it)
-    grouped[start[root[*it]]++] = *it;
-  flood.order.swap(grouped);
   return flood;
 }
 
