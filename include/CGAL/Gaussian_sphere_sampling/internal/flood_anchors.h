@@ -139,6 +139,17 @@ Pop pop(Vertex_heap<Numbered_ties>& queue, const std::vector<Index>& reachable, 
   return p;
 }
 
+// The first vertex from `from` on that the flood has not reached and that is
+// on a live face: the next part's anchor, the same in both floodings.
+template <typename Point>
+Index next_unreached(const Working_mesh<Point>& m, const std::vector<Node>& node, Index from)
+{
+  const std::size_t n = m.number_of_vertices();
+  while(from < n && (node[from].distance < std::numeric_limits<double>::infinity() || m.vertex_corner[from] == nil))
+    ++from;
+  return from;
+}
+
 // Multi-source Dijkstra from the anchors on one binary heap (Vertex_heap.h)
 // over the whole mesh; `order` receives the vertices in the order of their
 // pops. A part that no anchor reaches (a closed component whose partitions
@@ -169,8 +180,7 @@ void flood_with_one_heap(const Working_mesh<Point>& m, const std::vector<Index>&
   for(Index v = 0; v < n; ++v)
     if(is_anchor[v] && m.vertex_corner[v] != nil)
       seed(v);
-  Index next_unreached = 0;
-  for(;;) {
+  for(Index unreached_vertex = 0;;) {
     while(!queue.empty()) {
       const Pop p = pop(queue, reachable, node, m);
       const Index x = p.vertex;
@@ -186,15 +196,12 @@ void flood_with_one_heap(const Working_mesh<Point>& m, const std::vector<Index>&
       }
     }
     // With the queue empty, the vertices reached are those at a finite distance.
-    while(next_unreached < n &&
-          (node[next_unreached].distance < std::numeric_limits<double>::infinity() ||
-           m.vertex_corner[next_unreached] == nil))
-      ++next_unreached;
-    if(next_unreached == n)
+    unreached_vertex = next_unreached(m, node, unreached_vertex);
+    if(unreached_vertex == n)
       break;
-    is_anchor[next_unreached] = 1;
+    is_anchor[unreached_vertex] = 1;
     ++unreached;
-    seed(next_unreached);
+    seed(unreached_vertex);
   }
 }
 
@@ -345,9 +352,9 @@ bool flood_by_blocks(const Working_mesh<Point>& m, const std::vector<Index>& rea
           if(d > ny.distance)
             continue;
           if(d == ny.distance) {  // a tie: x takes the parent's place if it comes first
-            const Index p = ny.parent;
-            if(p != nil && (current_part == 0 || part[*y] == current_part) &&
-               (dx < node[p].distance || (dx == node[p].distance && x < p)))
+            const Index parent = ny.parent;
+            if(parent != nil && (current_part == 0 || part[*y] == current_part) &&
+               (dx < node[parent].distance || (dx == node[parent].distance && x < parent)))
               ny.parent = x;
             continue;
           }
@@ -373,18 +380,17 @@ bool flood_by_blocks(const Working_mesh<Point>& m, const std::vector<Index>& rea
     }
   flood();
   std::vector<Index> added;  // the anchors added, taken back if inexact
-  for(Index next_unreached = 0; exact;) {
-    while(next_unreached < n && (node[next_unreached].distance < infinity || m.vertex_corner[next_unreached] == nil))
-      ++next_unreached;
-    if(next_unreached == n)
+  for(Index unreached_vertex = 0; exact;) {
+    unreached_vertex = next_unreached(m, node, unreached_vertex);
+    if(unreached_vertex == n)
       break;
     if(part.empty())
       part.assign(n, 0);
-    part[next_unreached] = ++current_part;
-    is_anchor[next_unreached] = 1;
-    added.push_back(next_unreached);
-    node[next_unreached].distance = 0;
-    add_seed(next_unreached, 0);
+    part[unreached_vertex] = ++current_part;
+    is_anchor[unreached_vertex] = 1;
+    added.push_back(unreached_vertex);
+    node[unreached_vertex].distance = 0;
+    add_seed(unreached_vertex, 0);
     flood();
   }
   if(exact) {
