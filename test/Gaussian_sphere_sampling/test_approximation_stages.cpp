@@ -942,7 +942,23 @@ TEST_CASE("Working mesh: the Morton numbering keeps the mesh and brings neighbou
   std::vector<SM_vertex> input_before, input;
   GSS::internal::make_working_mesh(bunny, get(CGAL::vertex_point, bunny), before, input_before);
   GSS::internal::make_working_mesh(bunny, get(CGAL::vertex_point, bunny), w, input);
+  // Feature marks on some corners, by their input vertices: the marks, zero
+  // as the mesh is read, follow their corners when there are some.
+  auto marked = [](SM_vertex a, SM_vertex b) { return (std::size_t(a) + 3 * std::size_t(b)) % 5 == 0; };
+  std::size_t marks = 0;
+  for(Index c = 0; c < w.corner_vertex.size(); ++c) {
+    w.feature[c] = marked(input[w.vertex(c)], input[w.target(c)]);
+    marks += w.feature[c];
+  }
+  REQUIRE(marks > 0);
   GSS::internal::sort_spatially(w, input);
+  std::size_t marks_after = 0, misplaced = 0;
+  for(Index c = 0; c < w.corner_vertex.size(); ++c) {
+    marks_after += w.feature[c];
+    misplaced += w.feature[c] != char(marked(input[w.vertex(c)], input[w.target(c)]));
+  }
+  CHECK(marks_after == marks);
+  CHECK(misplaced == 0);
   REQUIRE(w.number_of_vertices() == before.number_of_vertices());
   REQUIRE(w.number_of_faces() == before.number_of_faces());
   CHECK(GSS::internal::has_consistent_faces(w));

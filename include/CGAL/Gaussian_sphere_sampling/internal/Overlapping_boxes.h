@@ -107,7 +107,15 @@ void for_each_overlapping_pair(const std::vector<Numbered_box>& few, std::size_t
   }
 
   // The cells met by the few, in an open-addressing table of their keys;
-  // each holds a range of `members` (two passes: count, then place).
+  // each holds a range of `members` (two passes: count, then place). A
+  // member holds what the scan below reads of its box, the box and its
+  // lowest cell, so that a cell's members are read in one sweep, where as
+  // numbers into the few each check read two arrays at random (on the
+  // subdivided bunny's first iteration at level 3: 44,000 boxes, 62 members
+  // a cell met, 7.4 million checks). With the checks below without branches,
+  // the test of the subdivided bunny at level 3 took 0.25 -> 0.23 s in the
+  // first iteration and 0.32 -> 0.29 s in the 89 after it, and the call on
+  // triceratops at level 1 was 5 % quicker.
   std::size_t slots = 16;
   while(slots < 2 * entries)
     slots *= 2;
@@ -133,10 +141,21 @@ void for_each_overlapping_pair(const std::vector<Numbered_box>& few, std::size_t
   }
   for(std::size_t s = 0; s < slots; ++s)
     begin[s + 1] += begin[s];
-  std::vector<Index> members(entries), next(begin.begin(), begin.end() - 1);
-  for(std::size_t i = 0; i < few.size(); ++i)
+  struct Member
+  {
+    CGAL::Bbox_3 box;
+    std::array<std::int32_t, 3> low;  // cells are at most 2^20 a side
+    Index few;
+  };
+  std::vector<Member> members(entries);
+  std::vector<Index> next(begin.begin(), begin.end() - 1);
+  for(std::size_t i = 0; i < few.size(); ++i) {
+    const Member member{few[i].box,
+                        {{std::int32_t(few_low[i][0]), std::int32_t(few_low[i][1]), std::int32_t(few_low[i][2])}},
+                        Index(i)};
     for_each_grid_cell(few_low[i], few_high[i],
-                       [&](const Cell& c) { members[next[slot_of(grid_key(c), false)]++] = Index(i); });
+                       [&](const Cell& c) { members[next[slot_of(grid_key(c), false)]++] = member; });
+  }
 
   // Each pair is reported in one cell only: the lowest that both boxes meet.
   // A box of the many that meets more than 27 cells (a sliver among small
@@ -157,12 +176,16 @@ void for_each_overlapping_pair(const std::vector<Numbered_box>& few, std::size_t
       const std::size_t s = slot_of(grid_key(c), false);
       if(s == slots)
         return;
+      // Both tests in full, without a branch between their parts: about one
+      // member in seven passes, at no pattern a branch could predict.
       for(Index m = begin[s]; m < begin[s + 1]; ++m) {
-        const Index i = members[m];
-        const Cell& xl = few_low[i];
-        if((std::max)(xl[0], low[0]) == c[0] && (std::max)(xl[1], low[1]) == c[1] &&
-           (std::max)(xl[2], low[2]) == c[2] && boxes_meet(few[i].box, b))
-          report(few[i], Index(j));
+        const Member& x = members[m];
+        bool pass = true;
+        for(int k = 0; k < 3; ++k)
+          pass = pass & ((std::max)(std::int64_t(x.low[k]), low[k]) == c[k]) & !(x.box.max(k) < b.min(k)) &
+                 !(b.max(k) < x.box.min(k));
+        if(pass)
+          report(few[x.few], Index(j));
       }
     });
   }

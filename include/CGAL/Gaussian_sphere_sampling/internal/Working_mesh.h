@@ -234,7 +234,10 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
     x = (x | x << 2) & 0x9249249;
     return x;
   };
-  Large_array<std::uint32_t> code(n);
+  // Each code above its vertex in one 64-bit key, so that the passes read
+  // the keys in turn (codes read through the order, at random, took most of
+  // the 0.09 s of this sort on the 600,000 vertices of the subdivided bunny).
+  Large_array<std::uint64_t> key(n), sorted_key(n);
   for(Index v = 0; v < n; ++v) {
     std::uint32_t c = 0;
     for(int k = 0; k < 3; ++k) {
@@ -242,26 +245,25 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
       const double t = extent > 0 ? (coordinate(v, k) - lo[k]) / extent : 0;
       c |= spread(std::uint32_t((std::min)((std::max)(t, 0.0), 1.0) * 1023.0)) << k;
     }
-    code[v] = c;
+    key[v] = std::uint64_t(c) << 32 | v;
   }
   // Least significant digit first, each pass stable: equal codes keep the
   // input's order.
-  Large_array<Index> order(n), sorted(n);
-  for(Index v = 0; v < n; ++v)
-    order[v] = v;
-  for(int shift = 0; shift < 30; shift += 10) {
+  for(int shift = 32; shift < 62; shift += 10) {
     std::vector<Index> count(1025, 0);
-    for(Index v : order)
-      ++count[((code[v] >> shift) & 0x3ff) + 1];
+    for(std::uint64_t k : key)
+      ++count[((k >> shift) & 0x3ff) + 1];
     for(std::size_t i = 0; i < 1024; ++i)
       count[i + 1] += count[i];
-    for(Index v : order)
-      sorted[count[(code[v] >> shift) & 0x3ff]++] = v;
-    order.swap(sorted);
+    for(std::uint64_t k : key)
+      sorted_key[count[(k >> shift) & 0x3ff]++] = k;
+    key.swap(sorted_key);
   }
+  Large_array<std::uint64_t>().swap(sorted_key);
   Large_array<Index> new_vertex(n);
   for(Index i = 0; i < n; ++i)
-    new_vertex[order[i]] = i;
+    new_vertex[Index(key[i])] = i;
+  Large_array<std::uint64_t>().swap(key);
   // The faces by the new number of their first corner's vertex (a stable
   // counting sort; a face with a corner at no vertex, which the caller
   // refuses, last).
@@ -283,8 +285,8 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
   // an old value into the new one (a vertex or corner number). Each is
   // sorted into `sorted`, which then holds the old array: the arrays of one
   // type and size take the same buffer in turn, a block of fresh pages less
-  // for each (the radix sort's spare array for the vertices' corners, one
-  // array for the two corner arrays: 17 MB on the subdivided bunny).
+  // for each (the faces' counts for the vertices' corners, one array for
+  // the two corner arrays: 17 MB on the subdivided bunny).
   const auto same = [](const auto& x) { return x; };
   const auto to_vertex = [&](Index v) { return v == nil ? nil : new_vertex[v]; };
   auto by_vertex = [&](auto& array, const auto& map, auto&& sorted) {
@@ -302,16 +304,22 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
     array.swap(sorted);
   };
   by_vertex(w.point, same, decltype(w.point)());
-  by_vertex(w.vertex_corner, new_corner, sorted);
+  by_vertex(w.vertex_corner, new_corner, start);
   by_vertex(vertex_of_input, same, std::vector<VertexDescriptor>());
   for(Index i = 0; i < n; ++i)
     w.input[i] = i;
   decltype(w.corner_vertex) corners;
   by_face(w.corner_vertex, to_vertex, corners);
   by_face(w.opposite, new_corner, corners);
-  by_face(w.feature, same, decltype(w.feature)());
-  by_face(w.face_removed, same, decltype(w.face_removed)());
-  by_face(w.reference_normal, same, decltype(w.reference_normal)());
+  // The marks, all zero as read_working_mesh() leaves them, need no order.
+  auto by_face_unless_zero = [&](auto& array) {
+    if(std::any_of(array.begin(), array.end(), [](const auto& x) { return x != 0; }))
+      by_face(array, same, typename std::decay<decltype(array)>::type());
+  };
+  by_face_unless_zero(w.feature);
+  by_face_unless_zero(w.face_removed);
+  if(!w.reference_normal.empty())
+    by_face(w.reference_normal, same, decltype(w.reference_normal)());
 }
 
 // Reads `tm`, a triangle mesh, into w: its points and faces, the opposite
