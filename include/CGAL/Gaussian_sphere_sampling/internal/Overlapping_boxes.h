@@ -107,15 +107,19 @@ void for_each_overlapping_pair(const std::vector<Numbered_box>& few, std::size_t
   }
 
   // The cells met by the few, in an open-addressing table of their keys;
-  // each holds a range of `members` (two passes: count, then place). A
-  // member holds what the scan below reads of its box, the box and its
-  // lowest cell, so that a cell's members are read in one sweep, where as
-  // numbers into the few each check read two arrays at random (on the
-  // subdivided bunny's first iteration at level 3: 44,000 boxes, 62 members
-  // a cell met, 7.4 million checks). With the checks below without branches,
-  // the test of the subdivided bunny at level 3 took 0.25 -> 0.23 s in the
-  // first iteration and 0.32 -> 0.29 s in the 89 after it, and the call on
-  // triceratops at level 1 was 5 % quicker.
+  // each holds a range of `members`, numbers into the few (two passes:
+  // count, then place). What the scan below reads of a member, its box and
+  // its lowest cell, is one record of 64 bytes, one read where the box and
+  // the cell were two arrays (on the subdivided bunny's first iteration at
+  // level 3: 44,000 boxes, 62 members a cell met, 7.4 million checks). With
+  // the checks below without branches, the test of the subdivided bunny at
+  // level 3 took 0.26 -> 0.24 s in the first iteration and 0.33 -> 0.32 s
+  // in the 89 after it (medians of 3), and the call on triceratops at level
+  // 1 was 4 % quicker. The record is 16 bytes a box more than the lowest and highest
+  // cells it replaces (the highest is computed again to place the members):
+  // the peak memory of the 1.2M bunny at level 5, whose first iteration
+  // tests half a million faces, 335 -> 343 MB. (Records in the cells'
+  // ranges themselves, 64 bytes an entry rather than 4, made it 377 MB.)
   std::size_t slots = 16;
   while(slots < 2 * entries)
     slots *= 2;
@@ -134,27 +138,25 @@ void for_each_overlapping_pair(const std::vector<Numbered_box>& few, std::size_t
       }
     }
   };
-  std::vector<Cell> few_low(few.size()), few_high(few.size());
-  for(std::size_t i = 0; i < few.size(); ++i) {
-    cells_of(few[i].box, few_low[i], few_high[i]);
-    for_each_grid_cell(few_low[i], few_high[i], [&](const Cell& c) { ++begin[slot_of(grid_key(c), true) + 1]; });
-  }
-  for(std::size_t s = 0; s < slots; ++s)
-    begin[s + 1] += begin[s];
   struct Member
   {
     CGAL::Bbox_3 box;
     std::array<std::int32_t, 3> low;  // cells are at most 2^20 a side
-    Index few;
   };
-  std::vector<Member> members(entries);
-  std::vector<Index> next(begin.begin(), begin.end() - 1);
+  std::vector<Member> member(few.size());
   for(std::size_t i = 0; i < few.size(); ++i) {
-    const Member member{few[i].box,
-                        {{std::int32_t(few_low[i][0]), std::int32_t(few_low[i][1]), std::int32_t(few_low[i][2])}},
-                        Index(i)};
-    for_each_grid_cell(few_low[i], few_high[i],
-                       [&](const Cell& c) { members[next[slot_of(grid_key(c), false)]++] = member; });
+    Cell low, high;
+    cells_of(few[i].box, low, high);
+    member[i] = {few[i].box, {{std::int32_t(low[0]), std::int32_t(low[1]), std::int32_t(low[2])}}};
+    for_each_grid_cell(low, high, [&](const Cell& c) { ++begin[slot_of(grid_key(c), true) + 1]; });
+  }
+  for(std::size_t s = 0; s < slots; ++s)
+    begin[s + 1] += begin[s];
+  std::vector<Index> members(entries), next(begin.begin(), begin.end() - 1);
+  for(std::size_t i = 0; i < few.size(); ++i) {
+    Cell low, high;
+    cells_of(few[i].box, low, high);
+    for_each_grid_cell(low, high, [&](const Cell& c) { members[next[slot_of(grid_key(c), false)]++] = Index(i); });
   }
 
   // Each pair is reported in one cell only: the lowest that both boxes meet.
@@ -179,13 +181,14 @@ void for_each_overlapping_pair(const std::vector<Numbered_box>& few, std::size_t
       // Both tests in full, without a branch between their parts: about one
       // member in seven passes, at no pattern a branch could predict.
       for(Index m = begin[s]; m < begin[s + 1]; ++m) {
-        const Member& x = members[m];
+        const Index i = members[m];
+        const Member& x = member[i];
         bool pass = true;
         for(int k = 0; k < 3; ++k)
           pass = pass & ((std::max)(std::int64_t(x.low[k]), low[k]) == c[k]) & !(x.box.max(k) < b.min(k)) &
                  !(b.max(k) < x.box.min(k));
         if(pass)
-          report(few[x.few], Index(j));
+          report(few[i], Index(j));
       }
     });
   }
