@@ -155,9 +155,22 @@ TEST_CASE("the fast reading refuses every soup that CGAL's repair would change",
   s.points.push_back(Point(1e6, 0, 0));  // an isolated point
   soups.push_back(s);
   s = clean;
-  s.points[5] = s.points[9];  // two vertices on one point
-  soups.push_back(s);
-  s = clean;
+  {
+    // Two vertices of a closed surface on one point: CGAL's repair merges
+    // them, pinching the surface; the fast reading keeps them apart, as the
+    // file makes them, and keeps the surface's genus. On a boundary, a seam,
+    // it refuses them (CGAL's repair closes the seam).
+    Triangle_soup coincident = clean;
+    coincident.points[5] = coincident.points[9];
+    gsa::Clean_triangle_surface surface;
+    CHECK(surface.check(coincident.points, coincident.triangles));
+    CHECK(!repair_changes_nothing(coincident));
+    gsa::Mesh m;
+    surface.build(coincident.points, coincident.triangles, m);
+    CHECK(CGAL::is_valid_polygon_mesh(m));
+    CHECK(CGAL::is_closed(m));
+    CHECK(num_vertices(m) - num_edges(m) + num_faces(m) == 2);
+  }
   std::swap(s.triangles[100][0], s.triangles[100][1]);  // one face reversed
   soups.push_back(s);
   s = clean;

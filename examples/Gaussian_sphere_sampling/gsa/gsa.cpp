@@ -12,6 +12,7 @@
 #  include <tbb/global_control.h>
 #endif
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <fstream>
@@ -44,15 +45,16 @@ const char* usage_text =
   "  gsa --version\n"
   "\n"
   "Meshes: .off .obj .ply .stl, read and written by extension; coordinates are\n"
-  "written exactly (17 digits, binary PLY and STL). Inputs are repaired and the\n"
-  "repairs reported on stderr: duplicated vertices merged, degenerate faces\n"
-  "removed, non-manifold vertices split, polygons triangulated, and faces\n"
+  "written exactly (17 digits, binary PLY; STL holds floats). Inputs are repaired\n"
+  "and the repairs reported on stderr: duplicated vertices merged (not those of a\n"
+  "closed surface), faces that repeat a vertex removed (faces of zero area are\n"
+  "kept), non-manifold vertices split, polygons triangulated, and faces\n"
   "reoriented so that the orientation is consistent and closed components face\n"
   "outward. An input whose faces all have zero area is refused.\n"
   "Outputs appear all together or not at all; an interrupted run (SIGINT,\n"
-  "SIGTERM, SIGHUP) leaves none and ends as the signal ends it.\n"
+  "SIGTERM, SIGHUP, SIGXFSZ) leaves none and ends as the signal ends it.\n"
   "Exit codes: 0 success, 1 bad arguments, 2 unreadable or unsuitable input,\n"
-  "3 output not written, 4 the approximation is not a valid surface.\n";
+  "3 output not written, 4 the approximation is not a valid surface, 5 out of memory.\n";
 
 const char* approximate_help =
   "gsa approximate INPUT OUTPUT [options]\n"
@@ -102,7 +104,8 @@ const char* persistence_help =
 const char* distance_help =
   "gsa distance A B [--quiet]\n"
   "  Prints the symmetric Hausdorff distance and the mean distance between A and B, in\n"
-  "  percent of the diagonal of A's bounding box, as --measure does.\n";
+  "  percent of the diagonal of A's bounding box, as --measure does. Meshes whose sizes\n"
+  "  differ by more than 2^30 times are refused (exit code 2).\n";
 
 std::size_t level_option(const Arguments& args)
 {
@@ -165,8 +168,11 @@ int approximate(const Arguments& args)
   const bool quiet = args.has("--quiet"), measure = args.has("--measure");
   const std::string stats_path = args.text("--stats"), patches_path = args.text("--patches");
   check_output_path("output", output, {{input, "the input file"}});
-  if(!patches_path.empty())
+  if(!patches_path.empty()) {
+    if(extension_of(patches_path) != ".ply")
+      throw Usage_error("--patches needs a .ply file (its faces carry the partitions' colours)");
     check_output_path("--patches", patches_path, {{input, "the input file"}, {output, "the same file as OUTPUT"}});
+  }
   if(!stats_path.empty()) {
     if(extension_of(stats_path) != ".json")
       throw Usage_error("--stats needs a .json file");
@@ -229,13 +235,17 @@ int approximate(const Arguments& args)
   if(!valid)
     throw std::runtime_error("the approximation is not a valid 2-manifold surface");
   const bool converged = !reports.empty() && reports.back().converged;
+  if(target >= num_vertices(mesh))
+    std::cerr << "gsa: notice: --vertices " << target << " is not below the input's " << num_vertices(mesh)
+              << " vertices: no vertex is removed\n";
   if(error_driven && !reports.empty() && reports.back().skeleton_released)
     std::cerr << "gsa: notice: the collapses around the Gauss sphere's skeleton stopped above " << target
               << " vertices: its vertices were released to the quadric collapses\n";
   if(error_driven && !reports.empty() && !reports.back().target_reached)
     std::cerr << "gsa: notice: " << reports.back().vertices << " vertices, not the " << target << " asked for: "
               << (given_level ? "the Gauss sphere's skeleton at this level allows no fewer (try a coarser --level, or none)"
-                              : "the boundaries and the validity of the surface allow no fewer")
+                  : args.has("--max-error") ? "--max-error, the boundaries and the validity of the surface allow no fewer"
+                                            : "the boundaries and the validity of the surface allow no fewer")
               << "\n";
   if(!error_driven && !reports.empty() && !converged) {
     const std::size_t before = reports.size() > 1 ? reports[reports.size() - 2].vertices : num_vertices(mesh);
@@ -334,13 +344,17 @@ int features(const Arguments& args)
   if(extension_of(output) != ".ply")
     throw Usage_error("features writes a .ply file");
   check_output_path("output", output, {{input, "the input file"}});
+  // The options and the second output checked before the input is read.
+  const std::size_t level = level_option(args);
+  const unsigned seed = seed_option(args);
+  const std::string polylines = (fs::path(output).parent_path() / fs::path(output).stem()).string() + ".polylines.txt";
+  check_output_folder(polylines);
   Mesh mesh = read_input(input, args.has("--quiet"));
   auto is_feature = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
-  const std::size_t n = GSS::detect_feature_edges(
-    mesh, is_feature, CGAL::parameters::gauss_sphere_level(level_option(args)).random_seed(seed_option(args)));
+  const std::size_t n =
+    GSS::detect_feature_edges(mesh, is_feature, CGAL::parameters::gauss_sphere_level(level).random_seed(seed));
   const std::size_t partitions = color_partitions(mesh, is_feature);
 
-  const std::string polylines = (fs::path(output).parent_path() / fs::path(output).stem()).string() + ".polylines.txt";
   std::ostringstream lines;
   lines << std::setprecision(17);
   for(auto e : edges(mesh))
@@ -365,12 +379,14 @@ int persistence(const Arguments& args)
     throw Usage_error("persistence writes a .ply file");
   check_output_path("output", output, {{input, "the input file"}});
   const std::size_t rotations = std::size_t(args.integer("--rotations", 100, 1, 100000));
+  const std::size_t level = level_option(args);
+  const unsigned seed = seed_option(args);
   Mesh mesh = read_input(input, args.has("--quiet"));
   auto edge_persistence = mesh.add_property_map<Mesh::Edge_index, double>("e:persistence", 0).first;
   auto vertex_persistence = mesh.add_property_map<Mesh::Vertex_index, double>("v:persistence", 0).first;
   GSS::compute_feature_persistence(mesh, edge_persistence, vertex_persistence,
-                                   CGAL::parameters::gauss_sphere_level(level_option(args))
-                                     .random_seed(seed_option(args)).number_of_iterations(rotations));
+                                   CGAL::parameters::gauss_sphere_level(level).random_seed(seed)
+                                     .number_of_iterations(rotations));
   mesh.remove_property_map(edge_persistence);
   auto color = mesh.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
   std::size_t persistent = 0;
@@ -392,6 +408,20 @@ int distance(const Arguments& args)
   require_positional(args, 2, distance_help);
   const Mesh a = read_input(args.positional[0], args.has("--quiet"));
   const Mesh b = read_input(args.positional[1], args.has("--quiet"));
+  // Meshes of sizes far apart: the distance is about the larger's size, and
+  // the bounds of its measure, in units of the smaller's diagonal, overflow
+  // (a ratio of 2^300 crashed the measure) or take minutes to tighten (2^70:
+  // 64 s for two spheres of 1520 faces).
+  // (The largest extents, not the diagonals: their squares underflow.)
+  auto extent = [](const Mesh& m) {
+    const CGAL::Bbox_3 x = PMP::bbox(m);
+    return (std::max)({x.xmax() - x.xmin(), x.ymax() - x.ymin(), x.zmax() - x.zmin()});
+  };
+  const double ea = extent(a), eb = extent(b);
+  const int apart = ea > 0 && eb > 0 ? std::abs(std::ilogb(ea) - std::ilogb(eb)) : 0;
+  if(apart > 30)
+    throw Input_error(args.positional[0] + " and " + args.positional[1] + " differ in size by a factor of about 2^" +
+                      std::to_string(apart) + ", more than 2^30: their distance is not measured");
   const Distances d = distances(a, b);
   std::cout << "Hausdorff: " << d.hausdorff_percent << " % of the diagonal of " << args.positional[0] << within(d) << "\n"
             << "mean:      " << d.mean_percent << " %\n";
@@ -451,6 +481,9 @@ int main(int argc, char** argv)
   } catch(const std::invalid_argument& e) {
     std::cerr << "gsa: error: " << e.what() << "\n";
     return input_error;
+  } catch(const std::bad_alloc&) {
+    std::cerr << "gsa: error: out of memory\n";
+    return memory_error;
   } catch(const std::exception& e) {
     std::cerr << "gsa: error: " << e.what() << "\n";
     return algorithm_error;

@@ -34,7 +34,12 @@ public:
   typedef CGAL::Surface_mesh<Point_3> Mesh;
 
   // Whether the soup is already what CGAL's repair and orientation of a
-  // soup would leave unchanged: its points all distinct and used, no
+  // soup would leave unchanged, or should: its points all distinct and used
+  // (or, on a closed surface, points that coincide kept as the distinct
+  // vertices that the file makes them: merging two such points pinched the
+  // surface there, and the repair then split it into a surface with
+  // boundaries, as on diplodocus, whose genus-0 surface came out with
+  // Euler characteristic 0), no
   // repeated index in a triangle, each directed edge in one triangle only
   // (consistent orientation, at most two triangles on an edge), no two
   // triangles on the same three points, and the triangles around each point
@@ -49,8 +54,7 @@ public:
     for(const Triangle& t : triangles)
       if(t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
         return false;
-    if(!distinct(points))
-      return false;
+    const bool all_distinct = distinct(points);
     // The directed edges leaving each point, as corners.
     // Each with its target, so that the search of the twins reads the lists
     // only (through the triangles, it missed the cache at every step).
@@ -119,6 +123,8 @@ public:
       if(steps != degree)
         return false;
     }
+    if(!all_distinct && std::find(twin_.begin(), twin_.end(), none) != twin_.end())
+      return false;  // points that coincide on a boundary: a seam, which the repair closes
     // Two triangles on the same three points, oppositely oriented, are glued
     // along their three edges.
     for(std::uint32_t c = 0; c < corners; c += 3)

@@ -31,6 +31,7 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
+#include <limits>
 #include <csignal>
 #include <cstdio>
 #include <cstdint>
@@ -38,6 +39,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -173,6 +175,14 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
   std::size_t counts[3];
   if(!next_line() || !numbers(counts, 3))
     return false;
+  // As check_off_header(), on the counts as this reader reads them (CGAL's
+  // header keeps 32 bits of them: 2^32 + 1 vertices passed as one, and the
+  // reservation below then failed for want of memory).
+  const std::uintmax_t body = std::uintmax_t(end - p);
+  if(counts[0] > body / 6 || counts[1] > body / 2 || 6 * counts[0] + 2 * counts[1] > body)
+    throw Input_error(path + ": the header declares " + std::to_string(counts[0]) + " vertices and " +
+                      std::to_string(counts[1]) + " faces, more than the file's " + std::to_string(file_size) +
+                      " bytes can hold");
   std::vector<Point_3> read_points;
   read_points.reserve(counts[0]);
   for(std::size_t v = 0; v < counts[0]; ++v) {
@@ -191,6 +201,12 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
     if(!next_line())
       return false;
     const auto r = std::from_chars(begin, finish, size);
+    // A face whose size the rest of the file cannot hold is refused here:
+    // CGAL's reader, which reads faces over several lines, would first
+    // allocate its indices (16 GB for a face of 2 * 10^9 vertices).
+    if(r.ec == std::errc() && r.ptr != begin && size > std::size_t(end - begin) / 2)
+      throw Input_error(path + ": face " + std::to_string(f) + " declares " + std::to_string(size) +
+                        " vertices, more than the rest of the file can hold");
     if(r.ec != std::errc() || size == 0 || size > std::size_t(finish - begin))
       return false;
     face.resize(size + 1);
@@ -208,8 +224,19 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
     }
     read_polygons.emplace_back(face.begin() + 1, face.end());
   }
-  if(next_line())
+  if(next_line()) {
+    // A face past those the header declares: the counts are wrong, and
+    // CGAL's reader would drop it (a closed surface read as an open one).
+    std::size_t size = 0;
+    const auto r = std::from_chars(begin, finish, size);
+    if(r.ec == std::errc() && r.ptr != begin && size >= 3 && size <= std::size_t(finish - begin)) {
+      face.resize(size + 1);
+      if(numbers(face.data(), size + 1))
+        throw Input_error(path + ": a face follows the " + std::to_string(counts[1]) +
+                          " faces that the header declares");
+    }
     return false;
+  }
   points = std::move(read_points);
   triangles = std::move(read_triangles);
   polygons = std::move(read_polygons);
@@ -541,6 +568,8 @@ inline void check_output_folder(const std::string& path)
     folder = ".";
   if(!fs::is_directory(folder, ec))
     throw Output_error(path + ": folder '" + folder.string() + "' does not exist");
+  if(fs::is_directory(path, ec))
+    throw Output_error(path + ": cannot write the output file (it is a folder)");
 }
 
 // Refuses an output that would overwrite another file of the command (the
@@ -564,8 +593,9 @@ inline void check_output_path(const std::string& role, const std::string& output
 
 // The temporary files of the outputs (class Outputs, below) that exist, for
 // a signal handler to remove: an interrupted run (SIGINT, SIGTERM, SIGHUP),
-// as a long --measure invites, leaves no file behind, then ends as the signal
-// would have ended it. Fixed buffers, filled before the count says they are
+// as a long --measure invites, or one that reached a limit of the file size
+// (SIGXFSZ), leaves no file behind, then ends as the signal would have ended
+// it. Fixed buffers, filled before the count says they are
 // there, since the handler may run at any point.
 namespace partial_files {
 constexpr std::size_t capacity = 8, length = 4096;
@@ -590,6 +620,9 @@ inline void install_handlers()
   for(int signal : {SIGINT, SIGTERM
 #ifdef SIGHUP
                     , SIGHUP
+#endif
+#ifdef SIGXFSZ
+                    , SIGXFSZ  // a file size limit (ulimit -f) reached while writing
 #endif
        }) {
     if(std::signal(signal, remove_and_reraise) == SIG_IGN)
@@ -670,19 +703,42 @@ public:
   {
     const std::string e = extension_of(path);
     const bool binary = (e == ".ply" || e == ".stl");
+    // STL holds floats: a coordinate beyond their range would be written as
+    // an infinity, or as zero, which no reader takes back.
+    if(e == ".stl")
+      for(auto v : vertices(mesh))
+        for(int k = 0; k < 3; ++k) {
+          const double x = std::abs(mesh.point(v)[k]);
+          if(x > double((std::numeric_limits<float>::max)()) || (x > 0 && x < double((std::numeric_limits<float>::min)()))) {
+            std::ostringstream what;
+            what << path << ": cannot write the output file (a coordinate, " << mesh.point(v)[k]
+                 << ", is beyond the floats of STL: write .ply, .off or .obj)";
+            throw Output_error(what.str());
+          }
+        }
     stage(path, [&](const std::string& temporary) {
       return CGAL::IO::write_polygon_mesh(temporary, mesh,
                                           CGAL::parameters::stream_precision(17).use_binary_mode(binary));
     });
   }
 
+  // Renames every staged file to its target, or none: a target that became
+  // a folder since the checks is found before any rename, and a rename that
+  // fails takes back those made before it (their targets are removed).
   void commit()
   {
-    for(const Staged& s : staged) {
-      std::error_code ec;
-      fs::rename(s.temporary, s.target, ec);
-      if(ec)
-        throw Output_error(s.target.string() + ": cannot write the output file (" + ec.message() + ")");
+    std::error_code ec;
+    for(const Staged& s : staged)
+      if(fs::is_directory(s.target, ec))
+        throw Output_error(s.target.string() + ": cannot write the output file (it is a folder)");
+    for(std::size_t i = 0; i < staged.size(); ++i) {
+      fs::rename(staged[i].temporary, staged[i].target, ec);
+      if(ec) {
+        const std::string reason = ec.message();
+        for(std::size_t j = 0; j < i; ++j)
+          fs::remove(staged[j].target, ec);
+        throw Output_error(staged[i].target.string() + ": cannot write the output file (" + reason + ")");
+      }
     }
     staged.clear();
     partial_files::count = 0;

@@ -17,7 +17,7 @@
 namespace gsa {
 
 // Exit codes, as documented in `gsa --help`.
-enum Exit_code { success = 0, usage_error = 1, input_error = 2, output_error = 3, algorithm_error = 4 };
+enum Exit_code { success = 0, usage_error = 1, input_error = 2, output_error = 3, algorithm_error = 4, memory_error = 5 };
 
 struct Usage_error : std::runtime_error
 {
@@ -36,6 +36,9 @@ public:
       if(a == "--help" || a == "-h") {
         help = true;
       } else if(a.rfind("--", 0) == 0) {
+        // Given twice, one of the two would be dropped without a word.
+        if(flags.count(a) != 0)
+          throw Usage_error("option " + a + " is given twice");
         if(contains(switches, a)) {
           flags[a] = "";
         } else if(contains(valued, a)) {

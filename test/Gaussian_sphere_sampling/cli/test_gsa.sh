@@ -212,6 +212,35 @@ binary_off "$zero" > binary.off
 ok "$gsa" approximate binary.off binary_out.off --level 1 --quiet
 binary_off "$NAN" > binary_nan.off
 expect 2 "vertex 3 has x = NaN" o.off -- "$gsa" approximate binary_nan.off o.off
+# counts of 2^32 + 1 (32 bits of them are 1), and a face of 2 * 10^9
+# vertices in a few bytes: refused at once
+printf 'OFF\n4294967297 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > wrapped_header.off
+printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n2000000000 1 2 3\n' > huge_face.off
+expect 2 "declares 4294967297 vertices" o.off -- bash -c 'ulimit -v 2000000 && exec timeout 10 "$0" approximate "$1" o.off' "$gsa" wrapped_header.off
+expect 2 "face 1 declares 2000000000 vertices" o.off -- bash -c 'ulimit -v 2000000 && exec timeout 10 "$0" approximate "$1" o.off' "$gsa" huge_face.off
+# meshes of sizes 2^300 apart: refused, not a crash
+awk '/^[ \t]*$/ { print; next } { k++ } k == 2 { n = $1 }
+     k > 2 && k <= n + 2 { printf "%.17g %.17g %.17g\n", $1 * 2^300, $2 * 2^300, $3 * 2^300; next } { print }' in.off > huge_in.off
+expect 2 "differ in size by a factor of about 2\\^300" - -- timeout 60 "$gsa" distance in.off huge_in.off
+# a target that the error bound holds back: the notice names the bound
+err=$("$gsa" approximate in.off bound.off --quiet --vertices 50 --max-error 0.01 2>&1 >/dev/null)
+grep -q "not the 50 asked for: --max-error" <<<"$err" && pass || fail "notice without the error bound: '$err'"
+err=$("$gsa" approximate in.off all.off --quiet --vertices 100000 2>&1 >/dev/null)
+grep -q "not below the input's 6475 vertices" <<<"$err" && pass || fail "no notice for a target above the input: '$err'"
+# more faces than the header declares: refused, not dropped
+printf 'OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > extra_face.off
+expect 2 "a face follows the 3 faces that the header declares" o.off -- "$gsa" approximate extra_face.off o.off
+# coordinates that STL's floats cannot hold: refused, not written as infinities
+awk '/^[ \t]*$/ { print; next } { k++ } k == 2 { n = $1 }
+     k > 2 && k <= n + 2 { printf "%.17g %.17g %.17g\n", $1 * 1e100, $2 * 1e100, $3 * 1e100; next } { print }' in.off > far.off
+expect 3 "beyond the floats of STL" far.stl -- "$gsa" approximate far.off far.stl --quiet --level 1
+ok "$gsa" approximate far.off far.ply --quiet --level 1
+# points that coincide on a closed surface stay distinct vertices: its
+# topology is kept (diplodocus has two such pairs)
+"$gsa" approximate "$data/diplodocus.off" diplodocus.off --quiet --level 3 2> diplodocus.err > /dev/null
+if [ $? -eq 0 ] && ! grep -q "merged\|duplicated" diplodocus.err &&
+   awk 'NR == 2 { v = $1; f = $2 } END { exit !(v - 3 * f / 2 + f == 2) }' diplodocus.off; then pass
+else fail "diplodocus: $(cat diplodocus.err), $(sed -n 2p diplodocus.off)"; fi
 # a header declaring 10^9 vertices and faces in a few bytes: refused at once,
 # without allocating them (ASCII and binary OFF)
 printf 'OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > huge_header.off
@@ -240,6 +269,28 @@ expect 1 "same file as OUTPUT" o.ply -- "$gsa" approximate in.off o.ply --patche
 expect 3 "cannot write" o.off -- "$gsa" approximate in.off o.off --quiet --stats /proc/gsa-s.json
 expect 3 "does not exist" o.off -- "$gsa" approximate in.off o.off --quiet --stats nowhere/s.json
 expect 3 "cannot write" o.off -- "$gsa" approximate in.off o.off --quiet --patches /proc/gsa-p.ply
+# a second output that is a folder: refused before any work, nothing written
+mkdir -p s.json p.ply x.polylines.txt
+expect 3 "s.json.*folder" o.off -- "$gsa" approximate in.off o.off --quiet --stats s.json
+expect 3 "p.ply.*folder" o.off -- "$gsa" approximate in.off o.off --quiet --patches p.ply
+expect 3 "x.polylines.txt.*folder" x.ply -- "$gsa" features in.off x.ply --quiet
+mkdir -p d.off
+expect 3 "d.off.*folder" - -- "$gsa" approximate in.off d.off --quiet
+rmdir s.json p.ply x.polylines.txt d.off
+expect 1 "--patches needs a .ply" o.off -- "$gsa" approximate in.off o.off --quiet --patches p.off
+expect 1 "--level is given twice" o.off -- "$gsa" approximate in.off o.off --level 2 --level 3
+# options checked before the input is read
+expect 1 "--level" x.ply -- "$gsa" features in.off x.ply --level 9
+expect 1 "--seed" x.ply -- "$gsa" persistence in.off x.ply --seed abc
+# a file size limit reached while writing: the signal's status, no file left
+"$gsa" approximate in.off big.off --quiet --level 5 > /dev/null 2>&1 &
+wait $!
+[ -s big.off ] && pass || fail "no big.off to measure"
+limit=$(( $(stat -c %s big.off) / 2048 ))
+rm -f big.off
+bash -c "ulimit -f $limit; exec \"\$0\" approximate in.off big.off --quiet --level 5" "$gsa" > /dev/null 2>&1; rc=$?
+if [ "$rc" -eq 153 ] && [ ! -e big.off ] && ! ls -a | grep -q "gsa-partial"; then pass
+else fail "file size limit: exit $rc, left $(ls -a | grep -E 'big.off|gsa-partial' | tr '\n' ' ')"; fi
 
 expect 1 "extension" o.xyz -- "$gsa" approximate in.off o.xyz
 expect 1 "extension" o.off -- "$gsa" approximate in.xyz o.off
