@@ -105,7 +105,8 @@ const char* distance_help =
   "gsa distance A B [--quiet]\n"
   "  Prints the symmetric Hausdorff distance and the mean distance between A and B, in\n"
   "  percent of the diagonal of A's bounding box, as --measure does. Meshes whose sizes\n"
-  "  differ by more than 2^30 times are refused (exit code 2).\n";
+  "  differ by more than 2^30 times, or farther apart than 2^30 times their size, are\n"
+  "  refused (exit code 2).\n";
 
 std::size_t level_option(const Arguments& args)
 {
@@ -422,6 +423,17 @@ int distance(const Arguments& args)
   if(apart > 30)
     throw Input_error(args.positional[0] + " and " + args.positional[1] + " differ in size by a factor of about 2^" +
                       std::to_string(apart) + ", more than 2^30: their distance is not measured");
+  // Likewise meshes much farther apart than their sizes: the distances from
+  // one to the other differ in digits that doubles do not hold, and CGAL's
+  // tree compares them in exact arithmetic (spheres of diameter 2, 1e16
+  // apart: 77 s).
+  const CGAL::Bbox_3 ba = PMP::bbox(a), bb = PMP::bbox(b);
+  double gap = 0;
+  for(int k = 0; k < 3; ++k)
+    gap = (std::max)({gap, bb.min(k) - ba.max(k), ba.min(k) - bb.max(k)});
+  if(gap > std::ldexp((std::max)(ea, eb), 30))
+    throw Input_error(args.positional[0] + " and " + args.positional[1] +
+                      " are farther apart than 2^30 times their size: their distance is not measured");
   const Distances d = distances(a, b);
   std::cout << "Hausdorff: " << d.hausdorff_percent << " % of the diagonal of " << args.positional[0] << within(d) << "\n"
             << "mean:      " << d.mean_percent << " %\n";

@@ -489,9 +489,14 @@ inline Distances distances_as_they_are(const Mesh& a, const Mesh& b)
   const Sampled_distances ab = sampled_distances(a, to_b), ba = sampled_distances(b, to_a);
   One_sided_hausdorff from_a(a, to_b, ab.max), from_b(b, to_a, ba.max);
   const std::size_t budget = 32 * (num_faces(a) + num_faces(b)) + 100000;
+  // An error of 1e-4 of the diagonal, or of 1e-9 of the distance where that
+  // is larger: meshes far apart are bracketed within what doubles tell of
+  // their distance, where 1e-4 of the diagonal would be coarsened by factors
+  // of 4 until the budget allows it, each time a whole branch and bound.
+  const double first_error = (std::max)(1e-4 * d, 1e-9 * (std::max)(ab.max, ba.max));
   auto bracket = [&](One_sided_hausdorff& one_way) {
     std::optional<Distance_bracket> r;
-    for(double error = 1e-4 * d; !r; error *= 4)
+    for(double error = first_error; !r; error *= 4)
       r = one_way(error, budget);
     return *r;
   };
@@ -537,18 +542,53 @@ inline Mesh scaled(const Mesh& m, int k)
   return s;
 }
 
+// The translation that brings a's bounding box centre to the origin, where
+// it is farther from it than 16 times a's extent; zero otherwise.
+inline K::Vector_3 far_shift(const Mesh& a)
+{
+  const CGAL::Bbox_3 b = PMP::bbox(a);
+  const double extent = (std::max)({b.xmax() - b.xmin(), b.ymax() - b.ymin(), b.zmax() - b.zmin()});
+  const K::Vector_3 centre(b.xmin() / 2 + b.xmax() / 2, b.ymin() / 2 + b.ymax() / 2, b.zmin() / 2 + b.zmax() / 2);
+  const double far = (std::max)({std::abs(centre.x()), std::abs(centre.y()), std::abs(centre.z())});
+  return far > 16 * extent && std::isfinite(far) ? -centre : K::Vector_3(0, 0, 0);
+}
+
+// The mesh translated by t: the same rounding of the same coordinates, so
+// that the points that a and b share stay shared.
+inline Mesh translated(const Mesh& m, const K::Vector_3& t)
+{
+  Mesh s = m;
+  for(auto v : vertices(s))
+    s.point(v) = s.point(v) + t;
+  return s;
+}
+
 // Percents of a's diagonal, which do not depend on the unit: measured in one
 // where the meshes are neither very large nor very small. The sampling takes
 // squared areas, the distances squared lengths, which overflow or underflow
 // beyond about 1e77 and below 1e-77: a mesh of coordinates of 1e81 crashed
 // CGAL's measures, and at 1e60 its Hausdorff distance came out three times
-// too large.
+// too large. Meshes far from the origin are measured at it: the bounds of the
+// Hausdorff distance are squared lengths there, whose digits below the
+// coordinates' were lost (a sphere of diameter 2 at 1e8 from the origin was
+// measured to within 10 % of its diagonal instead of 1e-4 %).
 inline Distances distances(const Mesh& a, const Mesh& b)
 {
-  const int k = unit_exponent(a);
+  const K::Vector_3 shift = far_shift(a);
+  const bool far = shift != K::Vector_3(0, 0, 0);
+  const Mesh* x = &a;
+  const Mesh* y = &b;
+  Mesh near_a, near_b;
+  if(far) {
+    near_a = translated(a, shift);
+    near_b = translated(b, shift);
+    x = &near_a;
+    y = &near_b;
+  }
+  const int k = unit_exponent(*x);
   if(k == 0)
-    return distances_as_they_are(a, b);
-  return distances_as_they_are(scaled(a, k), scaled(b, k));
+    return distances_as_they_are(*x, *y);
+  return distances_as_they_are(scaled(*x, k), scaled(*y, k));
 }
 
 // A perceptual colour map (viridis, by linear interpolation of five of its

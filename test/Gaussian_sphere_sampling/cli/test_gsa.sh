@@ -222,11 +222,26 @@ expect 2 "face 1 declares 2000000000 vertices" o.off -- bash -c 'ulimit -v 20000
 awk '/^[ \t]*$/ { print; next } { k++ } k == 2 { n = $1 }
      k > 2 && k <= n + 2 { printf "%.17g %.17g %.17g\n", $1 * 2^300, $2 * 2^300, $3 * 2^300; next } { print }' in.off > huge_in.off
 expect 2 "differ in size by a factor of about 2\\^300" - -- timeout 60 "$gsa" distance in.off huge_in.off
+awk '/^[ \t]*$/ { print; next } { k++ } k == 2 { n = $1 }
+     k > 2 && k <= n + 2 { printf "%.17g %.17g %.17g\n", $1 + 1e16, $2, $3; next } { print }' in.off > away_in.off
+expect 2 "farther apart than 2\\^30 times their size" - -- timeout 60 "$gsa" distance in.off away_in.off
 # a target that the error bound holds back: the notice names the bound
 err=$("$gsa" approximate in.off bound.off --quiet --vertices 50 --max-error 0.01 2>&1 >/dev/null)
 grep -q "not the 50 asked for: --max-error" <<<"$err" && pass || fail "notice without the error bound: '$err'"
 err=$("$gsa" approximate in.off all.off --quiet --vertices 100000 2>&1 >/dev/null)
 grep -q "not below the input's 6475 vertices" <<<"$err" && pass || fail "no notice for a target above the input: '$err'"
+# meshes far from the origin are measured as precisely as near it
+far() {
+  awk -v d=1e8 '/^[ \t]*$/ { print; next } { k++ } k == 2 { n = $1 }
+       k > 2 && k <= n + 2 { printf "%.17g %.17g %.17g\n", $1 + d, $2 + d, $3 + d; next } { print }' "$1"
+}
+far in.off > far_in.off; far out.off > far_out.off
+near_line=$("$gsa" distance in.off out.off --quiet | head -1)
+far_line=$("$gsa" distance far_in.off far_out.off --quiet | head -1)
+hausdorff() { sed -n 's/^Hausdorff: *\([0-9.e+-]*\) %.*/\1/p' <<<"$1"; }
+if ! grep -q "to within" <<<"$far_line" &&
+   awk -v a="$(hausdorff "$near_line")" -v b="$(hausdorff "$far_line")" 'BEGIN { d = a - b; exit !(a > 0 && (d < 0 ? -d : d) <= 1e-3 * a) }'; then pass
+else fail "far from the origin: '$far_line' against '$near_line'"; fi
 # more faces than the header declares: refused, not dropped
 printf 'OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > extra_face.off
 expect 2 "a face follows the 3 faces that the header declares" o.off -- "$gsa" approximate extra_face.off o.off
