@@ -261,6 +261,12 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
     throw Input_error(path + ": cannot read the file's size");
   if(file_size == 0)
     throw Input_error(path + ": empty file");
+  {
+    // The readers below say "cannot parse" of a file they cannot open.
+    std::ifstream probe(path, std::ios::binary);
+    if(!probe)
+      throw Input_error(path + ": cannot open the file (" + std::strerror(errno) + ")");
+  }
   if(extension_of(path) == ".off")
     check_off_header(path, file_size);
 

@@ -242,6 +242,14 @@ hausdorff() { sed -n 's/^Hausdorff: *\([0-9.e+-]*\) %.*/\1/p' <<<"$1"; }
 if ! grep -q "to within" <<<"$far_line" &&
    awk -v a="$(hausdorff "$near_line")" -v b="$(hausdorff "$far_line")" 'BEGIN { d = a - b; exit !(a > 0 && (d < 0 ? -d : d) <= 1e-3 * a) }'; then pass
 else fail "far from the origin: '$far_line' against '$near_line'"; fi
+# a file that cannot be opened is said so (as root, through another user)
+mkdir -p locked && cp in.off locked/in.off && chmod 000 locked/in.off && chmod 777 locked
+if [ "$(id -u)" -eq 0 ]; then
+  expect 2 "cannot open the file \(Permission denied\)" - -- setpriv --reuid=65534 --regid=65534 --clear-groups "$gsa" approximate locked/in.off locked/o.off
+else
+  expect 2 "cannot open the file \(Permission denied\)" - -- "$gsa" approximate locked/in.off locked/o.off
+fi
+chmod 644 locked/in.off
 # more faces than the header declares: refused, not dropped
 printf 'OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > extra_face.off
 expect 2 "a face follows the 3 faces that the header declares" o.off -- "$gsa" approximate extra_face.off o.off
