@@ -248,6 +248,10 @@ int approximate(const Arguments& args)
                   : args.has("--max-error") ? "--max-error, the boundaries and the validity of the surface allow no fewer"
                                             : "the boundaries and the validity of the surface allow no fewer")
               << "\n";
+  // (The error-driven mode says why it stopped above its target, above.)
+  if(!error_driven && num_vertices(out) == num_vertices(mesh))
+    std::cerr << "gsa: notice: no vertex was removed: the validity checks refused every collapse (as on faces "
+                 "thinner than the sliver bound, a sine of 1e-6, or on a mesh that has no vertex to spare)\n";
   if(!error_driven && !reports.empty() && !converged) {
     const std::size_t before = reports.size() > 1 ? reports[reports.size() - 2].vertices : num_vertices(mesh);
     std::cerr << "gsa: notice: stopped at the iteration cap (" << reports.size()

@@ -210,8 +210,26 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
     if(r.ec != std::errc() || size == 0 || size > std::size_t(finish - begin))
       return false;
     face.resize(size + 1);
-    if(!numbers(face.data(), size + 1))
+    if(!numbers(face.data(), size + 1)) {
+      // CGAL's reader reads an index of 1.5 as 1, and one beyond 2^64 as
+      // its remainder: both are refused here, the rest left to it.
+      const char* q = r.ptr;
+      for(std::size_t k = 0; k < size; ++k) {
+        while(q < finish && (*q == ' ' || *q == '\t'))
+          ++q;
+        std::size_t index = 0;
+        const auto x = std::from_chars(q, finish, index);
+        const std::string token(q, std::find_if(q, finish, [](char c) { return c == ' ' || c == '\t' || c == '\r'; }));
+        if(x.ec == std::errc::result_out_of_range)
+          throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " + token + ", beyond any vertex");
+        if(x.ec != std::errc() || x.ptr == q)
+          break;
+        if(x.ptr < finish && (*x.ptr == '.' || *x.ptr == 'e' || *x.ptr == 'E'))
+          throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " + token + ", not an integer");
+        q = x.ptr;
+      }
       return false;
+    }
     if(size == 3 && read_polygons.empty()) {
       read_triangles.push_back({{face[1], face[2], face[3]}});
       continue;

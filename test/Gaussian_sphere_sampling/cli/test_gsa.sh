@@ -250,6 +250,20 @@ else
   expect 2 "cannot open the file \(Permission denied\)" - -- "$gsa" approximate locked/in.off locked/o.off
 fi
 chmod 644 locked/in.off
+# a grid of faces a million times longer than wide: no collapse is valid, and
+# gsa says so (a square grid loses all but its corners)
+awk 'BEGIN { n = 10; print "OFF"; print (n + 1) * (n + 1), 2 * n * n, 0
+  for(j = 0; j <= n; ++j) for(i = 0; i <= n; ++i) printf "%.17g %.17g 0\n", i * 1e5, j * 0.01
+  for(j = 0; j < n; ++j) for(i = 0; i < n; ++i) { a = j * (n + 1) + i; printf "3 %d %d %d\n3 %d %d %d\n", a, a + 1, a + n + 2, a, a + n + 2, a + n + 1 } }' > thin.off
+err=$("$gsa" approximate thin.off thin_out.off --quiet 2>&1 >/dev/null)
+grep -q "no vertex was removed" <<<"$err" && pass || fail "no notice on a mesh left as it is: '$err'"
+err=$("$gsa" approximate in.off fandisk_out.off --quiet 2>&1 >/dev/null)
+grep -q "no vertex was removed" <<<"$err" && fail "notice on fandisk: '$err'" || pass
+# indices that are not integers, or beyond 2^64: refused, not rounded or wrapped
+printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1.5 3\n3 1 2 3\n3 0 3 2\n' > float_index.off
+expect 2 "face 1 uses vertex 1.5, not an integer" o.off -- "$gsa" approximate float_index.off o.off
+printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 18446744073709551618 3\n3 0 3 2\n' > wrapped_index.off
+expect 2 "face 2 uses vertex 18446744073709551618, beyond any vertex" o.off -- "$gsa" approximate wrapped_index.off o.off
 # more faces than the header declares: refused, not dropped
 printf 'OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > extra_face.off
 expect 2 "a face follows the 3 faces that the header declares" o.off -- "$gsa" approximate extra_face.off o.off
