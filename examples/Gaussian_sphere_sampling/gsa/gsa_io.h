@@ -31,7 +31,6 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
-#include <limits>
 #include <csignal>
 #include <cstdio>
 #include <cstdint>
@@ -39,6 +38,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -619,8 +619,8 @@ inline void check_output_path(const std::string& role, const std::string& output
 // a signal handler to remove: an interrupted run (SIGINT, SIGTERM, SIGHUP),
 // as a long --measure invites, or one that reached a limit of the file size
 // (SIGXFSZ), leaves no file behind, then ends as the signal would have ended
-// it. Fixed buffers, filled before the count says they are
-// there, since the handler may run at any point.
+// it. Fixed buffers, filled before the count says they are there, since the
+// handler may run at any point.
 namespace partial_files {
 constexpr std::size_t capacity = 8, length = 4096;
 inline char paths[capacity][length];

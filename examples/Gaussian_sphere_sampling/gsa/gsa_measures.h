@@ -571,7 +571,7 @@ inline Mesh translated(const Mesh& m, const K::Vector_3& t)
 // too large. Meshes far from the origin are measured at it: the bounds of the
 // Hausdorff distance are squared lengths there, whose digits below the
 // coordinates' were lost (a sphere of diameter 2 at 1e8 from the origin was
-// measured to within 10 % of its diagonal instead of 1e-4 %).
+// measured to within 10 % of its diagonal instead of 1e-4 of it).
 inline Distances distances(const Mesh& a, const Mesh& b)
 {
   const K::Vector_3 shift = far_shift(a);
