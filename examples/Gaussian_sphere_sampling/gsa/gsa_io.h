@@ -122,8 +122,10 @@ inline void check_off_header(const std::string& path, std::uintmax_t file_size)
 // meshes' are: no allocation a face; with one vector a face, the reading took
 // 0.56 s), as `polygons` otherwise.
 inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, std::vector<Point_3>& points,
-                           std::vector<Triangle>& triangles, std::vector<std::vector<std::size_t>>& polygons)
+                           std::vector<Triangle>& triangles, std::vector<std::vector<std::size_t>>& polygons,
+                           std::size_t& faces_past_header)
 {
+  faces_past_header = 0;
   std::string text(std::size_t(file_size), '\0');
   {
     std::ifstream in(path, std::ios::binary);
@@ -243,16 +245,20 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
     read_polygons.emplace_back(face.begin() + 1, face.end());
   }
   if(next_line()) {
-    // A face past those the header declares: the counts are wrong, and
-    // CGAL's reader would drop it (a closed surface read as an open one).
-    std::size_t size = 0;
-    const auto r = std::from_chars(begin, finish, size);
-    if(r.ec == std::errc() && r.ptr != begin && size >= 3 && size <= std::size_t(finish - begin)) {
+    // Faces past those the header declares: CGAL's reader, which reads the
+    // file then, drops them as every reader of OFF does, and the caller says
+    // so (a closed surface read as an open one without a word, before;
+    // CGAL's prim.off has one such face).
+    do {
+      std::size_t size = 0;
+      const auto r = std::from_chars(begin, finish, size);
+      if(r.ec != std::errc() || r.ptr == begin || size < 3 || size > std::size_t(finish - begin))
+        break;
       face.resize(size + 1);
-      if(numbers(face.data(), size + 1))
-        throw Input_error(path + ": a face follows the " + std::to_string(counts[1]) +
-                          " faces that the header declares");
-    }
+      if(!numbers(face.data(), size + 1))
+        break;
+      ++faces_past_header;
+    } while(next_line());
     return false;
   }
   points = std::move(read_points);
@@ -266,7 +272,8 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
 // The faces are `triangles` if all of them are triangles, `polygons`
 // otherwise.
 inline void read_checked_soup(const std::string& path, std::vector<Point_3>& points, std::vector<Triangle>& triangles,
-                              std::vector<std::vector<std::size_t>>& polygons)
+                              std::vector<std::vector<std::size_t>>& polygons,
+                              const std::function<void(const std::string&)>& note = nullptr)
 {
   check_mesh_extension(path, "input");
   std::error_code ec;
@@ -288,7 +295,12 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
   if(extension_of(path) == ".off")
     check_off_header(path, file_size);
 
-  bool read = extension_of(path) == ".off" && read_plain_off(path, file_size, points, triangles, polygons);
+  std::size_t faces_past_header = 0;
+  bool read =
+    extension_of(path) == ".off" && read_plain_off(path, file_size, points, triangles, polygons, faces_past_header);
+  if(faces_past_header > 0 && note)
+    note("ignored " + std::to_string(faces_past_header) + (faces_past_header == 1 ? " face" : " faces") +
+         " after the ones the header declares, as OFF readers do: the header's counts are wrong");
   if(!read) {
     points.clear();
     triangles.clear();
@@ -562,7 +574,7 @@ inline Mesh read_mesh(const std::string& path, const std::function<void(const st
   std::vector<Point_3> points;
   std::vector<Triangle> triangles;
   std::vector<std::vector<std::size_t>> polygons;
-  read_checked_soup(path, points, triangles, polygons);
+  read_checked_soup(path, points, triangles, polygons, note);
   if(!triangles.empty()) {
     Clean_triangle_surface surface;
     if(surface.check(points, triangles))

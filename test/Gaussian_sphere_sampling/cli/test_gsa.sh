@@ -264,9 +264,10 @@ printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1.5 3\n3 1 2 3\n3 0
 expect 2 "face 1 uses vertex 1.5, not an integer" o.off -- "$gsa" approximate float_index.off o.off
 printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 18446744073709551618 3\n3 0 3 2\n' > wrapped_index.off
 expect 2 "face 2 uses vertex 18446744073709551618, beyond any vertex" o.off -- "$gsa" approximate wrapped_index.off o.off
-# more faces than the header declares: refused, not dropped
+# more faces than the header declares: dropped as OFF readers drop them
+# (CGAL's prim.off has one), and said
 printf 'OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > extra_face.off
-expect 2 "a face follows the 3 faces that the header declares" o.off -- "$gsa" approximate extra_face.off o.off
+repaired "ignored 1 face after the ones the header declares" extra.off -- "$gsa" approximate extra_face.off extra.off --quiet
 # coordinates that STL's floats cannot hold: refused, not written as infinities
 awk '/^[ \t]*$/ { print; next } { k++ } k == 2 { n = $1 }
      k > 2 && k <= n + 2 { printf "%.17g %.17g %.17g\n", $1 * 1e100, $2 * 1e100, $3 * 1e100; next } { print }' in.off > far.off
