@@ -417,12 +417,8 @@ int distance(const Arguments& args)
   // the bounds of its measure, in units of the smaller's diagonal, overflow
   // (a ratio of 2^300 crashed the measure) or take minutes to tighten (2^70:
   // 64 s for two spheres of 1520 faces).
-  // (The largest extents, not the diagonals: their squares underflow.)
-  auto extent = [](const Mesh& m) {
-    const CGAL::Bbox_3 x = PMP::bbox(m);
-    return (std::max)({x.xmax() - x.xmin(), x.ymax() - x.ymin(), x.zmax() - x.zmin()});
-  };
-  const double ea = extent(a), eb = extent(b);
+  const CGAL::Bbox_3 ba = PMP::bbox(a), bb = PMP::bbox(b);
+  const double ea = largest_extent(ba), eb = largest_extent(bb);
   const int apart = ea > 0 && eb > 0 ? std::abs(std::ilogb(ea) - std::ilogb(eb)) : 0;
   if(apart > 30)
     throw Input_error(args.positional[0] + " and " + args.positional[1] + " differ in size by a factor of about 2^" +
@@ -431,7 +427,6 @@ int distance(const Arguments& args)
   // one to the other differ in digits that doubles do not hold, and CGAL's
   // tree compares them in exact arithmetic (spheres of diameter 2, 1e16
   // apart: 77 s).
-  const CGAL::Bbox_3 ba = PMP::bbox(a), bb = PMP::bbox(b);
   double gap = 0;
   for(int k = 0; k < 3; ++k)
     gap = (std::max)({gap, bb.min(k) - ba.max(k), ba.min(k) - bb.max(k)});

@@ -87,6 +87,14 @@ constexpr double largest_coordinate = 1e150;
 // A vertex takes at least 6 bytes in ASCII ("0 0 0" and a separator) and 12
 // in binary, a face at least 2 and 4, so a header declaring more than the
 // file can hold is refused before anything is allocated.
+inline Input_error header_too_large(const std::string& path, std::uintmax_t vertices, std::uintmax_t faces,
+                                     std::uintmax_t file_size)
+{
+  return Input_error(path + ": the header declares " + std::to_string(vertices) + " vertices and " +
+                     std::to_string(faces) + " faces, more than the file's " + std::to_string(file_size) +
+                     " bytes can hold");
+}
+
 inline void check_off_header(const std::string& path, std::uintmax_t file_size)
 {
   std::ifstream in(path, std::ios::binary);
@@ -106,8 +114,7 @@ inline void check_off_header(const std::string& path, std::uintmax_t file_size)
   const std::uintmax_t face_bytes = header.binary() ? 4 : 2;
   const std::uintmax_t body = file_size - std::uintmax_t(end_of_header);
   if(v * vertex_bytes + f * face_bytes > body)
-    throw Input_error(path + ": the header declares " + std::to_string(v) + " vertices and " + std::to_string(f) +
-                      " faces, more than the file's " + std::to_string(file_size) + " bytes can hold");
+    throw header_too_large(path, v, f, file_size);
 }
 
 // Reads `path` if it is an OFF file in its plain form: the line "OFF", the
@@ -182,9 +189,7 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
   // reservation below then failed for want of memory).
   const std::uintmax_t body = std::uintmax_t(end - p);
   if(counts[0] > body / 6 || counts[1] > body / 2 || 6 * counts[0] + 2 * counts[1] > body)
-    throw Input_error(path + ": the header declares " + std::to_string(counts[0]) + " vertices and " +
-                      std::to_string(counts[1]) + " faces, more than the file's " + std::to_string(file_size) +
-                      " bytes can hold");
+    throw header_too_large(path, counts[0], counts[1], file_size);
   std::vector<Point_3> read_points;
   read_points.reserve(counts[0]);
   for(std::size_t v = 0; v < counts[0]; ++v) {

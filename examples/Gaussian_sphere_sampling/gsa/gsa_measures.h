@@ -489,14 +489,9 @@ inline Distances distances_as_they_are(const Mesh& a, const Mesh& b)
   const Sampled_distances ab = sampled_distances(a, to_b), ba = sampled_distances(b, to_a);
   One_sided_hausdorff from_a(a, to_b, ab.max), from_b(b, to_a, ba.max);
   const std::size_t budget = 32 * (num_faces(a) + num_faces(b)) + 100000;
-  // An error of 1e-4 of the diagonal, or of 1e-9 of the distance where that
-  // is larger: meshes far apart are bracketed within what doubles tell of
-  // their distance, where 1e-4 of the diagonal would be coarsened by factors
-  // of 4 until the budget allows it, each time a whole branch and bound.
-  const double first_error = (std::max)(1e-4 * d, 1e-9 * (std::max)(ab.max, ba.max));
   auto bracket = [&](One_sided_hausdorff& one_way) {
     std::optional<Distance_bracket> r;
-    for(double error = first_error; !r; error *= 4)
+    for(double error = 1e-4 * d; !r; error *= 4)
       r = one_way(error, budget);
     return *r;
   };
@@ -542,12 +537,19 @@ inline Mesh scaled(const Mesh& m, int k)
   return s;
 }
 
+// The largest side of a bounding box (not its diagonal, whose square
+// underflows on very small meshes).
+inline double largest_extent(const CGAL::Bbox_3& b)
+{
+  return (std::max)({b.xmax() - b.xmin(), b.ymax() - b.ymin(), b.zmax() - b.zmin()});
+}
+
 // The translation that brings a's bounding box centre to the origin, where
 // it is farther from it than 16 times a's extent; zero otherwise.
 inline K::Vector_3 far_shift(const Mesh& a)
 {
   const CGAL::Bbox_3 b = PMP::bbox(a);
-  const double extent = (std::max)({b.xmax() - b.xmin(), b.ymax() - b.ymin(), b.zmax() - b.zmin()});
+  const double extent = largest_extent(b);
   const K::Vector_3 centre(b.xmin() / 2 + b.xmax() / 2, b.ymin() / 2 + b.ymax() / 2, b.zmin() / 2 + b.zmax() / 2);
   const double far = (std::max)({std::abs(centre.x()), std::abs(centre.y()), std::abs(centre.z())});
   return far > 16 * extent && std::isfinite(far) ? -centre : K::Vector_3(0, 0, 0);
