@@ -32,7 +32,7 @@ struct Classified
   std::vector<SM_vertex> input;
   std::vector<GSS::internal::Index> partition;
   std::size_t partitions;
-  std::vector<std::size_t> pierced;
+  GSS::internal::Large_array<std::size_t> pierced;
 };
 
 Classified classify(const Surface_mesh& m, std::size_t level, unsigned seed)
@@ -446,6 +446,73 @@ TEST_CASE("Flooding by blocks: the one heap's flood, ties and parts unreached in
       CHECK(by_blocks.parent == one_heap.parent);
       CHECK(by_blocks.order == one_heap.order);
       CHECK(a == b);
+    }
+  }
+}
+
+namespace {
+
+// The contraction of the cleaned mesh w from `anchor`, in blocks or not
+// (contract_partitions()), on a copy of w.
+template <typename ConcurrencyTag>
+Working contracted(const Working& w, const std::vector<char>& anchor, bool in_blocks,
+                   GSS::internal::Contraction_statistics& stats)
+{
+  Working copy = w;
+  const Graph g(copy);
+  std::vector<char> a = anchor;
+  const GSS::internal::Flood flood = GSS::internal::flood_from_anchors(g, a);
+  GSS::internal::Collapse_engine<Point_3> engine(copy);
+  stats = GSS::internal::contract_partitions<ConcurrencyTag>(engine, g, flood, a, in_blocks ? 1 : 0);
+  return copy;
+}
+
+} // namespace
+
+TEST_CASE("Contraction in blocks: the same with both tags, and a valid mesh", "[stages][triangulation]")
+{
+  // The two blocks of free cells are contracted by two workers at the same
+  // time with Parallel_tag; a collapse of one that read or wrote what the
+  // other changes would make the result depend on the schedule.
+  for(const char* name : {"fandisk.off", "triceratops.off"}) {
+    const Surface_mesh m = read_data_mesh<Surface_mesh>(name);
+    for(std::size_t level = 1; level <= 3; ++level) {
+      INFO(name << " at level " << level);
+      Classified c = classify(m, level, 3);
+      std::vector<char> anchor;
+      {
+        Graph g(c.mesh);
+        GSS::internal::clean_feature_graph(g);
+        GSS::internal::select_anchors(g, anchor);
+      }
+      GSS::internal::Contraction_statistics whole, sequential, parallel;
+      Working a = contracted<CGAL::Sequential_tag>(c.mesh, anchor, false, whole);
+      Working b = contracted<CGAL::Sequential_tag>(c.mesh, anchor, true, sequential);
+      for(int run = 0; run < 3; ++run) {
+        Working p = contracted<CGAL::Parallel_tag>(c.mesh, anchor, true, parallel);
+        CHECK(p.corner_vertex == b.corner_vertex);
+        CHECK(p.opposite == b.opposite);
+        CHECK(p.feature == b.feature);
+        CHECK(p.face_removed == b.face_removed);
+        CHECK(p.vertex_corner == b.vertex_corner);
+        CHECK(parallel.collapses == sequential.collapses);
+        CHECK(parallel.kept_for_validity == sequential.kept_for_validity);
+      }
+      // Cells contracted in another order: about as many collapses, and a
+      // valid mesh whose faces each have three vertices.
+      CHECK(double(sequential.collapses) >= 0.95 * double(whole.collapses));
+      CHECK(double(sequential.collapses) <= 1.05 * double(whole.collapses));
+      b.compact();
+      REQUIRE(b.number_of_faces() > 0);
+      for(Index k = 0; k < b.corner_vertex.size(); ++k) {
+        const Index o = b.opposite[k];
+        CHECK(b.vertex(k) != b.target(k));
+        if(o != GSS::internal::nil) {
+          CHECK(b.opposite[o] == k);
+          CHECK(b.vertex(o) == b.target(k));
+        }
+      }
+      CHECK(!GSS::internal::has_pinched_vertex(b));
     }
   }
 }

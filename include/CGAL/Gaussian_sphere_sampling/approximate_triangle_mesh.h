@@ -394,7 +394,9 @@ The results are given through the output iterators of the named parameters
 writes them into a mesh instead.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (the
-classification runs in parallel with TBB; the result is the same)
+classification, the contraction of the cells of meshes of more than 65,536
+vertices, the tests of each contraction and the flips' assignment of the input
+run in parallel with TBB; the result is the same)
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam NamedParameters a sequence of <a href="https://doc.cgal.org/latest/BGL/group__bgl__namedparameters.html">Named Parameters</a>
 

@@ -34,6 +34,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -89,25 +90,53 @@ public:
   // may point against (none such test when null).
   explicit Collapse_engine(Working_mesh<Point>& m, Collapse_bounds bounds = Collapse_bounds(),
                            const Input_surface<Point>* surface = nullptr)
-    : m_(m), surface_(surface), mark_(m.number_of_vertices(), 0), collapsed_into_(m.number_of_vertices(), nil),
-      changed_(m.number_of_faces(), 0)
+    : m_(m), surface_(surface), records_(std::make_shared<Records>(m))
   {
     fold_cosine_ = std::cos(bounds.max_fold_degrees * 3.14159265358979323846 / 180);
     change_cosine_ = std::cos(bounds.max_normal_change_degrees * 3.14159265358979323846 / 180);
     reference_cosine_ = std::cos(bounds.max_reference_deviation_degrees * 3.14159265358979323846 / 180);
     min_sine_ = bounds.min_sine;
+    point_to_records();
   }
+
+  // A worker of `main`, the `worker`-th of `workers`, for the collapses of
+  // cells that no collapse of another worker reads or writes about
+  // (contract_partitions.h), made on another thread at the same time: the
+  // same mesh, bounds and records, and scratch of its own. The stamps of its
+  // marks are those of main's next ones congruent to `worker`, so that it
+  // shares main's marks (the workers mark disjoint vertices). join() it to
+  // main once it is done.
+  Collapse_engine(const Collapse_engine& main, Index worker, Index workers)
+    : m_(main.m_), surface_(main.surface_), records_(main.records_), stamp_(main.stamp_ + worker),
+      stamp_step_(workers), fold_cosine_(main.fold_cosine_), change_cosine_(main.change_cosine_),
+      reference_cosine_(main.reference_cosine_), min_sine_(main.min_sine_)
+  {
+    CGAL_precondition(worker < workers);
+    point_to_records();
+  }
+
+  // Counts the collapses of a worker done, whose marks main's stamps then
+  // pass.
+  void join(const Collapse_engine& worker)
+  {
+    CGAL_precondition(worker.records_ == records_);
+    stamp_ = (std::max)(stamp_, worker.stamp_);
+    collapses_ += worker.collapses_;
+  }
+
+  Collapse_engine(const Collapse_engine&) = delete;
+  Collapse_engine& operator=(const Collapse_engine&) = delete;
 
   Working_mesh<Point>& mesh() { return m_; }
   const Working_mesh<Point>& mesh() const { return m_; }
   // The vertex each removed vertex was collapsed into; nil for the others.
-  const Large_array<Index>& collapsed_into() const { return collapsed_into_; }
+  const Large_array<Index>& collapsed_into() const { return records_->collapsed_into; }
   // The cell of each vertex: the vertex that it went to in the end, through
   // collapsed_into(), a live one (itself for a vertex never removed). Linear,
   // each chain walked once.
   Large_array<Index> cell_roots() const
   {
-    const std::size_t n = collapsed_into_.size();
+    const std::size_t n = records_->collapsed_into.size();
     Large_array<Index> root(n, nil);
     for(Index v = 0; v < n; ++v) {
       Index r = v;
@@ -179,7 +208,7 @@ public:
     }
     const Index x = e.h0 != nil ? m_.vertex(prev_corner(e.h0)) : nil;
     const Index y = e.h1 != nil ? m_.vertex(prev_corner(e.h1)) : nil;
-    ++stamp_;
+    stamp_ += stamp_step_;
     for(Index c : ring_) {
       mark_[m_.target(c)] = stamp_;
       mark_[m_.vertex(prev_corner(c))] = stamp_;
@@ -491,12 +520,32 @@ private:
     return nil;
   }
 
+  // What the collapses record, by vertex and by face, shared with the
+  // workers: the marks of the link condition, into which vertex each
+  // removed vertex went, and the faces changed.
+  struct Records
+  {
+    explicit Records(const Working_mesh<Point>& m)
+      : mark(m.number_of_vertices(), 0), collapsed_into(m.number_of_vertices(), nil), changed(m.number_of_faces(), 0)
+    {}
+    Large_array<Index> mark, collapsed_into;
+    Large_array<char> changed;
+  };
+  void point_to_records()
+  {
+    mark_ = records_->mark.data();
+    collapsed_into_ = records_->collapsed_into.data();
+    changed_ = records_->changed.data();
+  }
+
   Working_mesh<Point>& m_;
   const Input_surface<Point>* surface_;
-  Large_array<Index> mark_;
-  Index stamp_ = 0;
-  Large_array<Index> collapsed_into_;
-  Large_array<char> changed_;
+  std::shared_ptr<Records> records_;
+  // records_'s arrays, read in the collapses' loops
+  Index* mark_ = nullptr;
+  Index* collapsed_into_ = nullptr;
+  char* changed_ = nullptr;
+  Index stamp_ = 0, stamp_step_ = 1;
   std::vector<Around> around_;
   // around_'s faces with their places, sorted, where there are more than
   // long_ring of them.

@@ -70,7 +70,7 @@ void triangulate_partitions(Working_mesh<Point>& w, const Feature_graph<Point>& 
     [&](Collapse_engine<Point>& engine) {
       timer.start();
       const Flood flood = flood_from_anchors(g, is_anchor);
-      stats.contraction = contract_partitions(engine, g, flood, is_anchor);
+      stats.contraction = contract_partitions<ConcurrencyTag>(engine, g, flood, is_anchor);
       timer.stop();
     },
     stats.seconds_repair, 1, Repair_unit::cells, input);

@@ -39,9 +39,9 @@ namespace internal {
 // themselves. Each of `degenerate_faces` has `face` and `neighbor`, its
 // neighbours by decreasing length of the shared edge (npos across the
 // boundary); `pierced` holds `null` for them on entry.
-template <typename DegenerateFaces>
+template <typename DegenerateFaces, typename Pierced>
 void inherit_pierced_triangles(const DegenerateFaces& degenerate_faces, std::size_t null,
-                               std::vector<std::size_t>& pierced)
+                               Pierced& pierced)
 {
   std::vector<std::size_t> pending(degenerate_faces.size());
   for(std::size_t i = 0; i < pending.size(); ++i)
@@ -91,7 +91,8 @@ void classify_faces(const Arrays& a,
 // feature edge when its faces pierce different Gauss triangles, or when it lies
 // on the mesh boundary.
 // `second_face` is npos for a boundary edge.
-inline bool is_feature_edge(std::size_t face, std::size_t second_face, const std::vector<std::size_t>& pierced)
+template <typename Pierced>
+bool is_feature_edge(std::size_t face, std::size_t second_face, const Pierced& pierced)
 {
   return second_face == npos || pierced[face] != pierced[second_face];
 }

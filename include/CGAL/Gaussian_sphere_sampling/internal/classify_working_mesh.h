@@ -39,7 +39,7 @@ namespace internal {
 // on 4.8 million faces).
 template <typename ConcurrencyTag, typename GeomTraits, typename Point>
 void pierced_triangles(const Working_mesh<Point>& m, const Gauss_sphere<GeomTraits>& sphere,
-                       std::vector<std::size_t>& pierced)
+                       Large_array<std::size_t>& pierced)
 {
   typedef typename GeomTraits::Vector_3 Vector_3;
   const std::size_t null = Gauss_sphere<GeomTraits>::null_triangle;
@@ -86,14 +86,27 @@ void pierced_triangles(const Working_mesh<Point>& m, const Gauss_sphere<GeomTrai
 template <typename ConcurrencyTag, typename GeomTraits, typename Point>
 std::size_t classify_working_mesh(Working_mesh<Point>& m, const Gauss_sphere<GeomTraits>& sphere)
 {
-  std::vector<std::size_t> pierced;
+  Large_array<std::size_t> pierced;
   pierced_triangles<ConcurrencyTag>(m, sphere, pierced);
+  // By ranges of faces, each writing the marks of its own corners, in
+  // parallel with Parallel_tag: sequential, this pass was a third of the
+  // classification of the subdivided bunny's first iteration on 2 threads.
+  constexpr std::size_t range = 4096;
+  const std::size_t faces = m.number_of_faces(), ranges = (faces + range - 1) / range;
+  std::vector<std::size_t> counts(ranges, 0);
+  for_each_index<ConcurrencyTag>(ranges, [&](std::size_t r) {
+    std::size_t count = 0;
+    const Index end = Index(3 * (std::min)(faces, (r + 1) * range));
+    for(Index c = Index(3 * r * range); c < end; ++c) {
+      const Index o = m.opposite[c];
+      m.feature[c] = is_feature_edge(face_of(c), o == nil ? npos : std::size_t(face_of(o)), pierced);
+      count += m.feature[c] && (o == nil || c < o);
+    }
+    counts[r] = count;
+  }, 1);
   std::size_t count = 0;
-  for(Index c = 0; c < m.corner_vertex.size(); ++c) {
-    const Index o = m.opposite[c];
-    m.feature[c] = is_feature_edge(face_of(c), o == nil ? npos : std::size_t(face_of(o)), pierced);
-    count += m.feature[c] && (o == nil || c < o);
-  }
+  for(std::size_t c : counts)
+    count += c;
   return count;
 }
 

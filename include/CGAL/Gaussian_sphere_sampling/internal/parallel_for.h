@@ -27,18 +27,18 @@ namespace CGAL {
 namespace Gaussian_sphere_sampling {
 namespace internal {
 
-// Calls f(i) for i in [0, n), in parallel with CGAL::Parallel_tag. f must only
-// write to the i-th element of its outputs, so that the result does not depend
-// on the schedule.
+// Calls f(i) for i in [0, n), in parallel with CGAL::Parallel_tag, in ranges
+// of `grain` indices at least. f must only write to the i-th element of its
+// outputs, so that the result does not depend on the schedule.
 template <typename ConcurrencyTag, typename F>
-void for_each_index(std::size_t n, const F& f)
+void for_each_index(std::size_t n, const F& f, std::size_t grain = 4096)
 {
 #ifndef CGAL_LINKED_WITH_TBB
   CGAL_static_assertion_msg(!(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value),
                             "Parallel_tag is enabled but TBB is unavailable.");
 #else
   if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         for(std::size_t i = r.begin(); i != r.end(); ++i)
                           f(i);
