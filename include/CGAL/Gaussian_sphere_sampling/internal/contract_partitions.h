@@ -85,7 +85,7 @@ Contraction_schedule schedule_by_blocks(const Working_mesh<Point>& m, const std:
   // schedule of the subdivided bunny (600,000 vertices) at level 3 takes
   // 28 ms, 3.4 % of the first iteration: the passes over the corners are
   // most of it (near 4.8 and 4.4 ms, within two edges 7.8 and 4.8 ms, in
-  // the two rounds), which is the sequential cost still to cut.
+  // the two rounds), which Sequential_tag pays too.
   std::vector<unsigned char> label(n, 2);
   for(Index v = 0; v < n; ++v)
     if(anchor[v] != nil)
