@@ -8,6 +8,7 @@
 
 #include "gsa_clean_surface.h"
 #include "gsa_options.h"
+#include "gsa_ply.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OFF/File_header_OFF.h>
@@ -93,6 +94,23 @@ inline Input_error header_too_large(const std::string& path, std::uintmax_t vert
   return Input_error(path + ": the header declares " + std::to_string(vertices) + " vertices and " +
                      std::to_string(faces) + " faces, more than the file's " + std::to_string(file_size) +
                      " bytes can hold");
+}
+
+// A PLY file that declares more than it holds, refused before CGAL's reader
+// allocates it (gsa_ply.h).
+inline void check_ply_counts(const std::string& path, std::uintmax_t file_size)
+{
+  const Ply_check c = check_ply_structure(path, file_size);
+  if(c.what == Ply_check::too_many_records) {
+    if(c.element == "vertex" || c.element == "face")
+      throw header_too_large(path, c.vertices, c.faces, file_size);
+    throw Input_error(path + ": the header declares " + std::to_string(c.count) + " elements '" + c.element +
+                      "', more than the file's " + std::to_string(file_size) + " bytes can hold");
+  }
+  if(c.what == Ply_check::list_too_long)
+    throw Input_error(path + ": " + c.element + " " + std::to_string(c.record) + " declares " +
+                      std::to_string(c.count) + (c.element == "face" ? " vertices" : " values") +
+                      ", more than the rest of the file can hold");
 }
 
 inline void check_off_header(const std::string& path, std::uintmax_t file_size)
@@ -299,6 +317,8 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
   }
   if(extension_of(path) == ".off")
     check_off_header(path, file_size);
+  if(extension_of(path) == ".ply")
+    check_ply_counts(path, file_size);
 
   std::size_t faces_past_header = 0;
   bool read =

@@ -287,6 +287,21 @@ head -c 60 /dev/zero >> huge_header_binary.off
 for f in huge_header.off huge_header_binary.off; do
   expect 2 "declares 1000000000 vertices" o.off -- bash -c 'ulimit -v 2000000 && exec timeout 10 "$0" approximate "$1" o.off' "$gsa" "$f"
 done
+# PLY files that declare more than they hold: a face list of two billion
+# vertices (CGAL's reader took 60 s and 7.8 GB to refuse it) and a vertex
+# count of a billion, in ASCII and binary; refused at once, in little memory
+ply_head='ply\nformat %s 1.0\nelement vertex %s\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n'
+printf "$ply_head" ascii 3 > list.ply; printf '0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n' >> list.ply
+printf "$ply_head" ascii 1000000000 > count.ply; printf '0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >> count.ply
+printf "$ply_head" binary_little_endian 3 > list_binary.ply
+head -c 36 /dev/zero >> list_binary.ply; printf '\000\224\065\167' >> list_binary.ply; head -c 12 /dev/zero >> list_binary.ply
+for f in list.ply list_binary.ply; do
+  expect 2 "face 0 declares 2000000000 vertices" o.off -- bash -c 'ulimit -v 2000000 && exec timeout 10 "$0" approximate "$1" o.off' "$gsa" "$f"
+done
+expect 2 "declares 1000000000 vertices" o.off -- bash -c 'ulimit -v 2000000 && exec timeout 10 "$0" approximate "$1" o.off' "$gsa" count.ply
+# the same file with a list of three reads
+printf "$ply_head" ascii 3 > three.ply; printf '0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >> three.ply
+ok "$gsa" approximate three.ply three.off --quiet
 # zero area everywhere: refused, not a hang (approximate wrote its output
 # and then sampled the surface forever, as did distance)
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n' > collinear.off
