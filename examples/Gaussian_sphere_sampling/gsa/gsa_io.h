@@ -113,6 +113,38 @@ inline void check_ply_counts(const std::string& path, std::uintmax_t file_size)
                       ", more than the rest of the file can hold");
 }
 
+// OBJ numbers its vertices from 1 (and from -1 back from the last one): an
+// index 0 names none. CGAL's reader takes it for the vertex after the last,
+// so that the face was said to use a vertex beyond the file's; the faces are
+// scanned for it before reading.
+inline void check_obj_indices(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::size_t face = 0;
+  while(std::getline(in, line)) {
+    if(line.size() < 2 || line[0] != 'f' || (line[1] != ' ' && line[1] != '\t'))
+      continue;
+    ++face;
+    // Each token's vertex index is what comes before its first '/'.
+    for(std::size_t k = 1; k < line.size();) {
+      while(k < line.size() && (line[k] == ' ' || line[k] == '\t' || line[k] == '\r'))
+        ++k;
+      std::size_t end = k;
+      while(end < line.size() && line[end] != ' ' && line[end] != '\t' && line[end] != '\r')
+        ++end;
+      std::size_t digit = k < end && (line[k] == '-' || line[k] == '+') ? k + 1 : k;
+      const std::size_t first_digit = digit;
+      while(digit < end && line[digit] == '0')
+        ++digit;
+      if(digit > first_digit && (digit == end || line[digit] == '/'))
+        throw Input_error(path + ": face " + std::to_string(face) +
+                          " uses vertex 0, but OBJ numbers its vertices from 1 (and from -1 back from the last)");
+      k = end;
+    }
+  }
+}
+
 inline void check_off_header(const std::string& path, std::uintmax_t file_size)
 {
   std::ifstream in(path, std::ios::binary);
@@ -319,6 +351,8 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
     check_off_header(path, file_size);
   if(extension_of(path) == ".ply")
     check_ply_counts(path, file_size);
+  if(extension_of(path) == ".obj")
+    check_obj_indices(path);
 
   std::size_t faces_past_header = 0;
   bool read =
@@ -346,12 +380,15 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
     throw Input_error(path + ": not a valid " + extension_of(path).substr(1) + " mesh (cannot parse it)");
   if(polygons.empty() && triangles.empty())
     throw Input_error(path + ": has " + std::to_string(points.size()) + " points and no faces");
+  // In the file's own numbering: from 1 in OBJ, from 0 in the others.
+  const long long first = extension_of(path) == ".obj" ? 1 : 0;
   auto check_index = [&](std::size_t f, std::size_t i) {
     if(i >= points.size())
       // A negative index in the file arrives here converted to a huge one.
-      throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " +
-                        std::to_string(static_cast<long long>(i)) + ", but the vertices are numbered 0 to " +
-                        std::to_string(static_cast<long long>(points.size()) - 1));
+      throw Input_error(path + ": face " + std::to_string(f + first) + " uses vertex " +
+                        std::to_string(static_cast<long long>(i) + first) + ", but the vertices are numbered " +
+                        std::to_string(first) + " to " +
+                        std::to_string(static_cast<long long>(points.size()) - 1 + first));
   };
   for(std::size_t f = 0; f < triangles.size(); ++f)
     for(std::size_t i : triangles[f])

@@ -302,6 +302,15 @@ expect 2 "declares 1000000000 vertices" o.off -- bash -c 'ulimit -v 2000000 && e
 # the same file with a list of three reads
 printf "$ply_head" ascii 3 > three.ply; printf '0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >> three.ply
 ok "$gsa" approximate three.ply three.off --quiet
+# OBJ numbers its vertices from 1: index 0 names none (CGAL's reader took it
+# for the vertex after the last), and the faces and vertices are said in
+# that numbering; a texture index 0 is not a vertex index
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n' > zero.obj
+expect 2 "face 1 uses vertex 0, but OBJ numbers its vertices from 1" o.off -- "$gsa" approximate zero.obj o.off
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n' > four.obj
+expect 2 "face 1 uses vertex 4, but the vertices are numbered 1 to 3" o.off -- "$gsa" approximate four.obj o.off
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/0 2/1 3/1\n' > texture.obj
+ok "$gsa" approximate texture.obj texture.off --quiet
 # zero area everywhere: refused, not a hang (approximate wrote its output
 # and then sampled the surface forever, as did distance)
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n' > collinear.off
