@@ -35,6 +35,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -96,6 +97,17 @@ inline Input_error header_too_large(const std::string& path, std::uintmax_t vert
                      " bytes can hold");
 }
 
+// The error of a coordinate that is not a finite number: vertex v (in the
+// file's own numbering), axis "x", "y" or "z".
+inline Input_error non_finite_coordinate(const std::string& path, std::size_t v, const char* axis, double x)
+{
+  if(std::isnan(x))
+    return Input_error(path + ": vertex " + std::to_string(v) + " has " + axis +
+                       " = NaN (not a number); coordinates must be finite numbers");
+  return Input_error(path + ": vertex " + std::to_string(v) + " has " + axis + " = " + (x < 0 ? "-" : "") +
+                     "infinity; coordinates must be finite numbers");
+}
+
 // A PLY file that declares more than it holds, refused before CGAL's reader
 // allocates it (gsa_ply.h).
 inline void check_ply_counts(const std::string& path, std::uintmax_t file_size)
@@ -107,6 +119,8 @@ inline void check_ply_counts(const std::string& path, std::uintmax_t file_size)
     throw Input_error(path + ": the header declares " + std::to_string(c.count) + " elements '" + c.element +
                       "', more than the file's " + std::to_string(file_size) + " bytes can hold");
   }
+  if(c.what == Ply_check::non_finite)
+    throw non_finite_coordinate(path, std::size_t(c.record), c.axis.c_str(), c.value);
   if(c.what == Ply_check::list_too_long)
     throw Input_error(path + ": " + c.element + " " + std::to_string(c.record) + " declares " +
                       std::to_string(c.count) + (c.element == "face" ? " vertices" : " values") +
@@ -116,14 +130,38 @@ inline void check_ply_counts(const std::string& path, std::uintmax_t file_size)
 // OBJ numbers its vertices from 1 (and from -1 back from the last one): an
 // index 0 names none. CGAL's reader takes it for the vertex after the last,
 // so that the face was said to use a vertex beyond the file's; the faces are
-// scanned for it before reading.
-inline void check_obj_indices(const std::string& path)
+// scanned for it before reading, and the vertices for coordinates that are
+// no finite numbers ("nan", "inf"), of which CGAL's reader said only that it
+// could not parse the file.
+inline void check_obj_lines(const std::string& path)
 {
+  static const char* const axis[] = {"x", "y", "z"};
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  std::size_t face = 0;
+  std::size_t face = 0, vertex = 0;
   while(std::getline(in, line)) {
-    if(line.size() < 2 || line[0] != 'f' || (line[1] != ' ' && line[1] != '\t'))
+    if(line.size() < 2 || (line[1] != ' ' && line[1] != '\t'))
+      continue;
+    if(line[0] == 'v') {
+      ++vertex;
+      // Only "nan" and "inf" have these letters: a finite number is read
+      // no further here (strtod on every coordinate made the reading of the
+      // 1.2M bunny 8 % slower).
+      if(line.find_first_of("nNiI", 1) == std::string::npos)
+        continue;
+      const char* p = line.c_str() + 1;
+      for(int c = 0; c < 3; ++c) {
+        char* end = nullptr;
+        const double x = std::strtod(p, &end);
+        if(end == p)
+          break;  // not a number: CGAL's reader says so
+        if(!std::isfinite(x))
+          throw non_finite_coordinate(path, vertex, axis[c], x);
+        p = end;
+      }
+      continue;
+    }
+    if(line[0] != 'f')
       continue;
     ++face;
     // Each token's vertex index is what comes before its first '/'.
@@ -352,7 +390,7 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
   if(extension_of(path) == ".ply")
     check_ply_counts(path, file_size);
   if(extension_of(path) == ".obj")
-    check_obj_indices(path);
+    check_obj_lines(path);
 
   std::size_t faces_past_header = 0;
   bool read =
@@ -400,14 +438,11 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
   for(std::size_t v = 0; v < points.size(); ++v)
     for(int c = 0; c < 3; ++c) {
       const double x = points[v][c];
-      if(std::isnan(x))
-        throw Input_error(path + ": vertex " + std::to_string(v) + " has " + axis[c] +
-                          " = NaN (not a number); coordinates must be finite numbers");
-      if(std::isinf(x))
-        throw Input_error(path + ": vertex " + std::to_string(v) + " has " + axis[c] + " = " + (x < 0 ? "-" : "") +
-                          "infinity; coordinates must be finite numbers");
+      if(!std::isfinite(x))
+        throw non_finite_coordinate(path, v + std::size_t(first), axis[c], x);
       if(std::abs(x) > largest_coordinate)
-        throw Input_error(path + ": vertex " + std::to_string(v) + " has a coordinate exceeding 1e150 in magnitude, " +
+        throw Input_error(path + ": vertex " + std::to_string(v + std::size_t(first)) +
+                          " has a coordinate exceeding 1e150 in magnitude, " +
                           "too large for double precision geometry");
     }
 }

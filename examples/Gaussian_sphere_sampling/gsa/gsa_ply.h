@@ -11,7 +11,9 @@
 #define GSA_PLY_H
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <cstdint>
 #include <fstream>
 #include <sstream>
@@ -22,8 +24,10 @@ namespace gsa {
 
 struct Ply_property
 {
+  std::string name;
   std::size_t size = 0;        // bytes of a scalar, or of a list's items
   std::size_t count_size = 0;  // bytes of a list's length; 0 for a scalar
+  bool coordinate = false;     // x, y or z of a vertex
 };
 
 struct Ply_element
@@ -74,18 +78,29 @@ public:
     }
     return true;
   }
-  // Skips a token; false at the end of the file.
-  bool token()
+  // Skips a token; false at the end of the file. With `keep`, its first 64
+  // characters are kept, and text() gives them if they hold a letter of
+  // "nan" or "inf" (a finite number has none), null otherwise.
+  bool token(bool keep = false)
   {
     int c = get();
     while(c == ' ' || c == '\t' || c == '\n' || c == '\r')
       c = get();
     if(c < 0)
       return false;
-    while(c >= 0 && c != ' ' && c != '\t' && c != '\n' && c != '\r')
+    std::size_t size = 0;
+    letters_ = false;
+    while(c >= 0 && c != ' ' && c != '\t' && c != '\n' && c != '\r') {
+      if(keep && size < 64) {
+        text_[size++] = char(c);
+        letters_ = letters_ || (c | 32) == 'n' || (c | 32) == 'i';
+      }
       c = get();
+    }
+    text_[size] = 0;
     return true;
   }
+  const char* text() const { return letters_ ? text_ : nullptr; }
   // An unsigned binary value of `size` bytes; false at the end of the file.
   bool value(std::size_t size, bool big_endian, std::uintmax_t& v)
   {
@@ -140,6 +155,8 @@ private:
 
   std::ifstream& in_;
   std::uintmax_t left_;
+  char text_[65] = {0};
+  bool letters_ = false;
   char buffer_[1 << 16];
   const char* next_ = buffer_;
   const char* end_ = buffer_;
@@ -148,17 +165,21 @@ private:
 // What check_ply_structure() found.
 struct Ply_check
 {
-  enum What { fine, too_many_records, list_too_long } what = fine;
+  enum What { fine, too_many_records, list_too_long, non_finite } what = fine;
   std::string element;            // the element declared too large, or the list's
   std::uintmax_t count = 0;       // its count, or the list's length
-  std::uintmax_t record = 0;      // the record of the list
+  std::uintmax_t record = 0;      // the record of the list, or of the coordinate
+  std::string axis;               // the coordinate that is no finite number ("x", "y" or "z")
+  double value = 0;               // its value
   std::uintmax_t vertices = 0, faces = 0;  // the header's counts of "vertex" and "face"
 };
 
 // Whether a PLY file declares more than it holds: an element count whose
 // records need more bytes than the file has after the header, or a list
 // longer than the rest of the file can hold (each item at least two
-// characters in ASCII, its type's bytes in binary).
+// characters in ASCII, its type's bytes in binary); and, in ASCII, the
+// first vertex coordinate that is no finite number ("nan", "inf": CGAL's
+// reader said only that it could not parse the file).
 inline Ply_check check_ply_structure(const std::string& path, std::uintmax_t file_size)
 {
   Ply_check check;
@@ -208,8 +229,11 @@ inline Ply_check check_ply_structure(const std::string& path, std::uintmax_t fil
         p.size = ply_type_size(item_type);
         if(p.count_size == 0)
           return check;
+        words >> p.name;
       } else {
         p.size = ply_type_size(type);
+        words >> p.name;
+        p.coordinate = elements.back().name == "vertex" && (p.name == "x" || p.name == "y" || p.name == "z");
       }
       if(p.size == 0)
         return check;
@@ -257,8 +281,21 @@ inline Ply_check check_ply_structure(const std::string& path, std::uintmax_t fil
       for(const Ply_property& p : e.properties) {
         if(p.count_size == 0) {
           std::uintmax_t ignored = 0;
-          if(!(ascii ? data.token() : data.value(p.size, big_endian, ignored)))
+          if(!(ascii ? data.token(p.coordinate) : data.value(p.size, big_endian, ignored)))
             return check;
+          if(ascii && p.coordinate && data.text() != nullptr) {
+            const char* text = data.text();
+            char* end = nullptr;
+            const double x = std::strtod(text, &end);
+            if(end != text && *end == 0 && !std::isfinite(x)) {
+              check.what = Ply_check::non_finite;
+              check.element = e.name;
+              check.record = r;
+              check.axis = p.name;
+              check.value = x;
+              return check;
+            }
+          }
           continue;
         }
         std::uintmax_t n = 0;

@@ -311,6 +311,12 @@ printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n' > four.obj
 expect 2 "face 1 uses vertex 4, but the vertices are numbered 1 to 3" o.off -- "$gsa" approximate four.obj o.off
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/0 2/1 3/1\n' > texture.obj
 ok "$gsa" approximate texture.obj texture.off --quiet
+# coordinates that are no finite numbers in OBJ and ASCII PLY, said as in
+# OFF (CGAL's readers said they could not parse the file)
+printf 'v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n' > nan.obj
+expect 2 "vertex 2 has x = NaN" o.off -- "$gsa" approximate nan.obj o.off
+printf "$ply_head" ascii 3 > inf.ply; printf '0 0 0\n1 0 0\n0 1 -inf\n3 0 1 2\n' >> inf.ply
+expect 2 "vertex 2 has z = -infinity" o.off -- "$gsa" approximate inf.ply o.off
 # zero area everywhere: refused, not a hang (approximate wrote its output
 # and then sampled the surface forever, as did distance)
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n' > collinear.off
