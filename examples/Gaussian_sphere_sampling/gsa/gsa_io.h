@@ -218,9 +218,10 @@ inline void check_off_header(const std::string& path, std::uintmax_t file_size)
 // 0.56 s), as `polygons` otherwise.
 inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, std::vector<Point_3>& points,
                            std::vector<Triangle>& triangles, std::vector<std::vector<std::size_t>>& polygons,
-                           std::size_t& faces_past_header)
+                           std::size_t& faces_past_header, std::size_t& text_after_faces)
 {
   faces_past_header = 0;
+  text_after_faces = 0;
   std::string text(std::size_t(file_size), '\0');
   {
     std::ifstream in(path, std::ios::binary);
@@ -342,14 +343,23 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
     // file then, drops them as every reader of OFF does, and the caller says
     // so (a closed surface read as an open one without a word, before;
     // CGAL's prim.off has one such face).
+    // What follows that is no face, CGAL's reader ignores too: its line,
+    // from 1, is said (trailing text was dropped without a word).
+    auto no_face = [&]() {
+      text_after_faces = 1 + std::size_t(std::count(static_cast<const char*>(text.data()), begin, '\n'));
+    };
     do {
       std::size_t size = 0;
       const auto r = std::from_chars(begin, finish, size);
-      if(r.ec != std::errc() || r.ptr == begin || size < 3 || size > std::size_t(finish - begin))
+      if(r.ec != std::errc() || r.ptr == begin || size < 3 || size > std::size_t(finish - begin)) {
+        no_face();
         break;
+      }
       face.resize(size + 1);
-      if(!numbers(face.data(), size + 1))
+      if(!numbers(face.data(), size + 1)) {
+        no_face();
         break;
+      }
       ++faces_past_header;
     } while(next_line());
     return false;
@@ -392,12 +402,15 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
   if(extension_of(path) == ".obj")
     check_obj_lines(path);
 
-  std::size_t faces_past_header = 0;
-  bool read =
-    extension_of(path) == ".off" && read_plain_off(path, file_size, points, triangles, polygons, faces_past_header);
+  std::size_t faces_past_header = 0, text_after_faces = 0;
+  bool read = extension_of(path) == ".off" &&
+              read_plain_off(path, file_size, points, triangles, polygons, faces_past_header, text_after_faces);
   if(faces_past_header > 0 && note)
     note("ignored " + std::to_string(faces_past_header) + (faces_past_header == 1 ? " face" : " faces") +
          " after the ones the header declares, as OFF readers do: the header's counts are wrong");
+  if(text_after_faces > 0 && note)
+    note("ignored the text from line " + std::to_string(text_after_faces) +
+         " on, after the faces, as OFF readers do: it is no face");
   if(!read) {
     points.clear();
     triangles.clear();

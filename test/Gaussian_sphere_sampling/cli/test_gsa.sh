@@ -317,6 +317,10 @@ printf 'v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n' > nan.obj
 expect 2 "vertex 2 has x = NaN" o.off -- "$gsa" approximate nan.obj o.off
 printf "$ply_head" ascii 3 > inf.ply; printf '0 0 0\n1 0 0\n0 1 -inf\n3 0 1 2\n' >> inf.ply
 expect 2 "vertex 2 has z = -infinity" o.off -- "$gsa" approximate inf.ply o.off
+# text after an OFF file's faces that is no face: ignored, as OFF readers do,
+# and said with its line (it was dropped without a word)
+{ cat "$data/prim.off"; printf 'hello world\n'; } > trailing.off
+repaired "ignored the text from line [0-9]+ on, after the faces" trailing.o.off -- "$gsa" approximate trailing.off trailing.o.off --quiet
 # zero area everywhere: refused, not a hang (approximate wrote its output
 # and then sampled the surface forever, as did distance)
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n' > collinear.off
