@@ -97,6 +97,28 @@ inline Input_error header_too_large(const std::string& path, std::uintmax_t vert
                      " bytes can hold");
 }
 
+inline void check_off_header(const std::string& path, std::uintmax_t file_size)
+{
+  std::ifstream in(path, std::ios::binary);
+  CGAL::File_header_OFF header(false);
+  in >> header;
+  const std::streamoff end_of_header = in ? std::streamoff(in.tellg()) : -1;
+  if(end_of_header < 0)
+    return;  // not an OFF header: CGAL's reader says so
+  // The header holds the counts as ints: larger values are negative ones.
+  const auto count = [](std::size_t n) { return std::to_string(static_cast<long long>(static_cast<int>(n))); };
+  const std::size_t v = header.size_of_vertices(), f = header.size_of_facets();
+  if(v > std::size_t(INT_MAX) || f > std::size_t(INT_MAX))
+    throw Input_error(path + ": the header declares " + count(v) + " vertices and " + count(f) +
+                      " faces: a count cannot be negative");
+  const std::uintmax_t coordinates = std::uintmax_t((std::max)(header.dimension(), 1));
+  const std::uintmax_t vertex_bytes = header.binary() ? 4 * coordinates : 2 * coordinates;
+  const std::uintmax_t face_bytes = header.binary() ? 4 : 2;
+  const std::uintmax_t body = file_size - std::uintmax_t(end_of_header);
+  if(v * vertex_bytes + f * face_bytes > body)
+    throw header_too_large(path, v, f, file_size);
+}
+
 // The error of a coordinate that is not a finite number: vertex v (in the
 // file's own numbering), axis "x", "y" or "z".
 inline Input_error non_finite_coordinate(const std::string& path, std::size_t v, const char* axis, double x)
@@ -181,28 +203,6 @@ inline void check_obj_lines(const std::string& path)
       k = end;
     }
   }
-}
-
-inline void check_off_header(const std::string& path, std::uintmax_t file_size)
-{
-  std::ifstream in(path, std::ios::binary);
-  CGAL::File_header_OFF header(false);
-  in >> header;
-  const std::streamoff end_of_header = in ? std::streamoff(in.tellg()) : -1;
-  if(end_of_header < 0)
-    return;  // not an OFF header: CGAL's reader says so
-  // The header holds the counts as ints: larger values are negative ones.
-  const auto count = [](std::size_t n) { return std::to_string(static_cast<long long>(static_cast<int>(n))); };
-  const std::size_t v = header.size_of_vertices(), f = header.size_of_facets();
-  if(v > std::size_t(INT_MAX) || f > std::size_t(INT_MAX))
-    throw Input_error(path + ": the header declares " + count(v) + " vertices and " + count(f) +
-                      " faces: a count cannot be negative");
-  const std::uintmax_t coordinates = std::uintmax_t((std::max)(header.dimension(), 1));
-  const std::uintmax_t vertex_bytes = header.binary() ? 4 * coordinates : 2 * coordinates;
-  const std::uintmax_t face_bytes = header.binary() ? 4 : 2;
-  const std::uintmax_t body = file_size - std::uintmax_t(end_of_header);
-  if(v * vertex_bytes + f * face_bytes > body)
-    throw header_too_large(path, v, f, file_size);
 }
 
 // Reads `path` if it is an OFF file in its plain form: the line "OFF", the
@@ -395,15 +395,16 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
     if(!probe)
       throw Input_error(path + ": cannot open the file (" + std::strerror(errno) + ")");
   }
-  if(extension_of(path) == ".off")
+  const std::string extension = extension_of(path);
+  if(extension == ".off")
     check_off_header(path, file_size);
-  if(extension_of(path) == ".ply")
+  if(extension == ".ply")
     check_ply_counts(path, file_size);
-  if(extension_of(path) == ".obj")
+  if(extension == ".obj")
     check_obj_lines(path);
 
   std::size_t faces_past_header = 0, text_after_faces = 0;
-  bool read = extension_of(path) == ".off" &&
+  bool read = extension == ".off" &&
               read_plain_off(path, file_size, points, triangles, polygons, faces_past_header, text_after_faces);
   if(faces_past_header > 0 && note)
     note("ignored " + std::to_string(faces_past_header) + (faces_past_header == 1 ? " face" : " faces") +
@@ -428,11 +429,11 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
     }
   }
   if(!read)
-    throw Input_error(path + ": not a valid " + extension_of(path).substr(1) + " mesh (cannot parse it)");
+    throw Input_error(path + ": not a valid " + extension.substr(1) + " mesh (cannot parse it)");
   if(polygons.empty() && triangles.empty())
     throw Input_error(path + ": has " + std::to_string(points.size()) + " points and no faces");
   // In the file's own numbering: from 1 in OBJ, from 0 in the others.
-  const long long first = extension_of(path) == ".obj" ? 1 : 0;
+  const long long first = extension == ".obj" ? 1 : 0;
   auto check_index = [&](std::size_t f, std::size_t i) {
     if(i >= points.size())
       // A negative index in the file arrives here converted to a huge one.
@@ -706,6 +707,11 @@ inline Mesh read_mesh(const std::string& path, const std::function<void(const st
   return repaired_mesh(path, points, polygons, note);
 }
 
+inline Output_error output_is_folder(const std::string& path)
+{
+  return Output_error(path + ": cannot write the output file (it is a folder)");
+}
+
 inline void check_output_folder(const std::string& path)
 {
   std::error_code ec;
@@ -715,7 +721,7 @@ inline void check_output_folder(const std::string& path)
   if(!fs::is_directory(folder, ec))
     throw Output_error(path + ": folder '" + folder.string() + "' does not exist");
   if(fs::is_directory(path, ec))
-    throw Output_error(path + ": cannot write the output file (it is a folder)");
+    throw output_is_folder(path);
 }
 
 // Refuses an output that would overwrite another file of the command (the
@@ -876,7 +882,7 @@ public:
     std::error_code ec;
     for(const Staged& s : staged)
       if(fs::is_directory(s.target, ec))
-        throw Output_error(s.target.string() + ": cannot write the output file (it is a folder)");
+        throw output_is_folder(s.target.string());
     for(std::size_t i = 0; i < staged.size(); ++i) {
       fs::rename(staged[i].temporary, staged[i].target, ec);
       if(ec) {

@@ -58,8 +58,6 @@ class Ply_data
 public:
   Ply_data(std::ifstream& in, std::uintmax_t left) : in_(in), left_(left) {}
 
-  std::uintmax_t left() const { return left_; }
-
   // The next whitespace-separated token as an unsigned integer; false at
   // the end of the file or on a token that is not one (a negative count,
   // or garbage, which CGAL's reader refuses).
@@ -119,7 +117,7 @@ public:
   // Skips n bytes; false past the end of the file.
   bool skip(std::uintmax_t n)
   {
-    if(n > left_ + std::uintmax_t(end_ - next_))
+    if(n > remaining())
       return false;
     const std::uintmax_t buffered = std::uintmax_t(end_ - next_);
     if(n <= buffered) {

@@ -36,6 +36,7 @@
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -174,7 +175,7 @@ Contraction_statistics contract_partitions(Collapse_engine<Point>& engine, const
     const double middle = low + (high - low) / 2;
     std::vector<Index> rest;
     for(int round = 0; round < 2; ++round) {
-      const Contraction_schedule schedule =
+      Contraction_schedule schedule =
         round == 0 ? schedule_by_blocks(m, anchor, flood.order, [&](Index a) { return a < n / 2 ? 0 : 1; })
                    : schedule_by_blocks(m, anchor, rest, [&](Index a) { return CGAL::to_double(m.point[a].x()) < middle ? 0 : 1; });
       std::array<std::vector<Index>, 2> kept_in;
@@ -187,7 +188,7 @@ Contraction_statistics contract_partitions(Collapse_engine<Point>& engine, const
         engine.join(*workers[b]);
         kept.insert(kept.end(), kept_in[b].begin(), kept_in[b].end());
       }
-      rest = schedule.rest;
+      rest = std::move(schedule.rest);
     }
     contract(engine, rest, kept);
   }
