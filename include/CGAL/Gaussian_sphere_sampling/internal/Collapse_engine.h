@@ -405,17 +405,20 @@ private:
     double new_norm;  // norm(new_normal)
     bool suspect;     // far enough from its reference normal to be tested against the input
   };
-  // The faces further than this from their reference normal (60 degrees)
-  // are tested against the input at once: most faces that the contractions
-  // made against the input were (small faces standing nearly upright on the
-  // surface, 70 to 90 degrees from it), and refusing their collapses spares
-  // redoing a whole contraction for them: on the subdivided bunny (1.2M
-  // faces) the first iteration was otherwise redone twice, for 18 faces,
-  // which doubled the call's time. The others, faces stretched far from
-  // their slot at the coarse levels, are tested once the contraction is done
-  // (repair_self_intersections.h); testing every new face at once would
-  // cost a walk on the input per face of every collapse tried.
-  static constexpr double suspect_cosine = 0.5;
+  // The faces further than this from their reference normal (45.6 degrees)
+  // are tested against the input at once, and their collapses refused where
+  // they point against it: that spares redoing a whole contraction for them
+  // (repair_self_intersections.h), which is most of the repairs' cost. At
+  // 60 degrees (0.5), small faces standing nearly upright on the surface
+  // were caught, but the subdivided bunny (1.2M faces) at level 1 still
+  // redid its first iteration twice, for 3 large faces 50 to 58 degrees from
+  // their reference normals, which took the call from 1.27 s to 2.34 s. At
+  // 0.7 it redoes none, and the first iteration at levels 2 and 3 gives the
+  // same result 0.005 to 0.015 s (1 to 2 %) slower; 0.8 and 0.9 spared no
+  // more there, and testing every new face at once (a walk on the input per
+  // face of every collapse tried) made each first iteration 0.9 s longer. The other faces that point against the input are found
+  // by the test once the contraction is done.
+  static constexpr double suspect_cosine = 0.7;
   struct Neighbor
   {
     bool exists = false, new_adjacency = false;
