@@ -130,6 +130,118 @@ inline Input_error non_finite_coordinate(const std::string& path, std::size_t v,
                      "infinity; coordinates must be finite numbers");
 }
 
+// Whether the text [first, last) may hold "nan" or "inf": only they have an
+// n or an i, in either case (one test a byte; strtod on every coordinate
+// made the reading of the 1.2M bunny 8 % slower as OBJ).
+inline bool may_name_non_finite(const char* first, const char* last)
+{
+  return std::any_of(first, last, [](char c) { return (c | 0x20) == 'n' || (c | 0x20) == 'i'; });
+}
+
+// The first of the three coordinates that text p begins with that is no
+// finite number (its axis, 0 to 2, and its value), or -1 if none is, or if
+// the text is no number there (the reader says so).
+inline int first_non_finite(const char* p, double& x)
+{
+  for(int c = 0; c < 3; ++c) {
+    char* end = nullptr;
+    x = std::strtod(p, &end);
+    if(end == p)
+      return -1;
+    if(!std::isfinite(x))
+      return c;
+    p = end;
+  }
+  return -1;
+}
+
+// The same of a vertex of an STL facet: STL numbers no vertices.
+inline Input_error non_finite_facet_coordinate(const std::string& path, std::size_t facet, const char* axis, double x)
+{
+  return Input_error(path + ": facet " + std::to_string(facet) + " has a vertex with " + axis + " = " +
+                     (std::isnan(x) ? std::string("NaN (not a number)") : std::string(x < 0 ? "-" : "") + "infinity") +
+                     "; coordinates must be finite numbers");
+}
+
+// Coordinates that are no finite numbers in an STL file, said as in the
+// other formats: CGAL's reader said it could not parse "nan" or "inf" in an
+// ASCII file, and in a binary one merged a NaN corner with another vertex (a
+// NaN compares equal to every point), so that its facet went as degenerate
+// without a word. A binary file is one whose size is that of the facet count
+// after its 80-byte header (50 bytes a facet), as readers tell them apart.
+inline void check_stl_coordinates(const std::string& path, std::uintmax_t file_size)
+{
+  static const char* const axis[] = {"x", "y", "z"};
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[84];
+  if(file_size >= 84 && in.read(reinterpret_cast<char*>(head), 84)) {
+    const std::uintmax_t facets = std::uintmax_t(head[80]) | std::uintmax_t(head[81]) << 8 |
+                                  std::uintmax_t(head[82]) << 16 | std::uintmax_t(head[83]) << 24;
+    if(file_size == 84 + 50 * facets) {
+      std::vector<char> record(50 * 4096);
+      for(std::uintmax_t f = 0; f < facets;) {
+        const std::uintmax_t batch = (std::min)(facets - f, std::uintmax_t(4096));
+        if(!in.read(record.data(), std::streamsize(50 * batch)))
+          return;  // CGAL's reader says what is wrong
+        for(std::uintmax_t i = 0; i < batch; ++i)
+          for(int k = 0; k < 9; ++k) {  // the three corners, after the normal
+            unsigned char b[4];
+            std::memcpy(b, record.data() + 50 * i + 12 + 4 * k, 4);
+            const std::uint32_t bits =
+              std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24;
+            float x;
+            std::memcpy(&x, &bits, 4);
+            if(!std::isfinite(x))
+              throw non_finite_facet_coordinate(path, std::size_t(f + i), axis[k % 3], x);
+          }
+        f += batch;
+      }
+      return;
+    }
+  }
+  // ASCII: the lines that begin with "vertex", read in blocks (getline()
+  // made reading the 1.2M bunny as ASCII STL 12 % slower).
+  in.clear();
+  in.seekg(0);
+  std::vector<char> block(std::size_t(1) << 20);
+  std::string rest, line;  // a line cut by the block's end; the line tested
+  std::size_t corner = 0;
+  auto test_line = [&](const char* first, const char* last) {
+    while(first != last && (*first == ' ' || *first == '\t'))
+      ++first;
+    if(last - first < 6 || std::memcmp(first, "vertex", 6) != 0)
+      return;
+    const std::size_t facet = corner++ / 3;
+    if(!may_name_non_finite(first + 6, last))  // ("vertex" has neither letter)
+      return;
+    line.assign(first + 6, last);
+    double x;
+    const int c = first_non_finite(line.c_str(), x);
+    if(c >= 0)
+      throw non_finite_facet_coordinate(path, facet, axis[c], x);
+  };
+  while(in.read(block.data(), std::streamsize(block.size())) || in.gcount() > 0) {
+    const char* first = block.data();
+    const char* const last = first + in.gcount();
+    for(;;) {
+      const char* end = static_cast<const char*>(std::memchr(first, '\n', std::size_t(last - first)));
+      if(end == nullptr) {
+        rest.append(first, last);
+        break;
+      }
+      if(!rest.empty()) {
+        rest.append(first, end);
+        test_line(rest.data(), rest.data() + rest.size());
+        rest.clear();
+      } else {
+        test_line(first, end);
+      }
+      first = end + 1;
+    }
+  }
+  test_line(rest.data(), rest.data() + rest.size());
+}
+
 // A PLY file that declares more than it holds, refused before CGAL's reader
 // allocates it (gsa_ply.h).
 inline void check_ply_counts(const std::string& path, std::uintmax_t file_size)
@@ -166,21 +278,12 @@ inline void check_obj_lines(const std::string& path)
       continue;
     if(line[0] == 'v') {
       ++vertex;
-      // Only "nan" and "inf" have these letters: a finite number is read
-      // no further here (strtod on every coordinate made the reading of the
-      // 1.2M bunny 8 % slower).
-      if(line.find_first_of("nNiI", 1) == std::string::npos)
+      if(!may_name_non_finite(line.data() + 1, line.data() + line.size()))
         continue;
-      const char* p = line.c_str() + 1;
-      for(int c = 0; c < 3; ++c) {
-        char* end = nullptr;
-        const double x = std::strtod(p, &end);
-        if(end == p)
-          break;  // not a number: CGAL's reader says so
-        if(!std::isfinite(x))
-          throw non_finite_coordinate(path, vertex, axis[c], x);
-        p = end;
-      }
+      double x;
+      const int c = first_non_finite(line.c_str() + 1, x);
+      if(c >= 0)
+        throw non_finite_coordinate(path, vertex, axis[c], x);
       continue;
     }
     if(line[0] != 'f')
@@ -402,6 +505,8 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
     check_ply_counts(path, file_size);
   if(extension == ".obj")
     check_obj_lines(path);
+  if(extension == ".stl")
+    check_stl_coordinates(path, file_size);
 
   std::size_t faces_past_header = 0, text_after_faces = 0;
   bool read = extension == ".off" &&

@@ -199,7 +199,21 @@ expect 2 "vertex 2 has x = NaN" o.off -- "$gsa" approximate nan.ply o.off
 { head -c 80 /dev/zero; printf '\002\000\000\000'
   printf "$zero$zero$one$zero$zero$zero$one$zero$zero$inf$one$zero\000\000"
   printf "$zero$zero$one$zero$zero$zero$inf$one$zero$zero$zero$one\000\000"; } > inf.stl
-expect 2 "vertex [0-9]+ has x = infinity" o.off -- "$gsa" approximate inf.stl o.off
+expect 2 "facet 0 has a vertex with x = infinity" o.off -- "$gsa" approximate inf.stl o.off
+# a NaN there: CGAL's reader merged it with another vertex (a NaN compares
+# equal to every point) and the facet went as degenerate, without a word
+{ head -c 80 /dev/zero; printf '\002\000\000\000'
+  printf "$zero$zero$one$zero$zero$zero$one$zero$zero$zero$one$zero\000\000"
+  printf "$zero$zero$one$one$zero$zero$one$nan$zero$zero$one$zero\000\000"; } > nan.stl
+expect 2 "facet 1 has a vertex with y = NaN" o.off -- "$gsa" approximate nan.stl o.off
+# and in ASCII STL, which CGAL's reader said it could not parse
+stl_facet() { printf 'facet normal 0 0 1\n outer loop\n  vertex %s\n  vertex %s\n  vertex %s\n endloop\nendfacet\n' "$@"; }
+{ echo 'solid t'; stl_facet '0 0 0' '1 0 0' '0 1 0'; stl_facet '1 0 0' '1 1 nan' '0 1 0'; echo 'endsolid t'; } > nan_ascii.stl
+expect 2 "facet 1 has a vertex with z = NaN" o.off -- "$gsa" approximate nan_ascii.stl o.off
+{ echo 'solid t'; stl_facet '0 0 0' '1 0 0' '0 1 0'; stl_facet '1 0 0' '-INF 1 0' '0 1 0'; echo 'endsolid t'; } > inf_ascii.stl
+expect 2 "facet 1 has a vertex with x = -infinity" o.off -- "$gsa" approximate inf_ascii.stl o.off
+{ echo 'solid t'; stl_facet '0 0 0' '1 0 0' '0 1 0'; stl_facet '1 0 0' '1 1 0' '0 1 0'; echo 'endsolid t'; } > ascii.stl
+ok "$gsa" approximate ascii.stl ascii_out.off --quiet
 # binary OFF (big-endian): a tetrahedron reads, a NaN in it is refused
 ONE='\077\200\000\000'; NAN='\177\300\000\000'
 off_face() { printf '\000\000\000\003'; for i in "$@"; do printf "\\000\\000\\000\\$(printf %03o "$i")"; done; printf '\000\000\000\000'; }
