@@ -901,6 +901,22 @@ TEST_CASE("The error-driven mode: a target below the skeleton, an error bound, b
   CHECK(tight.target_reached);
   CHECK(loose.output.anchors.size() < tight.output.anchors.size());
   check_output(input, tight.output, false);
+  CHECK_FALSE(loose.skeleton_released);  // the bound held collapses
+  // A bound that refuses no collapse: the skeleton alone would hold the
+  // vertices (74 at level 2, more than the paper's mode there), so it is
+  // released and the collapses go below it; with the level given, it stays.
+  const Run unbounded = approximate_with(input, params::max_error(1e9 * d));
+  const Run level_kept = approximate_with(input, params::max_error(1e9 * d).gauss_sphere_level(2));
+  const Run paper = approximate_with(input, params::gauss_sphere_level(2));
+  INFO("max_error 1e9 * diagonal: " << unbounded.output.anchors.size() << " vertices, with level 2 given "
+                                    << level_kept.output.anchors.size() << ", paper mode at level 2 "
+                                    << paper.output.anchors.size());
+  CHECK(unbounded.skeleton_released);
+  CHECK(unbounded.target_reached);
+  CHECK_FALSE(level_kept.skeleton_released);
+  CHECK(unbounded.output.anchors.size() < paper.output.anchors.size());
+  CHECK(unbounded.output.anchors.size() < level_kept.output.anchors.size());
+  check_output(input, unbounded.output, false);
   CHECK_THROWS_AS(GSS::approximate_triangle_mesh(input, params::target_number_of_vertices(0)), std::invalid_argument);
   CHECK_THROWS_AS(GSS::approximate_triangle_mesh(input, params::max_error(-1.0)), std::invalid_argument);
 }

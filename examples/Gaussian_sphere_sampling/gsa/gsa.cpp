@@ -73,7 +73,9 @@ const char* approximate_help =
   "                   vertices at a crease of the input, over 60 degrees; below what level 0\n"
   "                   allows, the skeleton is released so that N is reached)\n"
   "  --max-error D    the error-driven mode, up to an error D in the mesh's units (the root mean\n"
-  "                   square distance to the planes of the merged input faces; not a Hausdorff bound)\n"
+  "                   square distance to the planes of the merged input faces; not a Hausdorff bound),\n"
+  "                   the skeleton as with --vertices; without --level, released where the bound\n"
+  "                   refuses no collapse\n"
   "  --no-flip        no error-reducing edge flips after the triangulation (on by default)\n"
   "  --merge-single-faces  merges one-face partitions into their closest neighbour (a rule the\n"
   "                   paper does not have; brings the counts of its Figure 8 within 1.3 times)\n"
@@ -227,7 +229,9 @@ int approximate(const Arguments& args)
       given_level ? run(base.gauss_sphere_level(used_level).target_number_of_vertices(target))
                   : run(base.target_number_of_vertices(target));
     else
-      run(base.gauss_sphere_level(used_level).max_error(max_error));
+      // (with the level always given, --max-error 1e9 kept knot1's level-2
+      // skeleton, 989 vertices, where the paper's mode gives 533)
+      given_level ? run(base.gauss_sphere_level(used_level).max_error(max_error)) : run(base.max_error(max_error));
   } else if(args.has("--iterations")) {
     run(np.number_of_iterations(iterations));
   } else {

@@ -75,8 +75,9 @@ struct Approximation_iteration
   bool target_reached;            ///< on the last iteration: whether `target_number_of_vertices` (or
                                   ///< `max_error`) was met; always `true` in the paper's mode
   bool skeleton_released = false; ///< in the error-driven mode: whether the collapses stopped above the
-                                  ///< target with the skeleton kept, so that they were redone with no
-                                  ///< vertex locked (see `target_number_of_vertices`)
+                                  ///< target with the skeleton kept (with `max_error` alone: refused none
+                                  ///< for its error), so that they were redone with no vertex locked (see
+                                  ///< `target_number_of_vertices` and `max_error`)
 };
 
 /*!
@@ -501,7 +502,10 @@ among the ones listed below
     \cgalParamDefault{unbounded}
     \cgalParamExtra{a mean over planes, not a bound of the Hausdorff
                     distance: the distance of the output to the input may
-                    exceed it. With both parameters, the collapses stop at
+                    exceed it. Alone, without a level given, where the
+                    collapses with the skeleton kept refused none for its
+                    error (the bound would let go of more than the skeleton
+                    does), they are redone with no vertex locked, as above. With both parameters, the collapses stop at
                     whichever comes first; `target_reached` is then `false`
                     if the error bound stopped them above the target.}
   \cgalParamNEnd

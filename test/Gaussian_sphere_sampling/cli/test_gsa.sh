@@ -441,6 +441,13 @@ grep -q "its vertices were released" v20.err && pass || fail "no notice when the
 [ "$(counts v20.off)" -eq 20 ] && pass || fail "--vertices 20 gave $(counts v20.off) vertices"
 grep -q '"skeleton_released": true' v20.json && pass || fail "--stats does not say the skeleton was released"
 ok "$gsa" approximate in.off err.off --max-error 0.01 --quiet
+# an error bound that refuses nothing gives fewer vertices than the paper's
+# mode (gsa passed its level, so that knot1 kept 989 vertices of its level-2
+# skeleton, where the paper's mode gives 533)
+"$gsa" approximate "$data/knot1.off" loose.off --max-error 1e9 --quiet 2>/dev/null
+"$gsa" approximate "$data/knot1.off" paper2.off --level 2 --quiet 2>/dev/null
+[ "$(counts loose.off)" -lt "$(counts paper2.off)" ] && pass ||
+  fail "--max-error 1e9 gave $(counts loose.off) vertices, the paper's mode at level 2 $(counts paper2.off)"
 expect 1 "--vertices" o.off -- "$gsa" approximate in.off o.off --vertices 2
 expect 1 "^gsa: error: --max-error takes a number greater than 0, not '-1'$" o.off -- "$gsa" approximate in.off o.off --max-error -1
 expect 1 "^gsa: error: --max-angle takes a number greater than 0 and at most 90, not '100'$" o.off -- "$gsa" approximate in.off o.off --max-angle 100

@@ -226,6 +226,7 @@ struct Completion_statistics
   std::size_t vertices = 0;        // after the completion
   std::size_t repair_rounds = 0;
   bool target_reached = true;
+  bool error_bound_met = false;    // a collapse was refused for an error above settings.max_error
   bool skeleton_released = false;
   double seconds_collapses = 0, seconds_repair = 0;
 };
@@ -453,8 +454,11 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
             }
             prefetch_quadric(q[w]);
           }
-        if(bounded_error && std::sqrt(e.cost) > settings.max_error)
+        if(bounded_error && std::sqrt(e.cost) > settings.max_error) {
+          // (an infinite cost is a collapse the costs forbid, not an error)
+          stats.error_bound_met = stats.error_bound_met || e.cost < (std::numeric_limits<double>::infinity)();
           continue;
+        }
         State& sv = state[e.v];
         State& su = state[e.u];
         if(sv.seen == pass || su.seen == pass || m.vertex_corner[e.v] == nil || m.vertex_corner[e.u] == nil ||
@@ -501,7 +505,9 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
     // The further candidates of v have the same area and a higher cost, so
     // a higher error too: v waits for a change of its neighbourhood.
     // (No error is above an infinite bound, not even that of an infinite cost.)
-    if(bounded_error && quadric_error(q[v], m, v, m.point[u]) > settings.max_error) {
+    const double error = bounded_error ? quadric_error(q[v], m, v, m.point[u]) : 0;
+    if(error > settings.max_error) {
+      stats.error_bound_met = stats.error_bound_met || error < (std::numeric_limits<double>::infinity)();
       heap.remove(v);
       continue;
     }
@@ -712,8 +718,9 @@ Completion_statistics collapse_without_new_intersections(Working_mesh<Point>& m,
 
 // The whole error-driven pass on m, the input working mesh, with the
 // skeleton's vertices in `locked` (collapse_without_new_intersections());
-// with settings.release_skeleton, a pass that stops above the target is
-// redone from the input with nothing locked (not even what its repair kept,
+// with settings.release_skeleton, a pass that stops above the target (or,
+// with no target, that refused no collapse for its error) is redone from the
+// input with nothing locked (not even what its repair kept,
 // which that pass's order needed). Compacts m at the end.
 // Why redone and not gone on from where the locked pass stopped: that pass
 // removes every vertex it can around the skeleton first, whatever their
@@ -735,7 +742,13 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
   const bool has_skeleton = std::find(locked.begin(), locked.end(), char(in_skeleton)) != locked.end();
   Completion_statistics stats =
     collapse_without_new_intersections<ConcurrencyTag>(m, locked, settings, surface);
-  if(settings.release_skeleton && has_skeleton && !stats.target_reached) {
+  // What held the collapses: the skeleton, where they stopped above the
+  // target, or, with an error bound alone, where none was refused for its
+  // error (the bound let go more than the skeleton did: with max_error 1e9,
+  // knot1 kept its level-2 skeleton's 989 vertices, more than the paper's
+  // mode at that level, 533).
+  const bool held_by_skeleton = !stats.target_reached || (settings.target_vertices == 0 && !stats.error_bound_met);
+  if(settings.release_skeleton && has_skeleton && held_by_skeleton) {
     input.restore(m);
     std::fill(locked.begin(), locked.end(), char(unlocked));
     const Completion_statistics locked_pass = stats;
