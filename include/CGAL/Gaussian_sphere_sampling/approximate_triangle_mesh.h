@@ -280,6 +280,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
 
   CGAL::Random rng(random_seed(np));
   Gauss_sphere<Geom_traits> sphere(level, rng);
+  options.bounds.early_input_test_degrees = early_input_test_degrees(sphere.epsilon());
   std::size_t live_vertices = result.mesh.number_of_live_vertices();
   for(std::size_t i = 1; i <= max_iterations && result.mesh.number_of_faces() > 0; ++i) {
     if(i > 1)

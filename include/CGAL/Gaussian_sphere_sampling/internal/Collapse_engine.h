@@ -65,7 +65,31 @@ struct Collapse_bounds
   // input under a face stretched far from that input face may face another
   // way: that is the engine's `surface` test.
   double max_reference_deviation_degrees = 90;
+  // Angle (degrees) between the normal of a new face and its reference
+  // normal beyond which the face is tested against the input at once (with
+  // the engine's `surface`), its collapse refused where it points against
+  // it; the others are tested once the contraction is done, and a defect
+  // there redoes the contraction (repair_self_intersections.h). See
+  // early_input_test_degrees() for the value the iterations use.
+  double early_input_test_degrees = 60;
 };
+
+// The early test's angle for an iteration of tolerance `epsilon` (degrees):
+// 45.6 (a cosine of 0.7), and 60 on spheres as coarse as level 0's (epsilon
+// above 75 degrees, between level 1's 60 and level 0's 90). At 60 degrees, the subdivided bunny (1.2M faces) at
+// level 1 redid its first iteration twice, for 3 large faces 50 to 58
+// degrees from their reference normals, which took the call from 1.27 s to
+// 2.34 s; at 45.6 it redoes none, and levels 2 and 3 give the same outputs,
+// the first iteration 0.005 to 0.015 s (1 to 2 %) slower; 0.8 and 0.9 spared
+// no more there, and testing every new face at once (a walk on the input
+// per face of every collapse tried) made each first iteration 0.9 s longer.
+// At level 0, whose faces stray far from their slots, 45.6 refused so many
+// collapses that the Hausdorff distance of 6 of CGAL's 11 meshes rose by 11
+// to 74 %; at level 1 it moved by -15.5 to +4.9 %.
+inline double early_input_test_degrees(double epsilon)
+{
+  return epsilon > 75 ? 60 : 45.573;
+}
 
 // The fold rule of the collapses and of the flips, on the cosines of the
 // angle between the normals of two adjacent faces after and before a change
@@ -96,6 +120,7 @@ public:
     change_cosine_ = std::cos(bounds.max_normal_change_degrees * 3.14159265358979323846 / 180);
     reference_cosine_ = std::cos(bounds.max_reference_deviation_degrees * 3.14159265358979323846 / 180);
     min_sine_ = bounds.min_sine;
+    suspect_cosine_ = std::cos(bounds.early_input_test_degrees * 3.14159265358979323846 / 180);
     point_to_records();
   }
 
@@ -109,7 +134,7 @@ public:
   Collapse_engine(const Collapse_engine& main, Index worker, Index workers)
     : m_(main.m_), surface_(main.surface_), records_(main.records_), stamp_(main.stamp_ + worker),
       stamp_step_(workers), fold_cosine_(main.fold_cosine_), change_cosine_(main.change_cosine_),
-      reference_cosine_(main.reference_cosine_), min_sine_(main.min_sine_)
+      reference_cosine_(main.reference_cosine_), min_sine_(main.min_sine_), suspect_cosine_(main.suspect_cosine_)
   {
     CGAL_precondition(worker < workers);
     point_to_records();
@@ -262,7 +287,7 @@ public:
       const double along = dot3(reference, r.new_normal);
       if(dot3(reference, reference) > 0 && !(along > reference_cosine_ * na))
         return false;
-      r.suspect = surface_ != nullptr && !(along > suspect_cosine * na);
+      r.suspect = surface_ != nullptr && !(along > suspect_cosine_ * na);
       const Point& pa = m_.point[a];
       const Point& pb = m_.point[b];
       const double longest = (std::max)({sq(pu, pa), sq(pu, pb), sq(pa, pb)});
@@ -405,20 +430,7 @@ private:
     double new_norm;  // norm(new_normal)
     bool suspect;     // far enough from its reference normal to be tested against the input
   };
-  // The faces further than this from their reference normal (45.6 degrees)
-  // are tested against the input at once, and their collapses refused where
-  // they point against it: that spares redoing a whole contraction for them
-  // (repair_self_intersections.h), which is most of the repairs' cost. At
-  // 60 degrees (0.5), small faces standing nearly upright on the surface
-  // were caught, but the subdivided bunny (1.2M faces) at level 1 still
-  // redid its first iteration twice, for 3 large faces 50 to 58 degrees from
-  // their reference normals, which took the call from 1.27 s to 2.34 s. At
-  // 0.7 it redoes none, and the first iteration at levels 2 and 3 gives the
-  // same result 0.005 to 0.015 s (1 to 2 %) slower; 0.8 and 0.9 spared no
-  // more there, and testing every new face at once (a walk on the input per
-  // face of every collapse tried) made each first iteration 0.9 s longer. The other faces that point against the input are found
-  // by the test once the contraction is done.
-  static constexpr double suspect_cosine = 0.7;
+
   struct Neighbor
   {
     bool exists = false, new_adjacency = false;
@@ -556,6 +568,7 @@ private:
   std::vector<std::pair<Index, Index>> around_by_face_;
   std::vector<Index> ring_, renamed_;
   double fold_cosine_, change_cosine_, reference_cosine_, min_sine_;
+  double suspect_cosine_;  // Collapse_bounds::early_input_test_degrees
   bool folded_ = false;
   std::size_t collapses_ = 0;
 };
