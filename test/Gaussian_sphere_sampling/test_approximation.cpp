@@ -903,8 +903,9 @@ TEST_CASE("The error-driven mode: a target below the skeleton, an error bound, b
   check_output(input, tight.output, false);
   CHECK_FALSE(loose.skeleton_released);  // the bound held collapses
   // A bound that refuses no collapse: the skeleton alone would hold the
-  // vertices (74 at level 2, more than the paper's mode there), so it is
-  // released and the collapses go below it; with the level given, it stays.
+  // vertices (65 at its creases, 74 with the whole level-2 skeleton given),
+  // so it is released and the collapses go below it; with the level given,
+  // it stays.
   const Run unbounded = approximate_with(input, params::max_error(1e9 * d));
   const Run level_kept = approximate_with(input, params::max_error(1e9 * d).gauss_sphere_level(2));
   const Run paper = approximate_with(input, params::gauss_sphere_level(2));

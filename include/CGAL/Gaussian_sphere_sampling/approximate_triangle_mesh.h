@@ -506,7 +506,8 @@ among the ones listed below
                     exceed it. Alone, without a level given, where the
                     collapses with the skeleton kept refused none for its
                     error (the bound would let go of more than the skeleton
-                    does), they are redone with no vertex locked, as above. With both parameters, the collapses stop at
+                    does), they are redone with no vertex locked, as above.
+                    With both parameters, the collapses stop at
                     whichever comes first; `target_reached` is then `false`
                     if the error bound stopped them above the target.}
   \cgalParamNEnd

@@ -76,16 +76,17 @@ struct Collapse_bounds
 
 // The early test's angle for an iteration of tolerance `epsilon` (degrees):
 // 45.6 (a cosine of 0.7), and 60 on spheres as coarse as level 0's (epsilon
-// above 75 degrees, between level 1's 60 and level 0's 90). At 60 degrees, the subdivided bunny (1.2M faces) at
-// level 1 redid its first iteration twice, for 3 large faces 50 to 58
-// degrees from their reference normals, which took the call from 1.27 s to
-// 2.34 s; at 45.6 it redoes none, and levels 2 and 3 give the same outputs,
-// the first iteration 0.005 to 0.015 s (1 to 2 %) slower; 0.8 and 0.9 spared
-// no more there, and testing every new face at once (a walk on the input
-// per face of every collapse tried) made each first iteration 0.9 s longer.
-// At level 0, whose faces stray far from their slots, 45.6 refused so many
-// collapses that the Hausdorff distance of 6 of CGAL's 11 meshes rose by 11
-// to 74 %; at level 1 it moved by -15.5 to +4.9 %.
+// above 75 degrees, between level 1's 60 and level 0's 90). At 60 degrees,
+// the subdivided bunny (1.2M faces) at level 1 redid its first iteration
+// twice, for 3 large faces 50 to 58 degrees from their reference normals,
+// which took the call from 1.27 s to 2.34 s; at 45.6 it redoes none, and
+// levels 2 and 3 give the same outputs, the first iteration 0.005 to 0.015 s
+// (1 to 2 %) slower; cosines of 0.8 and 0.9 spared no more there, and
+// testing every new face at once (a walk on the input per face of every
+// collapse tried) made each first iteration 0.9 s longer. At level 0, whose
+// faces stray far from their slots, 45.6 refused so many collapses that the
+// Hausdorff distance of 6 of CGAL's 11 meshes rose by 11 to 74 %; at level 1
+// it moved by -15.5 to +4.9 %.
 inline double early_input_test_degrees(double epsilon)
 {
   return epsilon > 75 ? 60 : 45.573;
@@ -430,7 +431,6 @@ private:
     double new_norm;  // norm(new_normal)
     bool suspect;     // far enough from its reference normal to be tested against the input
   };
-
   struct Neighbor
   {
     bool exists = false, new_adjacency = false;

@@ -720,8 +720,8 @@ Completion_statistics collapse_without_new_intersections(Working_mesh<Point>& m,
 // skeleton's vertices in `locked` (collapse_without_new_intersections());
 // with settings.release_skeleton, a pass that stops above the target (or,
 // with no target, that refused no collapse for its error) is redone from the
-// input with nothing locked (not even what its repair kept,
-// which that pass's order needed). Compacts m at the end.
+// input with nothing locked (not even what its repair kept, which that
+// pass's order needed). Compacts m at the end.
 // Why redone and not gone on from where the locked pass stopped: that pass
 // removes every vertex it can around the skeleton first, whatever their
 // errors, and the skeleton's vertices go after, into what is left. On the 14
@@ -744,9 +744,9 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
     collapse_without_new_intersections<ConcurrencyTag>(m, locked, settings, surface);
   // What held the collapses: the skeleton, where they stopped above the
   // target, or, with an error bound alone, where none was refused for its
-  // error (the bound let go more than the skeleton did: with max_error 1e9,
-  // knot1 kept its level-2 skeleton's 989 vertices, more than the paper's
-  // mode at that level, 533).
+  // error (the bound let go of more than the skeleton did: with an error
+  // bound of 10^12, fandisk kept 65 vertices at its level-2 skeleton's
+  // creases and triceratops 461, where they now have 44 and 47).
   const bool held_by_skeleton = !stats.target_reached || (settings.target_vertices == 0 && !stats.error_bound_met);
   if(settings.release_skeleton && has_skeleton && held_by_skeleton) {
     input.restore(m);
