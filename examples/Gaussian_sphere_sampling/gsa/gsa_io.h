@@ -130,12 +130,12 @@ inline Input_error non_finite_coordinate(const std::string& path, std::size_t v,
                      "infinity; coordinates must be finite numbers");
 }
 
-// Whether the text [first, last) may hold "nan" or "inf": only they have an
-// n or an i, in either case (one test a byte; strtod on every coordinate
-// made the reading of the 1.2M bunny 8 % slower as OBJ).
+// Whether the text [first, last) may hold "nan" or "inf" (one test a byte;
+// strtod on every coordinate made the reading of the 1.2M bunny 8 % slower
+// as OBJ).
 inline bool may_name_non_finite(const char* first, const char* last)
 {
-  return std::any_of(first, last, [](char c) { return (c | 0x20) == 'n' || (c | 0x20) == 'i'; });
+  return std::any_of(first, last, is_nan_or_inf_letter);
 }
 
 // The first of the three coordinates that text p begins with that is no
@@ -173,10 +173,13 @@ inline void check_stl_coordinates(const std::string& path, std::uintmax_t file_s
 {
   static const char* const axis[] = {"x", "y", "z"};
   std::ifstream in(path, std::ios::binary);
-  unsigned char head[84];
-  if(file_size >= 84 && in.read(reinterpret_cast<char*>(head), 84)) {
-    const std::uintmax_t facets = std::uintmax_t(head[80]) | std::uintmax_t(head[81]) << 8 |
-                                  std::uintmax_t(head[82]) << 16 | std::uintmax_t(head[83]) << 24;
+  auto little_endian_32 = [](const char* p) {
+    const unsigned char* b = reinterpret_cast<const unsigned char*>(p);
+    return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24;
+  };
+  char head[84];
+  if(file_size >= 84 && in.read(head, 84)) {
+    const std::uintmax_t facets = little_endian_32(head + 80);
     if(file_size == 84 + 50 * facets) {
       std::vector<char> record(50 * 4096);
       for(std::uintmax_t f = 0; f < facets;) {
@@ -185,10 +188,7 @@ inline void check_stl_coordinates(const std::string& path, std::uintmax_t file_s
           return;  // CGAL's reader says what is wrong
         for(std::uintmax_t i = 0; i < batch; ++i)
           for(int k = 0; k < 9; ++k) {  // the three corners, after the normal
-            unsigned char b[4];
-            std::memcpy(b, record.data() + 50 * i + 12 + 4 * k, 4);
-            const std::uint32_t bits =
-              std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24;
+            const std::uint32_t bits = little_endian_32(record.data() + 50 * i + 12 + 4 * k);
             float x;
             std::memcpy(&x, &bits, 4);
             if(!std::isfinite(x))

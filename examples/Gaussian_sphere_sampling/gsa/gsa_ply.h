@@ -22,6 +22,11 @@
 
 namespace gsa {
 
+// Whether c is a letter of "nan" or "inf" that a finite number has none of:
+// an n or an i, in either case (the scans for coordinates that are no finite
+// numbers parse only the text that holds one).
+inline bool is_nan_or_inf_letter(char c) { return (c | 32) == 'n' || (c | 32) == 'i'; }
+
 struct Ply_property
 {
   std::string name;
@@ -91,7 +96,7 @@ public:
     while(c >= 0 && c != ' ' && c != '\t' && c != '\n' && c != '\r') {
       if(keep && size < 64) {
         text_[size++] = char(c);
-        letters_ = letters_ || (c | 32) == 'n' || (c | 32) == 'i';
+        letters_ = letters_ || is_nan_or_inf_letter(char(c));
       }
       c = get();
     }
