@@ -126,6 +126,8 @@ TEST_CASE("Partitions: the featureless regions of real meshes", "[stages][partit
       const std::size_t components = PMP::connected_components(
         m, component, params::edge_is_constrained_map(is_cut));
       CHECK(components == c.partitions);
+      // the count alone, as the iterations take it without the numbering
+      CHECK(GSS::internal::number_of_partitions(w) == c.partitions);
       m.remove_property_map(is_cut);
       m.remove_property_map(component);
     }
@@ -731,6 +733,13 @@ TEST_CASE("Self-intersection test: the pairs with a changed face that PMP finds"
   CHECK(expected_fresh.size() >= 10);
   CHECK(expected_fresh.size() < expected.size());
   CHECK(found_fresh == expected_fresh);
+
+  // With Parallel_tag, ranges of 2048 faces are scanned on the threads (three
+  // ranges here): the same pairs in the same order.
+  CHECK(GSS::internal::vertices_of_new_intersections<CGAL::Parallel_tag>(
+          w, [&](GSS::internal::Index f) { return changed[f] != 0; }) == result);
+  CHECK(GSS::internal::new_intersections<CGAL::Parallel_tag>(
+          w, [&](GSS::internal::Index f) { return changed[f] != 0; }, fresh) == faces);
 }
 
 TEST_CASE("Repair rounds: a redone contraction tests only the faces it made anew", "[stages][self_intersection]")

@@ -119,7 +119,8 @@ Iteration_statistics approximate_once(Working_mesh<Point>& w, const Gauss_sphere
   {
     stats.cleanup = clean_feature_graph(g);
     std::vector<Index> partition;
-    stats.partitions = partition_faces(w, partition);
+    // The faces' partitions are read by the rule after Figure 7 only.
+    stats.partitions = options.merge_single_face_partitions ? partition_faces(w, partition) : number_of_partitions(w);
     if(options.merge_single_face_partitions &&
        merge_single_face_partitions(g, partition, stats.partitions, options.merge_angle * sphere.epsilon()) > 0) {
       const Cleanup_statistics again = clean_feature_graph(g);

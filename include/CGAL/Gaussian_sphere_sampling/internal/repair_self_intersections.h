@@ -112,8 +112,8 @@ bool faces_intersect(const Working_mesh<Point>& w, Index f, Index g)
 // changed (changed(f), for a face f of w) and at least one is to be tested
 // (fresh(f)): the faces that a contraction changed, or in a redone one those
 // not known from the round before (Tested_faces, below). With Parallel_tag,
-// the pairs whose boxes meet are gathered, then tested in parallel (the exact
-// test is about half of the time), and the result is in the same order.
+// ranges of the faces are scanned and their pairs tested in parallel, and the
+// result is in the same order.
 template <typename ConcurrencyTag, typename Point, typename Changed, typename Fresh>
 std::vector<Index> new_intersections(const Working_mesh<Point>& w, const Changed& changed_face, const Fresh& fresh)
 {
@@ -144,20 +144,37 @@ std::vector<Index> new_intersections(const Working_mesh<Point>& w, const Changed
     });
     return result;
   }
-  std::vector<std::pair<Index, Index>> pairs;
-  for_each_overlapping_pair(tested, w.number_of_faces(), box_of, [&](const Numbered_box& x, Index g) {
-    if(candidate(x.id, g))
-      pairs.emplace_back(x.id, g);
-  });
-  std::vector<char> intersect(pairs.size(), 0);
-  for_each_index<ConcurrencyTag>(pairs.size(), [&](std::size_t i) {
-    intersect[i] = faces_intersect(w, pairs[i].first, pairs[i].second);
-  });
-  for(std::size_t i = 0; i < pairs.size(); ++i)
-    if(intersect[i]) {
-      result.push_back(pairs[i].first);
-      result.push_back(pairs[i].second);
+  // The many in ranges of faces, each scanned against the grid of the tested
+  // faces and its pairs tested on one thread (the scan was half of the
+  // test, on one thread while the pairs were tested on two), the ranges'
+  // results then joined in their order: the sequential order.
+  if(tested.empty())
+    return result;
+  const Few_boxes_grid grid(tested);
+  const std::size_t range = 2048, ranges = (w.number_of_faces() + range - 1) / range;
+  std::vector<std::vector<Index>> found(ranges);
+  std::vector<std::vector<Numbered_box>> large(ranges);
+  for_each_index<ConcurrencyTag>(ranges, [&](std::size_t k) {
+    grid.scan(k * range, (std::min)(std::size_t(w.number_of_faces()), (k + 1) * range), box_of,
+              [&](const Numbered_box& x, Index g) {
+                if(candidate(x.id, g) && faces_intersect(w, x.id, g)) {
+                  found[k].push_back(x.id);
+                  found[k].push_back(g);
+                }
+              },
+              large[k]);
+  }, 1);
+  std::vector<Numbered_box> all_large;
+  for(std::size_t k = 0; k < ranges; ++k) {
+    result.insert(result.end(), found[k].begin(), found[k].end());
+    all_large.insert(all_large.end(), large[k].begin(), large[k].end());
+  }
+  grid.pair_large(all_large, [&](const Numbered_box& x, Index g) {
+    if(candidate(x.id, g) && faces_intersect(w, x.id, g)) {
+      result.push_back(x.id);
+      result.push_back(g);
     }
+  });
   return result;
 }
 
