@@ -366,6 +366,21 @@ TEST_CASE("A double cone whose apexes have hundreds of neighbours", "[approximat
   }
 }
 
+TEST_CASE("A closed band one face across keeps its two boundary loops", "[approximation][synthetic]")
+{
+  // Every cell of the contraction is a strip along the band, the case the
+  // bounds on a collapse's faces and on the early test's walk are for
+  // (Collapse_engine.h): without them a band of 20,000 faces took 0.86 s.
+  const Surface_mesh band = to_mesh<Surface_mesh>(ring_band(3000, 0.001));
+  for(std::size_t level = 1; level <= 3; ++level) {
+    INFO("level " << level);
+    const Output o = approximate(band, level, 0);
+    check_output(band, o, false);
+    CHECK(o.anchors.size() >= 6);
+    CHECK(o.anchors.size() < 1000);
+  }
+}
+
 TEST_CASE("A sphere samples the Gauss sphere, a torus twice as densely", "[approximation][synthetic]")
 {
   // Sample size follows the total absolute Gaussian curvature (paper,

@@ -471,6 +471,43 @@ Working contracted(const Working& w, const std::vector<char>& anchor, bool in_bl
 
 } // namespace
 
+TEST_CASE("Collapses: a vertex with more faces around it than the bound stays", "[stages][triangulation]")
+{
+  // The centre of a flat regular polygon fanned into triangles collapses
+  // into a corner of the polygon; with more than the 128 faces of the
+  // bound around it, it stays (a collapse renames every corner of the vertex
+  // it removes).
+  for(const std::size_t n : {std::size_t(100), std::size_t(128), std::size_t(129), std::size_t(200)}) {
+    INFO(n << " faces around the centre");
+    Soup fan;
+    fan.points.emplace_back(0, 0, 0);
+    for(std::size_t i = 0; i < n; ++i) {
+      const double a = 6.283185307179586 * double(i) / double(n);
+      fan.points.emplace_back(std::cos(a), std::sin(a), 0);
+    }
+    for(std::size_t i = 0; i < n; ++i)
+      fan.triangles.push_back({{0, 1 + i, 1 + (i + 1) % n}});
+    const Surface_mesh mesh = to_mesh<Surface_mesh>(fan);
+    Working w;
+    std::vector<SM_vertex> input;
+    GSS::internal::make_working_mesh(mesh, get(CGAL::vertex_point, mesh), w, input);
+    Index centre = GSS::internal::nil, corner = GSS::internal::nil;
+    for(Index v = 0; v < w.number_of_vertices(); ++v) {
+      if(w.point[v] == Point_3(0, 0, 0))
+        centre = v;
+      if(w.point[v] == Point_3(1, 0, 0))
+        corner = v;
+    }
+    REQUIRE(centre != GSS::internal::nil);
+    REQUIRE(corner != GSS::internal::nil);
+    GSS::internal::Collapse_bounds bounds;
+    CHECK(bounds.max_faces_around_removed_vertex == 128);
+    GSS::internal::Collapse_engine<Point_3> engine(w, bounds);
+    CHECK(engine.try_collapse(centre, corner) == (n <= 128));
+    CHECK((w.vertex_corner[centre] == GSS::internal::nil) == (n <= 128));
+  }
+}
+
 TEST_CASE("Contraction in blocks: the same with both tags, and a valid mesh", "[stages][triangulation]")
 {
   // The two blocks of free cells are contracted by two workers at the same
@@ -535,6 +572,36 @@ GSS::internal::Working_mesh<Point_3> slab(double t, std::vector<SM_vertex>& inpu
 }
 
 } // namespace
+
+TEST_CASE("Input surface: a test whose walk would follow a long band is cut short", "[stages][input_surface]")
+{
+  // A face across the inside of a closed band (a tube 0.5 tall, 2000
+  // vertices around): its centroid is 0.26 from the band at 26.6 degrees,
+  // and the walk from its nearest corner, at 0 degrees, follows the band for
+  // about 150 vertices.
+  const std::size_t m = 2000;
+  const Surface_mesh band = to_mesh<Surface_mesh>(ring_band(m, 0.5));
+  GSS::internal::Working_mesh<Point_3> w;
+  std::vector<SM_vertex> input;
+  GSS::internal::make_working_mesh(band, get(CGAL::vertex_point, band), w, input);
+  const GSS::internal::Working_mesh<Point_3> reference = GSS::internal::input_reference(w);
+  const GSS::internal::Input_surface<Point_3> surface(reference);
+  auto vertex_at = [&](double x, double y, double z) {
+    for(Index v = 0; v < w.number_of_vertices(); ++v)
+      if(CGAL::squared_distance(w.point[v], Point_3(x, y, z)) < 1e-20)
+        return v;
+    FAIL("no vertex at " << x << ' ' << y << ' ' << z);
+    return GSS::internal::nil;
+  };
+  const Index bottom = vertex_at(1, 0, 0), top = vertex_at(1, 0, 0.5), quarter = vertex_at(0, 1, 0);
+  // (bottom, top, quarter) faces the axis, against the band's outward faces
+  CHECK(surface.points_against(w, bottom, top, quarter));
+  CHECK_FALSE(surface.points_against(w, bottom, quarter, top));
+  CHECK_FALSE(surface.points_against(w, bottom, quarter, top, 1000));
+  // cut short, both are "may point against"
+  CHECK(surface.points_against(w, bottom, top, quarter, 16));
+  CHECK(surface.points_against(w, bottom, quarter, top, 16));
+}
 
 TEST_CASE("Face grid: the faces near a point, each once", "[stages][input_surface]")
 {

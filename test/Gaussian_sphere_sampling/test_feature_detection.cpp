@@ -213,6 +213,38 @@ TEST_CASE("fandisk: Surface_mesh and Polyhedron_3 give identical feature edges",
     }
 }
 
+TEST_CASE("fandisk in any unit: the same feature edges, and persistence", "[features][scale]")
+{
+  // Scaled by a power of two, exactly: at 2^-1000 the edge vectors' cross
+  // products underflowed and every face was degenerate (no feature edge); at
+  // 2^1000 they overflowed.
+  const Surface_mesh unit = read_data_mesh<Surface_mesh>("fandisk.off");
+  auto unit_edges = get(CGAL::dynamic_edge_property_t<bool>(), unit);
+  const std::size_t expected = GSS::detect_feature_edges(unit, unit_edges, params::gauss_sphere_level(2).random_seed(3));
+  REQUIRE(expected > 1000);
+  for(const int exponent : {-1000, -600, 600, 1000}) {
+    INFO("scaled by 2^" << exponent);
+    Surface_mesh m = unit;
+    for(SM_vertex v : vertices(m)) {
+      const Point_3 p = m.point(v);
+      m.point(v) = Point_3(std::ldexp(p.x(), exponent), std::ldexp(p.y(), exponent), std::ldexp(p.z(), exponent));
+    }
+    auto feature = get(CGAL::dynamic_edge_property_t<bool>(), m);
+    CHECK(GSS::detect_feature_edges(m, feature, params::gauss_sphere_level(2).random_seed(3)) == expected);
+    std::size_t differ = 0;
+    for(SM_edge e : edges(m))  // the copy keeps the edge indices
+      differ += get(feature, e) != get(unit_edges, e);
+    CHECK(differ == 0);
+    auto ep = m.add_property_map<SM_edge, double>("e:p", -1).first;
+    auto vp = m.add_property_map<SM_vertex, double>("v:p", -1).first;
+    GSS::compute_feature_persistence(m, ep, vp, params::gauss_sphere_level(2).number_of_iterations(5));
+    std::size_t persistent = 0;
+    for(SM_edge e : edges(m))
+      persistent += get(ep, e) > 0;
+    CHECK(persistent > expected / 2);
+  }
+}
+
 TEST_CASE("fandisk: sequential and parallel classification agree", "[features][parallel]")
 {
   Surface_mesh m = read_data_mesh<Surface_mesh>("fandisk.off");

@@ -108,6 +108,25 @@ inline Soup open_grid(int n, bool curved = true)
   return soup;
 }
 
+// A closed band around the unit circle, one face across and `height` tall:
+// 2 m vertices (the bottom loop, then the top one), 2 m faces, outward
+// oriented, two boundary loops.
+inline Soup ring_band(std::size_t m, double height)
+{
+  Soup soup;
+  for(int row = 0; row < 2; ++row)
+    for(std::size_t i = 0; i < m; ++i) {
+      const double a = 6.283185307179586 * double(i) / double(m);
+      soup.points.emplace_back(std::cos(a), std::sin(a), row == 0 ? 0.0 : height);
+    }
+  for(std::size_t i = 0; i < m; ++i) {
+    const std::size_t j = (i + 1) % m;
+    soup.triangles.push_back({{i, j, m + j}});
+    soup.triangles.push_back({{i, m + j, m + i}});
+  }
+  return soup;
+}
+
 inline std::string data_file(const std::string& name)
 {
   return std::string(GSS_DATA_DIR) + "/" + name;

@@ -72,6 +72,17 @@ struct Collapse_bounds
   // there redoes the contraction (repair_self_intersections.h). See
   // early_input_test_degrees() for the value the iterations use.
   double early_input_test_degrees = 60;
+  // No collapse removes a vertex with more faces around it than this: a
+  // collapse renames every corner of the vertex it removes, and where a cell
+  // is a strip (a thin band, as a ring of one face across), each collapse of
+  // the paper's order hands the fan of all the vertices collapsed before it
+  // to the next, so that the collapses cost the square of the cell's length
+  // (a closed band of 20,000 faces, two boundary loops: 1.3 million faces
+  // renamed and tested, 0.86 s at level 2; of 60,000 faces 19 s; of 200,000
+  // more than two minutes). On CGAL's 11 meshes and the 1.2M-face bunny at
+  // levels 0 to 3, and in the error-driven mode, no collapse tried had more
+  // than 45.
+  std::size_t max_faces_around_removed_vertex = 128;
 };
 
 // The early test's angle for an iteration of tolerance `epsilon` (degrees):
@@ -122,6 +133,7 @@ public:
     reference_cosine_ = std::cos(bounds.max_reference_deviation_degrees * 3.14159265358979323846 / 180);
     min_sine_ = bounds.min_sine;
     suspect_cosine_ = std::cos(bounds.early_input_test_degrees * 3.14159265358979323846 / 180);
+    max_ring_ = bounds.max_faces_around_removed_vertex;
     point_to_records();
   }
 
@@ -135,7 +147,8 @@ public:
   Collapse_engine(const Collapse_engine& main, Index worker, Index workers)
     : m_(main.m_), surface_(main.surface_), records_(main.records_), stamp_(main.stamp_ + worker),
       stamp_step_(workers), fold_cosine_(main.fold_cosine_), change_cosine_(main.change_cosine_),
-      reference_cosine_(main.reference_cosine_), min_sine_(main.min_sine_), suspect_cosine_(main.suspect_cosine_)
+      reference_cosine_(main.reference_cosine_), min_sine_(main.min_sine_), suspect_cosine_(main.suspect_cosine_),
+      max_ring_(main.max_ring_)
   {
     CGAL_precondition(worker < workers);
     point_to_records();
@@ -319,9 +332,18 @@ public:
         return false;
     }
     // Last, the costliest test, on the few faces that turned far from their
-    // reference normal: whether they point against the input under them.
+    // reference normal: whether they point against the input under them. A
+    // face whose test would walk the input for more than 256 steps counts as
+    // pointing against it: the faces of a cell that is a long thin strip (as
+    // a closed band one face across) are so far from the input that each
+    // walk follows the band, and the contraction was quadratic (a band of
+    // 300,000 faces at level 2, with the bound on the faces around a removed
+    // vertex: 14 s, 0.65 s with this one; 6 s with 1024 steps). On CGAL's 11
+    // meshes and the 1.2M-face bunny at levels 0 to 3, no walk took more
+    // than 168 steps.
     for(const Around& a : around_)
-      if(a.suspect && surface_->points_against(m_, u, m_.target(a.corner), m_.vertex(prev_corner(a.corner))))
+      if(a.suspect &&
+         surface_->points_against(m_, u, m_.target(a.corner), m_.vertex(prev_corner(a.corner)), early_test_steps))
         return false;
     return true;
   }
@@ -343,7 +365,7 @@ public:
   bool try_collapse(Index v, Index u)
   {
     const Edge_faces e = edge_faces(v, u);
-    if(!is_collapse_topologically_valid(e) || !is_collapse_geometrically_valid(e))
+    if(ring_.size() > max_ring_ || !is_collapse_topologically_valid(e) || !is_collapse_geometrically_valid(e))
       return false;
     collapse(e);
     return true;
@@ -363,7 +385,7 @@ public:
     e.u = w;
     ring_.clear();
     m_.for_each_corner_around(u, [&](Index c) { ring_.push_back(c); });
-    if(!is_collapse_geometrically_valid(e))
+    if(ring_.size() > max_ring_ || !is_collapse_geometrically_valid(e))
       return false;
     for(Index c : ring_) {
       m_.corner_vertex[c] = w;
@@ -569,6 +591,8 @@ private:
   std::vector<Index> ring_, renamed_;
   double fold_cosine_, change_cosine_, reference_cosine_, min_sine_;
   double suspect_cosine_;  // Collapse_bounds::early_input_test_degrees
+  std::size_t max_ring_;   // Collapse_bounds::max_faces_around_removed_vertex
+  static constexpr std::size_t early_test_steps = 256;
   bool folded_ = false;
   std::size_t collapses_ = 0;
 };

@@ -149,7 +149,14 @@ public:
   // well.) Faces at the least distance up to rounding (the two faces of the
   // edge nearest to the centroid, across a crease) all count: the one
   // nearest for another measure may be either.
-  bool points_against(const Vec3& a, const Vec3& b, const Vec3& c, std::initializer_list<Index> starts) const
+  //
+  // With `max_steps`, a descent that has not stopped after that many steps
+  // ends the test, which returns true: the face may point against the input,
+  // unknown. A face far from the input, as one across a long thin band, is
+  // reached only by a descent along the band, as many steps as the band is
+  // long (see Collapse_engine.h).
+  bool points_against(const Vec3& a, const Vec3& b, const Vec3& c, std::initializer_list<Index> starts,
+                      std::size_t max_steps = unlimited_steps) const
   {
     const Vec3 n = cross3(sub3(b, a), sub3(c, a));
     if(!(dot3(n, n) > 0))
@@ -164,7 +171,9 @@ public:
       }
     if(start == nil)
       return false;
-    const Index v = descend(p, start);
+    const Index v = descend(p, start, max_steps);
+    if(v == nil)
+      return true;  // not known within max_steps
     double best = (std::numeric_limits<double>::infinity)(), tie = 0;
     bool against = false;
     // Measuring a face twice changes nothing: it ties with itself.
@@ -205,11 +214,14 @@ public:
 
   // The same for the face (x, y, z) of a working mesh w made from the input,
   // whose vertices are input vertices (w.input).
-  bool points_against(const Working_mesh<Point>& w, Index x, Index y, Index z) const
+  bool points_against(const Working_mesh<Point>& w, Index x, Index y, Index z,
+                      std::size_t max_steps = unlimited_steps) const
   {
     return points_against(to_vec3(w.point[x]), to_vec3(w.point[y]), to_vec3(w.point[z]),
-                          {Index(w.input[x]), Index(w.input[y]), Index(w.input[z])});
+                          {Index(w.input[x]), Index(w.input[y]), Index(w.input[z])}, max_steps);
   }
+
+  static constexpr std::size_t unlimited_steps = ~std::size_t(0);
 
 private:
   Vec3 point(Index v) const { return to_vec3(in_.point[v]); }
@@ -221,14 +233,17 @@ private:
   }
 
   // The input vertex where the descent from `start` to p stops: each step
-  // goes to the neighbour nearest to p, while one is nearer than the vertex.
-  Index descend(const Vec3& p, Index start) const
+  // goes to the neighbour nearest to p, while one is nearer than the vertex;
+  // nil if it has not stopped after `max_steps` steps.
+  Index descend(const Vec3& p, Index start, std::size_t max_steps) const
   {
     if(start == nil || in_.vertex_corner[start] == nil)
       return nil;
     Index v = start;
     double d = squared_distance(p, v);
-    for(;;) {
+    for(std::size_t step = 0;; ++step) {
+      if(step == max_steps)
+        return nil;
       Index next = v;
       in_.for_each_neighbor(v, [&](Index w, Index) {
         const double e = squared_distance(p, w);

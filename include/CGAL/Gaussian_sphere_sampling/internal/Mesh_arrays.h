@@ -86,6 +86,23 @@ inline bool is_degenerate_normal(const std::array<double, 3>& a, const std::arra
   return !(na > 1e-10 * max_abs(a) * max_abs(b));
 }
 
+// The power of two by which two edge vectors are scaled before their cross
+// product, 0 where they need none: where their largest component is below
+// 2^-200 or above 2^200, so that their products would underflow or overflow
+// (a mesh of coordinates near 1e-300 had every face degenerate, and no
+// feature edge), the scaling brings it to about 1. A power of two is exact:
+// the normal's direction is the same; meshes of usual coordinates are not
+// scaled, and are classified bit for bit as before.
+inline int normal_scale_exponent(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  const double largest = (std::max)({std::abs(a[0]), std::abs(a[1]), std::abs(a[2]), std::abs(b[0]),
+                                     std::abs(b[1]), std::abs(b[2])});
+  if(!(largest > 0) || !std::isfinite(largest))
+    return 0;
+  const int e = std::ilogb(largest);
+  return e < -200 || e > 200 ? -e : 0;
+}
+
 // The numbers 0 to n - 1 of the n elements of a range, and the elements by
 // number. They are the index map's numbers when it numbers the elements from 0
 // to n - 1, as CGAL's index maps do on a mesh without removed elements, so that
@@ -190,14 +207,20 @@ void fill_face_arrays(const TriangleMesh& tm, VertexPointMap vpm, const Numberin
   };
   auto vector = gt.construct_vector_3_object();
   auto cross = gt.construct_cross_product_vector_3_object();
+  auto scaled = gt.construct_scaled_vector_3_object();
 
   a.face_normals.resize(a.faces.size());
   std::vector<char> degenerate(a.faces.size(), 0);
   for_each_index<ConcurrencyTag>(a.faces.size(), [&](std::size_t i) {
     const halfedge_descriptor h = halfedge(a.faces[i], tm);
     const auto& p = get(vpm, source(h, tm));
-    const Vector_3 u = vector(p, get(vpm, target(h, tm)));
-    const Vector_3 v = vector(p, get(vpm, target(next(h, tm), tm)));
+    Vector_3 u = vector(p, get(vpm, target(h, tm)));
+    Vector_3 v = vector(p, get(vpm, target(next(h, tm), tm)));
+    if(const int e = normal_scale_exponent(to_array(u), to_array(v))) {
+      const typename GeomTraits::FT scale(std::ldexp(1.0, e));
+      u = scaled(u, scale);
+      v = scaled(v, scale);
+    }
     const Vector_3 n = cross(u, v);
     if(is_degenerate_normal(to_array(u), to_array(v), to_array(n))) {
       a.face_normals[i] = CGAL::NULL_VECTOR;
