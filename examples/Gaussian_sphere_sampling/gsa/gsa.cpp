@@ -197,6 +197,9 @@ int approximate(const Arguments& args)
   const std::size_t used_level = max_angle > 0 ? GSS::internal::approximation_level<K>(
                                                    CGAL::parameters::max_normal_deviation(max_angle))
                                                : level;
+  if(max_angle > 0 && GSS::Gauss_sphere<K>::epsilon(used_level) > max_angle)
+    std::cerr << "gsa: notice: no level's epsilon is at most " << max_angle << " degrees: level " << used_level
+              << ", the finest, is used (epsilon " << GSS::Gauss_sphere<K>::epsilon(used_level) << " degrees)\n";
   const auto np = CGAL::parameters::gauss_sphere_level(used_level).random_seed(seed).visitor(visitor)
                     .min_removed_fraction(min_removed)
                     .merge_single_face_partitions(args.has("--merge-single-faces"))
@@ -243,9 +246,14 @@ int approximate(const Arguments& args)
   if(target >= num_vertices(mesh))
     std::cerr << "gsa: notice: --vertices " << target << " is not below the input's " << num_vertices(mesh)
               << " vertices: no vertex is removed\n";
-  if(error_driven && !reports.empty() && reports.back().skeleton_released)
-    std::cerr << "gsa: notice: the collapses around the Gauss sphere's skeleton stopped above " << target
-              << " vertices: its vertices were released to the quadric collapses\n";
+  if(error_driven && !reports.empty() && reports.back().skeleton_released) {
+    if(target > 0)
+      std::cerr << "gsa: notice: the collapses around the Gauss sphere's skeleton stopped above " << target
+                << " vertices: its vertices were released to the quadric collapses\n";
+    else
+      std::cerr << "gsa: notice: with the Gauss sphere's skeleton kept, --max-error refused no collapse: its "
+                   "vertices were released to the quadric collapses\n";
+  }
   if(error_driven && !reports.empty() && !reports.back().target_reached)
     std::cerr << "gsa: notice: " << reports.back().vertices << " vertices, not the " << target << " asked for: "
               << (given_level ? "the Gauss sphere's skeleton at this level allows no fewer (try a coarser --level, or none)"

@@ -21,6 +21,7 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/Face_filtered_graph.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
@@ -41,11 +42,16 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <random>
 #include <sstream>
 #include <string>
 #include <system_error>
 #include <utility>
 #include <vector>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace gsa {
 
@@ -259,10 +265,22 @@ inline void check_ply_counts(const std::string& path, std::uintmax_t file_size)
     throw Input_error(path + ": " + c.element + " " + std::to_string(c.record) + " declares " +
                       std::to_string(c.count) + (c.element == "face" ? " vertices" : " values") +
                       ", more than the rest of the file can hold");
+  if(c.what == Ply_check::missing_coordinate)
+    throw Input_error(path + ": its vertices have no property " + c.axis + " (a vertex needs x, y and z)");
+  if(c.what == Ply_check::long_line)
+    throw Input_error(path + ": the line of " + c.element + " " + std::to_string(c.record) +
+                      " holds more values than the header's properties of " + c.element + " (the header declares " +
+                      std::to_string(c.vertices) + " vertices and " + std::to_string(c.faces) + " faces)");
+  if(c.what == Ply_check::ends_early)
+    throw Input_error(path + ": the file ends within " + c.element + " " + std::to_string(c.record) + " of the " +
+                      std::to_string(c.count) + " that the header declares (the header declares " +
+                      std::to_string(c.vertices) + " vertices and " + std::to_string(c.faces) +
+                      " faces, more than the file holds)");
 }
 
 // OBJ numbers its vertices from 1 (and from -1 back from the last one): an
-// index 0 names none. CGAL's reader takes it for the vertex after the last,
+// index 0 names none, and an index is a whole number (see below) within the
+// vertices. CGAL's reader takes 0 for the vertex after the last,
 // so that the face was said to use a vertex beyond the file's; the faces are
 // scanned for it before reading, and the vertices for coordinates that are
 // no finite numbers ("nan", "inf"), of which CGAL's reader said only that it
@@ -272,7 +290,8 @@ inline void check_obj_lines(const std::string& path)
   static const char* const axis[] = {"x", "y", "z"};
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  std::size_t face = 0, vertex = 0;
+  std::size_t face = 0, vertex = 0, largest_face = 0;
+  unsigned long long largest_index = 0;
   while(std::getline(in, line)) {
     if(line.size() < 2 || (line[1] != ' ' && line[1] != '\t'))
       continue;
@@ -289,23 +308,47 @@ inline void check_obj_lines(const std::string& path)
     if(line[0] != 'f')
       continue;
     ++face;
-    // Each token's vertex index is what comes before its first '/'.
+    // Each token's vertex index is what comes before its first '/': a whole
+    // number, which CGAL's reader read as far as it could ("3.5" and "3abc"
+    // as 3) or, beyond its integers, dropped with its face.
     for(std::size_t k = 1; k < line.size();) {
       while(k < line.size() && (line[k] == ' ' || line[k] == '\t' || line[k] == '\r'))
         ++k;
       std::size_t end = k;
       while(end < line.size() && line[end] != ' ' && line[end] != '\t' && line[end] != '\r')
         ++end;
-      std::size_t digit = k < end && (line[k] == '-' || line[k] == '+') ? k + 1 : k;
-      const std::size_t first_digit = digit;
-      while(digit < end && line[digit] == '0')
+      if(k == end)
+        break;
+      const std::size_t index_end = (std::min)(end, line.find('/', k));
+      const std::string token = line.substr(k, index_end - k);
+      const bool negative = line[k] == '-';
+      const std::size_t first_digit = negative || line[k] == '+' ? k + 1 : k;
+      std::size_t digit = first_digit;
+      while(digit < index_end && std::isdigit(static_cast<unsigned char>(line[digit])))
         ++digit;
-      if(digit > first_digit && (digit == end || line[digit] == '/'))
+      if(digit == first_digit || digit != index_end)
+        throw Input_error(path + ": face " + std::to_string(face) + " uses vertex " + token + ", not an integer");
+      unsigned long long value = 0;
+      const auto r = std::from_chars(line.data() + first_digit, line.data() + index_end, value);
+      if(r.ec == std::errc::result_out_of_range)
+        throw Input_error(path + ": face " + std::to_string(face) + " uses vertex " + token + ", beyond any vertex");
+      if(value == 0)
         throw Input_error(path + ": face " + std::to_string(face) +
                           " uses vertex 0, but OBJ numbers its vertices from 1 (and from -1 back from the last)");
+      // a negative index counts back from the last vertex read so far
+      if(negative ? value > vertex : value > largest_index) {
+        if(negative)
+          throw Input_error(path + ": face " + std::to_string(face) + " uses vertex " + token + ", but only " +
+                            std::to_string(vertex) + " vertices come before it");
+        largest_index = value;
+        largest_face = face;
+      }
       k = end;
     }
   }
+  if(largest_index > vertex)
+    throw Input_error(path + ": face " + std::to_string(largest_face) + " uses vertex " +
+                      std::to_string(largest_index) + ", but the vertices are numbered 1 to " + std::to_string(vertex));
 }
 
 // Reads `path` if it is an OFF file in its plain form: the line "OFF", the
@@ -771,8 +814,26 @@ inline Mesh repaired_mesh(const std::string& path, std::vector<Point_3>& points,
     };
     Inheriting_visitor inherit;
     inherit.map = is_reversed;
-    if(!PMP::triangulate_faces(mesh, CGAL::parameters::visitor(inherit)))
-      throw Input_error(path + ": some faces could not be triangulated");
+    if(!PMP::triangulate_faces(mesh, CGAL::parameters::visitor(inherit))) {
+      // The faces left are those of no normal (their corners collinear),
+      // which PMP leaves as they are (one in fandisk made the whole file
+      // refused): split by a fan from a corner into triangles of zero area,
+      // which are kept as such triangles are.
+      std::vector<Mesh::Face_index> flat;
+      for(auto f : faces(mesh))
+        if(degree(f, mesh) != 3)
+          flat.push_back(f);
+      for(auto f : flat) {
+        const bool parent = get(is_reversed, f);
+        const auto h = halfedge(f, mesh);
+        while(next(next(next(h, mesh), mesh), mesh) != h) {
+          const auto cut = CGAL::Euler::split_face(h, next(next(h, mesh), mesh), mesh);
+          put(is_reversed, face(opposite(cut, mesh), mesh), parent);
+        }
+      }
+      note("split " + std::to_string(flat.size()) + " faces of zero area and more than three corners into "
+           "triangles");
+    }
     note("triangulated " + std::to_string(non_triangles) + " faces that were not triangles");
   }
   if(!CGAL::is_valid_polygon_mesh(mesh))
@@ -900,11 +961,100 @@ inline bool add(const std::string& path)
 }
 } // namespace partial_files
 
-// The output files of one command. Each is first written to a temporary file
-// in its folder (same folder so that the rename is atomic, same extension as
-// CGAL picks the format by it); commit() renames them all. Either every
-// output appears or none: a failing --stats must not leave a mesh that looks
-// like a finished run.
+// A file that this run made, and a stream buffer that writes to it. It is
+// created with O_EXCL under a random name, so that it is never a file that
+// was there, nor one behind a symbolic link planted at a name known in
+// advance (with a fixed temporary name, a link to the input made gsa write
+// its output over the input); every write() is checked and its error kept,
+// so that a full disk or a file size limit fails the command instead of
+// leaving a short file (std::ofstream's last flush, in its destructor, went
+// unchecked: a PLY output on a full disk stopped at 8192 bytes of 15112 and
+// gsa reported success).
+class Fresh_file : public std::streambuf
+{
+public:
+  // Creates the file in `folder` (the current folder if empty); throws
+  // Output_error, naming `target`, if it cannot.
+  Fresh_file(const fs::path& folder, const std::string& target)
+  {
+    std::random_device random;
+    for(int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
+      char name[32];
+      std::snprintf(name, sizeof name, ".gsa-partial-%08x%08x", unsigned(random()), unsigned(random()));
+      path_ = (folder.empty() ? fs::path(".") : folder) / name;
+      fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+      if(fd_ < 0 && errno != EEXIST)
+        break;
+    }
+    if(fd_ < 0)
+      throw Output_error(target + ": cannot write the output file (cannot create a file in folder '" +
+                         (folder.empty() ? std::string(".") : folder.string()) + "': " + std::strerror(errno) + ")");
+    setp(buffer_, buffer_ + sizeof buffer_);
+  }
+  Fresh_file(const Fresh_file&) = delete;
+  Fresh_file& operator=(const Fresh_file&) = delete;
+  ~Fresh_file() override
+  {
+    if(fd_ >= 0)
+      ::close(fd_);
+  }
+
+  const fs::path& path() const { return path_; }
+
+  // Writes what is buffered and closes the file: whether every byte went
+  // out. error() then tells why not (0 if no system call failed).
+  bool close()
+  {
+    const bool written = flush_buffer();
+    const int closed = ::close(fd_);
+    if(closed != 0 && error_ == 0)
+      error_ = errno;
+    fd_ = -1;
+    return written && closed == 0;
+  }
+  int error() const { return error_; }
+
+protected:
+  int_type overflow(int_type c) override
+  {
+    if(!flush_buffer())
+      return traits_type::eof();
+    if(!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return flush_buffer() ? 0 : -1; }
+
+private:
+  bool flush_buffer()
+  {
+    for(const char* p = pbase(); p < pptr();) {
+      const ssize_t n = ::write(fd_, p, std::size_t(pptr() - p));
+      if(n < 0 && errno == EINTR)
+        continue;
+      if(n <= 0) {
+        error_ = n < 0 ? errno : EIO;
+        setp(buffer_, buffer_ + sizeof buffer_);
+        return false;
+      }
+      p += n;
+    }
+    setp(buffer_, buffer_ + sizeof buffer_);
+    return error_ == 0;
+  }
+
+  fs::path path_;
+  int fd_ = -1;
+  int error_ = 0;
+  char buffer_[1 << 16];
+};
+
+// The output files of one command. Each is first written to a file of its
+// own in the target's folder (same folder so that the rename is atomic);
+// commit() renames them all. Either every output appears or none: a failing
+// --stats must not leave a mesh that looks like a finished run.
 class Outputs
 {
 public:
@@ -919,40 +1069,30 @@ public:
     partial_files::count = 0;
   }
 
+  // Writes a file for `path` by write(os), which returns whether it wrote all.
   template <typename Write>
   void stage(const std::string& path, const Write& write)
   {
     const fs::path target(path);
-    // Numbered, so that two outputs never share a temporary file.
-    const fs::path temporary = target.parent_path() / ("." + target.stem().string() + ".gsa-partial" +
-                                                       std::to_string(staged.size()) + target.extension().string());
-    partial_files::add(temporary.string());
-    {
-      // Opened here first, so that the reason of a failure is ours to tell.
-      std::ofstream probe(temporary);
-      if(!probe)
-        throw Output_error(path + ": cannot write the output file (cannot create a file in folder '" +
-                           (target.parent_path().empty() ? std::string(".") : target.parent_path().string()) +
-                           "': " + std::strerror(errno) + ")");
-    }
-    staged.push_back({temporary, target});
+    auto file = std::make_unique<Fresh_file>(target.parent_path(), path);
+    partial_files::add(file->path().string());
+    staged.push_back({file->path(), target});
     bool ok = false;
     try {
-      ok = write(temporary.string());
+      std::ostream os(file.get());
+      ok = write(os) && bool(os.flush());
     } catch(const std::exception&) {
       ok = false;
     }
+    ok = file->close() && ok;
     if(!ok)
-      throw Output_error(path + ": cannot write the output file");
+      throw Output_error(path + ": cannot write the output file" +
+                         (file->error() != 0 ? std::string(" (") + std::strerror(file->error()) + ")" : std::string()));
   }
 
   void text(const std::string& path, const std::string& text)
   {
-    stage(path, [&](const std::string& temporary) {
-      std::ofstream f(temporary);
-      f << text;
-      return bool(f.flush());
-    });
+    stage(path, [&](std::ostream& os) { return bool(os << text); });
   }
 
   // Exact coordinates: 17 significant digits in text formats, binary PLY and STL.
@@ -973,9 +1113,20 @@ public:
             throw Output_error(what.str());
           }
         }
-    stage(path, [&](const std::string& temporary) {
-      return CGAL::IO::write_polygon_mesh(temporary, mesh,
-                                          CGAL::parameters::stream_precision(17).use_binary_mode(binary));
+    // As CGAL::IO::write_polygon_mesh() writes a file of that extension, on
+    // the stream of the staged file.
+    stage(path, [&](std::ostream& os) {
+      const auto np = CGAL::parameters::stream_precision(17).use_binary_mode(binary);
+      CGAL::IO::set_mode(os, binary ? CGAL::IO::BINARY : CGAL::IO::ASCII);
+      if(e == ".off")
+        return CGAL::IO::write_OFF(os, mesh, np);
+      if(e == ".obj")
+        return CGAL::IO::write_OBJ(os, mesh, np);
+      if(e == ".ply")
+        return CGAL::IO::write_PLY(os, mesh, np);
+      if(e == ".stl")
+        return CGAL::IO::write_STL(os, mesh, np);
+      return false;
     });
   }
 

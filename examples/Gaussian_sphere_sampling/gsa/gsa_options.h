@@ -4,6 +4,7 @@
 #ifndef GSA_OPTIONS_H
 #define GSA_OPTIONS_H
 
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -48,6 +49,9 @@ public:
         } else {
           throw Usage_error("unknown option " + a);
         }
+      } else if(a.size() > 1 && a[0] == '-' && !std::isdigit(static_cast<unsigned char>(a[1]))) {
+        // a short option (-q): gsa has none but -h, and took it for a file
+        throw Usage_error("unknown option " + a + " (the options are long: --quiet, --level, ...)");
       } else {
         positional.push_back(a);
       }
@@ -85,7 +89,9 @@ public:
     const std::string& s = flags.at(flag);
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
-    if(s.empty() || *end != '\0' || !std::isfinite(v) || !(v > lo) || v > hi) {
+    // decimal only: strtod() reads 0x10 as 16
+    const bool decimal = s.find_first_not_of("0123456789+-.eE") == std::string::npos;
+    if(s.empty() || !decimal || *end != '\0' || !std::isfinite(v) || !(v > lo) || v > hi) {
       auto text = [](double x) {
         std::ostringstream out;
         out << x;

@@ -79,6 +79,7 @@ public:
         return false;
       value = 10 * value + std::uintmax_t(c - '0');
     }
+    last_ = c;
     return true;
   }
   // Skips a token; false at the end of the file. With `keep`, its first 64
@@ -101,7 +102,22 @@ public:
       c = get();
     }
     text_[size] = 0;
+    last_ = c;
     return true;
+  }
+  // In ASCII, whether the record just read ends its line: nothing but
+  // spaces after its last value, up to the line's end or the file's.
+  bool line_ends()
+  {
+    int c = last_;
+    while(c == ' ' || c == '\t')
+      c = get();
+    if(c == '\n' || c == '\r' || c < 0) {
+      last_ = '\n';
+      return true;
+    }
+    --next_;  // the character read is the next token's
+    return false;
   }
   const char* text() const { return letters_ ? text_ : nullptr; }
   // An unsigned binary value of `size` bytes; false at the end of the file.
@@ -158,6 +174,7 @@ private:
 
   std::ifstream& in_;
   std::uintmax_t left_;
+  int last_ = '\n';  // the character that ended the last token or integer read
   char text_[65] = {0};
   bool letters_ = false;
   char buffer_[1 << 16];
@@ -168,11 +185,11 @@ private:
 // What check_ply_structure() found.
 struct Ply_check
 {
-  enum What { fine, too_many_records, list_too_long, non_finite } what = fine;
+  enum What { fine, too_many_records, list_too_long, non_finite, missing_coordinate, ends_early, long_line } what = fine;
   std::string element;            // the element declared too large, or the list's
   std::uintmax_t count = 0;       // its count, or the list's length
   std::uintmax_t record = 0;      // the record of the list, or of the coordinate
-  std::string axis;               // the coordinate that is no finite number ("x", "y" or "z")
+  std::string axis;               // the coordinate that is no finite number, or missing ("x", "y" or "z")
   double value = 0;               // its value
   std::uintmax_t vertices = 0, faces = 0;  // the header's counts of "vertex" and "face"
 };
@@ -257,7 +274,26 @@ inline Ply_check check_ply_structure(const std::string& path, std::uintmax_t fil
       check.vertices = e.count;
     if(e.name == "face")
       check.faces = e.count;
+    // CGAL's reader took a vertex without z for one at z = 0
+    if(e.name == "vertex" && e.count > 0)
+      for(const char* axis : {"x", "y", "z"})
+        if(std::none_of(e.properties.begin(), e.properties.end(),
+                        [&](const Ply_property& p) { return p.name == axis && p.count_size == 0; })) {
+          check.what = Ply_check::missing_coordinate;
+          check.axis = axis;
+          return check;
+        }
   }
+  // The data ends within the records of `e`, at record r: the header
+  // declares more than the file holds (in ASCII, CGAL's reader read the
+  // faces' numbers as the vertices missing, and went on misaligned).
+  auto ends_early = [&](const Ply_element& e, std::uintmax_t r) {
+    check.what = Ply_check::ends_early;
+    check.element = e.name;
+    check.count = e.count;
+    check.record = r;
+    return check;
+  };
   for(const Ply_element& e : elements) {
     // The least bytes of a record: two characters a value in ASCII, or the
     // scalars' and the lists' lengths in binary.
@@ -280,12 +316,12 @@ inline Ply_check check_ply_structure(const std::string& path, std::uintmax_t fil
         return check;
       continue;
     }
-    for(std::uintmax_t r = 0; r < e.count; ++r)
+    for(std::uintmax_t r = 0; r < e.count; ++r) {
       for(const Ply_property& p : e.properties) {
         if(p.count_size == 0) {
           std::uintmax_t ignored = 0;
           if(!(ascii ? data.token(p.coordinate) : data.value(p.size, big_endian, ignored)))
-            return check;
+            return data.remaining() == 0 ? ends_early(e, r) : check;
           if(ascii && p.coordinate && data.text() != nullptr) {
             const char* text = data.text();
             char* end = nullptr;
@@ -303,7 +339,7 @@ inline Ply_check check_ply_structure(const std::string& path, std::uintmax_t fil
         }
         std::uintmax_t n = 0;
         if(!(ascii ? data.integer(n) : data.value(p.count_size, big_endian, n)))
-          return check;
+          return data.remaining() == 0 ? ends_early(e, r) : check;
         const std::uintmax_t item = ascii ? 2 : p.size;
         if(n > data.remaining() / item + (ascii ? 1 : 0)) {
           check.what = Ply_check::list_too_long;
@@ -315,11 +351,21 @@ inline Ply_check check_ply_structure(const std::string& path, std::uintmax_t fil
         if(ascii) {
           for(std::uintmax_t i = 0; i < n; ++i)
             if(!data.token())
-              return check;
+              return data.remaining() == 0 ? ends_early(e, r) : check;
         } else if(!data.skip(n * p.size)) {
           return check;
         }
       }
+      // One record a line, as CGAL's reader reads them: a line with more
+      // values is a record misread (a header that declares more vertices
+      // than the file has reads the faces' numbers as vertices).
+      if(ascii && !data.line_ends()) {
+        check.what = Ply_check::long_line;
+        check.element = e.name;
+        check.record = r;
+        return check;
+      }
+    }
   }
   return check;
 }

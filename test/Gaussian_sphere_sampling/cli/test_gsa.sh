@@ -189,6 +189,12 @@ printf 'OFF\n4 4 0\n1e300 0 0\n0 1e300 0\n0 0 1e300\n0 0 0\n3 0 1 2\n3 0 3 1\n3 
 expect 2 "1e150" o.off -- "$gsa" approximate huge.off o.off
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -5\n' > negative.ply
 expect 2 "vertex -5," o.off -- "$gsa" approximate negative.ply o.off
+# a PLY without z (read as flat), and one that declares more vertices than
+# it holds (read misaligned, "repaired" down to one triangle): both exit 0
+printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n0 0\n1 0\n0 1\n0 0\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > noz.ply
+expect 2 "its vertices have no property z" o.off -- "$gsa" approximate noz.ply o.off
+printf 'ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > short.ply
+expect 2 "the line of vertex 4 holds more values than the header.s properties of vertex \(the header declares 5 vertices and 4 faces\)" o.off -- "$gsa" approximate short.ply o.off
 # NaN and infinity in the binary formats, whose readers take them
 ply_header='ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n'
 one='\000\000\200\077'; zero='\000\000\000\000'; nan='\000\000\300\177'; inf='\000\000\200\177'
@@ -323,6 +329,18 @@ printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n' > zero.obj
 expect 2 "face 1 uses vertex 0, but OBJ numbers its vertices from 1" o.off -- "$gsa" approximate zero.obj o.off
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n' > four.obj
 expect 2 "face 1 uses vertex 4, but the vertices are numbered 1 to 3" o.off -- "$gsa" approximate four.obj o.off
+# indices that are no whole number within the vertices (CGAL's reader read
+# 3.5 and 3abc as 3, and dropped the face of an index beyond its integers)
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 %s\n' 3.5 > float.obj
+expect 2 "face 4 uses vertex 3.5, not an integer" o.off -- "$gsa" approximate float.obj o.off
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 %s\n' 3abc > junk.obj
+expect 2 "face 4 uses vertex 3abc, not an integer" o.off -- "$gsa" approximate junk.obj o.off
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 %s\n' 4294967299 > wrap.obj
+expect 2 "face 4 uses vertex 4294967299, but the vertices are numbered 1 to 4" o.off -- "$gsa" approximate wrap.obj o.off
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 %s\n' 99999999999999999999999 > huge.obj
+expect 2 "face 4 uses vertex 99999999999999999999999, beyond any vertex" o.off -- "$gsa" approximate huge.obj o.off
+printf 'v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n' > back.obj
+expect 2 "face 1 uses vertex -3, but only 2 vertices come before it" o.off -- "$gsa" approximate back.obj o.off
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/0 2/1 3/1\n' > texture.obj
 ok "$gsa" approximate texture.obj texture.off --quiet
 # coordinates that are no finite numbers in OBJ and ASCII PLY, said as in
@@ -337,6 +355,11 @@ expect 2 "vertex 2 has z = -infinity" o.off -- "$gsa" approximate inf.ply o.off
 repaired "ignored the text from line [0-9]+ on, after the faces" trailing.o.off -- "$gsa" approximate trailing.off trailing.o.off --quiet
 # zero area everywhere: refused, not a hang (approximate wrote its output
 # and then sampled the surface forever, as did distance)
+# a polygon of zero area among other faces: split into triangles of zero
+# area, kept as such triangles are (PMP's triangulation left it, and the
+# whole file was refused)
+awk 'NR == 2 { print $1 + 4, $2 + 1, $3; next } { print } NR == 6478 { print "2 2 2"; print "3 2 2"; print "4 2 2"; print "5 2 2" } END { print "4 6475 6476 6477 6478" }' in.off > flat_quad.off
+repaired "split 1 faces of zero area" flat_quad_out.off -- "$gsa" approximate flat_quad.off flat_quad_out.off --quiet
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n' > collinear.off
 expect 2 "zero area" o.off -- timeout 20 "$gsa" approximate collinear.off o.off
 expect 2 "zero area" - -- timeout 20 "$gsa" distance collinear.off collinear.off
@@ -377,6 +400,28 @@ rm -f big.off
 bash -c "ulimit -f $limit; exec \"\$0\" approximate in.off big.off --quiet --level 5" "$gsa" > /dev/null 2>&1; rc=$?
 if [ "$rc" -eq 153 ] && [ ! -e big.off ] && ! ls -a | grep -q "gsa-partial"; then pass
 else fail "file size limit: exit $rc, left $(ls -a | grep -E 'big.off|gsa-partial' | tr '\n' ' ')"; fi
+
+# a write that fails (here a file size limit whose signal is ignored, as a
+# full disk fails): exit 3 and no file, in every format (a PLY output was
+# left short, with exit 0)
+for ext in ply off stl; do
+  bash -c "ulimit -f 4; trap '' XFSZ; exec \"\$0\" approximate in.off limited.$ext --quiet --level 5" "$gsa" > /dev/null 2> limited.err; rc=$?
+  if [ "$rc" -eq 3 ] && [ ! -e "limited.$ext" ] && grep -q "File too large" limited.err && ! ls -a | grep -q "gsa-partial"; then pass
+  else fail "a failed write to .$ext: exit $rc, $(cat limited.err), left $(ls -a | grep -E "limited.$ext|gsa-partial" | tr '\n' ' ')"; fi
+done
+# a link planted where an output's temporary file used to be named: gsa
+# wrote through it, over the input
+ln -s in.off .o.gsa-partial0.off
+ln -s in.off .o.gsa-partial-0.off
+ok "$gsa" approximate in.off o.off --quiet
+[ "$(md5sum in.off | cut -d' ' -f1)" = "$sum_before" ] && [ -f o.off ] && [ ! -L o.off ] && pass || fail "an output written through a planted link"
+rm -f .o.gsa-partial0.off .o.gsa-partial-0.off o.off
+# an output name of 250 characters, within the file system's 255 (the
+# temporary name was the output's and 14 more)
+long=$(printf 'o%.0s' $(seq 1 246)).off
+ok "$gsa" approximate in.off "$long" --quiet
+[ -s "$long" ] && pass || fail "no output of a 250-character name"
+rm -f "$long"
 
 expect 1 "extension" o.xyz -- "$gsa" approximate in.off o.xyz
 expect 1 "extension" o.off -- "$gsa" approximate in.xyz o.off
@@ -452,6 +497,16 @@ expect 1 "--vertices" o.off -- "$gsa" approximate in.off o.off --vertices 2
 expect 1 "^gsa: error: --max-error takes a number greater than 0, not '-1'$" o.off -- "$gsa" approximate in.off o.off --max-error -1
 expect 1 "^gsa: error: --max-angle takes a number greater than 0 and at most 90, not '100'$" o.off -- "$gsa" approximate in.off o.off --max-angle 100
 expect 1 "^gsa: error: --vertices takes an integer of at least 3, not '0'$" o.off -- "$gsa" approximate in.off o.off --vertices 0
+# the notice of a bound that released the skeleton names no target when
+# there is none (it said "stopped above 0 vertices")
+err=$("$gsa" approximate in.off loose2.off --max-error 1e308 --quiet 2>&1 >/dev/null)
+grep -q "refused no collapse" <<<"$err" && ! grep -q "above 0 vertices" <<<"$err" && pass || fail "--max-error 1e308 notice: '$err'"
+# numbers are decimal (0x10 was read as 16), options long (-q was a file)
+expect 1 "^gsa: error: --max-angle takes a number greater than 0 and at most 90, not '0x10'$" o.off -- "$gsa" approximate in.off o.off --max-angle 0x10
+expect 1 "unknown option -q" o.off -- "$gsa" approximate in.off o.off -q
+# an angle finer than the finest level's epsilon: said, not silently level 8
+err=$("$gsa" approximate in.off fine.off --max-angle 0.01 --quiet --iterations 1 2>&1 >/dev/null); rc=$?
+[ "$rc" -eq 0 ] && grep -q "no level's epsilon is at most 0.01 degrees: level 8" <<<"$err" && pass || fail "--max-angle 0.01: exit $rc, '$err'"
 
 # --- the unit does not matter: the mesh scaled by 2^270 and 2^-270 (about
 # 1e81 and 1e-81; exact in doubles, as awk doubles 270 times) gives the same
