@@ -317,8 +317,8 @@ inline void check_obj_lines(const std::string& path)
       std::size_t end = k;
       while(end < line.size() && line[end] != ' ' && line[end] != '\t' && line[end] != '\r')
         ++end;
-      if(k == end)
-        break;
+      if(k == end || line[k] == '#')
+        break;  // the end of the line, or a comment (CGAL's reader stops there too)
       const std::size_t index_end = (std::min)(end, line.find('/', k));
       const std::string token = line.substr(k, index_end - k);
       const bool negative = line[k] == '-';

@@ -339,6 +339,8 @@ printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 %s\
 expect 2 "face 4 uses vertex 4294967299, but the vertices are numbered 1 to 4" o.off -- "$gsa" approximate wrap.obj o.off
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 %s\n' 99999999999999999999999 > huge.obj
 expect 2 "face 4 uses vertex 99999999999999999999999, beyond any vertex" o.off -- "$gsa" approximate huge.obj o.off
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2 # a comment\nf 1 2 4\nf 2 3 4\nf 1 4 3\n' > comment.obj
+ok "$gsa" approximate comment.obj comment.off --quiet
 printf 'v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n' > back.obj
 expect 2 "face 1 uses vertex -3, but only 2 vertices come before it" o.off -- "$gsa" approximate back.obj o.off
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/0 2/1 3/1\n' > texture.obj
