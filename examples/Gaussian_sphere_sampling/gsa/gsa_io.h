@@ -466,7 +466,8 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
           throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " + token + ", beyond any vertex");
         if(x.ec != std::errc() || x.ptr == q)
           break;
-        if(x.ptr < finish && (*x.ptr == '.' || *x.ptr == 'e' || *x.ptr == 'E'))
+        // (0x2 was read as 0)
+        if(x.ptr < finish && *x.ptr != ' ' && *x.ptr != '\t' && *x.ptr != '\r' && *x.ptr != '\n' && *x.ptr != '#')
           throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " + token + ", not an integer");
         q = x.ptr;
       }

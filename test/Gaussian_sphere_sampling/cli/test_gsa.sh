@@ -282,6 +282,8 @@ grep -q "no vertex was removed" <<<"$err" && fail "notice on fandisk: '$err'" ||
 # indices that are not integers, or beyond 2^64: refused, not rounded or wrapped
 printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1.5 3\n3 1 2 3\n3 0 3 2\n' > float_index.off
 expect 2 "face 1 uses vertex 1.5, not an integer" o.off -- "$gsa" approximate float_index.off o.off
+printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 0x2\n' > hex_index.off
+expect 2 "face 3 uses vertex 0x2, not an integer" o.off -- "$gsa" approximate hex_index.off o.off
 printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 18446744073709551618 3\n3 0 3 2\n' > wrapped_index.off
 expect 2 "face 2 uses vertex 18446744073709551618, beyond any vertex" o.off -- "$gsa" approximate wrapped_index.off o.off
 # more faces than the header declares: dropped as OFF readers drop them
