@@ -335,11 +335,12 @@ inline void check_obj_lines(const std::string& path)
       if(value == 0)
         throw Input_error(path + ": face " + std::to_string(face) +
                           " uses vertex 0, but OBJ numbers its vertices from 1 (and from -1 back from the last)");
-      // a negative index counts back from the last vertex read so far
-      if(negative ? value > vertex : value > largest_index) {
-        if(negative)
-          throw Input_error(path + ": face " + std::to_string(face) + " uses vertex " + token + ", but only " +
-                            std::to_string(vertex) + " vertices come before it");
+      // a negative index counts back from the last vertex read so far; the
+      // largest positive one is checked once every vertex is counted
+      if(negative && value > vertex)
+        throw Input_error(path + ": face " + std::to_string(face) + " uses vertex " + token + ", but only " +
+                          std::to_string(vertex) + " vertices come before it");
+      if(!negative && value > largest_index) {
         largest_index = value;
         largest_face = face;
       }
@@ -817,9 +818,9 @@ inline Mesh repaired_mesh(const std::string& path, std::vector<Point_3>& points,
     inherit.map = is_reversed;
     if(!PMP::triangulate_faces(mesh, CGAL::parameters::visitor(inherit))) {
       // The faces left are those of no normal (their corners collinear),
-      // which PMP leaves as they are (one in fandisk made the whole file
-      // refused): split by a fan from a corner into triangles of zero area,
-      // which are kept as such triangles are.
+      // which PMP leaves as they are (one such quadrilateral added to
+      // fandisk made the whole file refused): split by a fan from a corner
+      // into triangles of zero area, which are kept as such triangles are.
       std::vector<Mesh::Face_index> flat;
       for(auto f : faces(mesh))
         if(degree(f, mesh) != 3)
@@ -978,10 +979,10 @@ public:
   // Output_error, naming `target`, if it cannot.
   Fresh_file(const fs::path& folder, const std::string& target)
   {
-    std::random_device random;
+    std::random_device entropy;
     for(int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
       char name[32];
-      std::snprintf(name, sizeof name, ".gsa-partial-%08x%08x", unsigned(random()), unsigned(random()));
+      std::snprintf(name, sizeof name, ".gsa-partial-%08x%08x", unsigned(entropy()), unsigned(entropy()));
       path_ = (folder.empty() ? fs::path(".") : folder) / name;
       fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
       if(fd_ < 0 && errno != EEXIST)
