@@ -174,8 +174,11 @@ inline Input_error non_finite_facet_coordinate(const std::string& path, std::siz
 // ASCII file, and in a binary one merged a NaN corner with another vertex (a
 // NaN compares equal to every point), so that its facet went as degenerate
 // without a word. A binary file is one whose size is that of the facet count
-// after its 80-byte header (50 bytes a facet), as readers tell them apart.
-inline void check_stl_coordinates(const std::string& path, std::uintmax_t file_size)
+// after its 80-byte header (50 bytes a facet), as readers tell them apart, or
+// one not beginning with "solid" whose size holds whole facets beyond that
+// count, which CGAL's reader leaves unread: their number is returned (0 for
+// any other file), that the reading may say so.
+inline std::uintmax_t check_stl_coordinates(const std::string& path, std::uintmax_t file_size)
 {
   static const char* const axis[] = {"x", "y", "z"};
   std::ifstream in(path, std::ios::binary);
@@ -186,12 +189,14 @@ inline void check_stl_coordinates(const std::string& path, std::uintmax_t file_s
   char head[84];
   if(file_size >= 84 && in.read(head, 84)) {
     const std::uintmax_t facets = little_endian_32(head + 80);
-    if(file_size == 84 + 50 * facets) {
+    const std::uintmax_t held = (file_size - 84) / 50;
+    const bool longer = std::memcmp(head, "solid", 5) != 0 && (file_size - 84) % 50 == 0 && held > facets;
+    if(file_size == 84 + 50 * facets || longer) {
       std::vector<char> record(50 * 4096);
       for(std::uintmax_t f = 0; f < facets;) {
         const std::uintmax_t batch = (std::min)(facets - f, std::uintmax_t(4096));
         if(!in.read(record.data(), std::streamsize(50 * batch)))
-          return;  // CGAL's reader says what is wrong
+          return 0;  // CGAL's reader says what is wrong
         for(std::uintmax_t i = 0; i < batch; ++i)
           for(int k = 0; k < 9; ++k) {  // the three corners, after the normal
             const std::uint32_t bits = little_endian_32(record.data() + 50 * i + 12 + 4 * k);
@@ -202,7 +207,7 @@ inline void check_stl_coordinates(const std::string& path, std::uintmax_t file_s
           }
         f += batch;
       }
-      return;
+      return held - facets;
     }
   }
   // ASCII: the lines that begin with "vertex", read in blocks (getline()
@@ -246,6 +251,7 @@ inline void check_stl_coordinates(const std::string& path, std::uintmax_t file_s
     }
   }
   test_line(rest.data(), rest.data() + rest.size());
+  return 0;
 }
 
 // A PLY file that declares more than it holds, refused before CGAL's reader
@@ -550,8 +556,12 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
     check_ply_counts(path, file_size);
   if(extension == ".obj")
     check_obj_lines(path);
-  if(extension == ".stl")
-    check_stl_coordinates(path, file_size);
+  if(extension == ".stl") {
+    const std::uintmax_t unread = check_stl_coordinates(path, file_size);
+    if(unread > 0 && note)
+      note("ignored " + std::to_string(unread) + (unread == 1 ? " facet" : " facets") +
+           " after the ones the header declares, as STL readers do: the header's count is wrong");
+  }
 
   std::size_t faces_past_header = 0, text_after_faces = 0;
   bool read = extension == ".off" &&

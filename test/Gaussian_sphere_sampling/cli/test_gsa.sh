@@ -220,6 +220,11 @@ expect 2 "facet 1 has a vertex with z = NaN" o.off -- "$gsa" approximate nan_asc
 expect 2 "facet 1 has a vertex with x = -infinity" o.off -- "$gsa" approximate inf_ascii.stl o.off
 { echo 'solid t'; stl_facet '0 0 0' '1 0 0' '0 1 0'; stl_facet '1 0 0' '1 1 0' '0 1 0'; echo 'endsolid t'; } > ascii.stl
 ok "$gsa" approximate ascii.stl ascii_out.off --quiet
+# a binary STL whose header counts 2 facets fewer than it holds: said (it was
+# read short without a word)
+facets=$(od -An -tu4 -j80 -N4 round.stl | tr -d ' ')
+{ head -c 80 round.stl; printf "\\$(printf %03o $(( (facets - 2) & 255 )))\\$(printf %03o $(( ((facets - 2) >> 8) & 255 )))\\000\\000"; tail -c +85 round.stl; } > short_count.stl
+repaired "ignored 2 facets after the ones the header declares" short_count_out.off -- "$gsa" approximate short_count.stl short_count_out.off --quiet
 # binary OFF (big-endian): a tetrahedron reads, a NaN in it is refused
 ONE='\077\200\000\000'; NAN='\177\300\000\000'
 off_face() { printf '\000\000\000\003'; for i in "$@"; do printf "\\000\\000\\000\\$(printf %03o "$i")"; done; printf '\000\000\000\000'; }
