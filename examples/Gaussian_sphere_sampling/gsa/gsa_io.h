@@ -326,26 +326,30 @@ inline void check_obj_lines(const std::string& path)
       if(k == end || line[k] == '#')
         break;  // the end of the line, or a comment (CGAL's reader stops there too)
       const std::size_t index_end = (std::min)(end, line.find('/', k));
-      const std::string token = line.substr(k, index_end - k);
+      // (the token is made only for an error: an OBJ of a million faces has
+      // three million of them)
+      auto refused = [&](const std::string& why) {
+        return Input_error(path + ": face " + std::to_string(face) + " uses vertex " +
+                           line.substr(k, index_end - k) + why);
+      };
       const bool negative = line[k] == '-';
       const std::size_t first_digit = negative || line[k] == '+' ? k + 1 : k;
       std::size_t digit = first_digit;
       while(digit < index_end && std::isdigit(static_cast<unsigned char>(line[digit])))
         ++digit;
       if(digit == first_digit || digit != index_end)
-        throw Input_error(path + ": face " + std::to_string(face) + " uses vertex " + token + ", not an integer");
+        throw refused(", not an integer");
       unsigned long long value = 0;
       const auto r = std::from_chars(line.data() + first_digit, line.data() + index_end, value);
       if(r.ec == std::errc::result_out_of_range)
-        throw Input_error(path + ": face " + std::to_string(face) + " uses vertex " + token + ", beyond any vertex");
+        throw refused(", beyond any vertex");
       if(value == 0)
         throw Input_error(path + ": face " + std::to_string(face) +
                           " uses vertex 0, but OBJ numbers its vertices from 1 (and from -1 back from the last)");
       // a negative index counts back from the last vertex read so far; the
       // largest positive one is checked once every vertex is counted
       if(negative && value > vertex)
-        throw Input_error(path + ": face " + std::to_string(face) + " uses vertex " + token + ", but only " +
-                          std::to_string(vertex) + " vertices come before it");
+        throw refused(", but only " + std::to_string(vertex) + " vertices come before it");
       if(!negative && value > largest_index) {
         largest_index = value;
         largest_face = face;

@@ -34,8 +34,6 @@
 #include <array>
 #include <cstddef>
 #include <limits>
-#include <type_traits>
-#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -111,9 +109,9 @@ bool faces_intersect(const Working_mesh<Point>& w, Index f, Index g)
 // The faces that intersect, two by two, where at least one of the two is
 // changed (changed(f), for a face f of w) and at least one is to be tested
 // (fresh(f)): the faces that a contraction changed, or in a redone one those
-// not known from the round before (Tested_faces, below). With Parallel_tag,
-// ranges of the faces are scanned and their pairs tested in parallel, and the
-// result is in the same order.
+// not known from the round before (Tested_faces, below). The faces are
+// scanned in ranges, whose pairs are tested in parallel with Parallel_tag;
+// the result is in the same order with both tags.
 template <typename ConcurrencyTag, typename Point, typename Changed, typename Fresh>
 std::vector<Index> new_intersections(const Working_mesh<Point>& w, const Changed& changed_face, const Fresh& fresh)
 {
@@ -135,19 +133,19 @@ std::vector<Index> new_intersections(const Working_mesh<Point>& w, const Changed
   auto candidate = [&](Index f, Index g) {
     return f != g && (changed_face(f) || changed_face(g)) && !(fresh(g) && g < f);
   };
-  if(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
-    for_each_overlapping_pair(tested, w.number_of_faces(), box_of, [&](const Numbered_box& x, Index g) {
+  // The pairs that intersect, appended to `out`.
+  auto test_into = [&](std::vector<Index>& out) {
+    return [&](const Numbered_box& x, Index g) {
       if(candidate(x.id, g) && faces_intersect(w, x.id, g)) {
-        result.push_back(x.id);
-        result.push_back(g);
+        out.push_back(x.id);
+        out.push_back(g);
       }
-    });
-    return result;
-  }
+    };
+  };
   // The many in ranges of faces, each scanned against the grid of the tested
-  // faces and its pairs tested on one thread (the scan was half of the
-  // test, on one thread while the pairs were tested on two), the ranges'
-  // results then joined in their order: the sequential order.
+  // faces and its pairs tested on one thread with Parallel_tag (the scan was
+  // half of the test, on one thread while the pairs were tested on two), the
+  // ranges' results then joined in their order: the order of one scan.
   if(tested.empty())
     return result;
   const Few_boxes_grid grid(tested);
@@ -155,13 +153,7 @@ std::vector<Index> new_intersections(const Working_mesh<Point>& w, const Changed
   std::vector<std::vector<Index>> found(ranges);
   std::vector<std::vector<Numbered_box>> large(ranges);
   for_each_index<ConcurrencyTag>(ranges, [&](std::size_t k) {
-    grid.scan(k * range, (std::min)(std::size_t(w.number_of_faces()), (k + 1) * range), box_of,
-              [&](const Numbered_box& x, Index g) {
-                if(candidate(x.id, g) && faces_intersect(w, x.id, g)) {
-                  found[k].push_back(x.id);
-                  found[k].push_back(g);
-                }
-              },
+    grid.scan(k * range, (std::min)(std::size_t(w.number_of_faces()), (k + 1) * range), box_of, test_into(found[k]),
               large[k]);
   }, 1);
   std::vector<Numbered_box> all_large;
@@ -169,12 +161,7 @@ std::vector<Index> new_intersections(const Working_mesh<Point>& w, const Changed
     result.insert(result.end(), found[k].begin(), found[k].end());
     all_large.insert(all_large.end(), large[k].begin(), large[k].end());
   }
-  grid.pair_large(all_large, [&](const Numbered_box& x, Index g) {
-    if(candidate(x.id, g) && faces_intersect(w, x.id, g)) {
-      result.push_back(x.id);
-      result.push_back(g);
-    }
-  });
+  grid.pair_large(all_large, test_into(result));
   return result;
 }
 
