@@ -90,6 +90,70 @@ inline void check_mesh_extension(const std::string& path, const char* role)
 // cross products that the algorithms compute in double precision.
 constexpr double largest_coordinate = 1e150;
 
+inline Input_error coordinate_too_large(const std::string& path, std::size_t v)
+{
+  return Input_error(path + ": vertex " + std::to_string(v) + " has a coordinate exceeding 1e150 in magnitude, " +
+                     "too large for double precision geometry");
+}
+
+// Whether a number of the text [first, last) is beyond the range of double
+// precision (strtod says so of one too small for it too: that one reads as
+// 0, or as a denormal, as CGAL's readers read it).
+inline bool first_number_out_of_range(const char* first, const char* last)
+{
+  const std::string text(first, last);  // (strtod needs its end)
+  for(const char* p = text.c_str();;) {
+    char* end = nullptr;
+    errno = 0;
+    const double x = std::strtod(p, &end);
+    if(end == p)
+      return false;
+    if(errno == ERANGE && std::isinf(x))
+      return true;
+    p = end;
+  }
+}
+
+// An input stream's buffer over text in memory: an OFF or OBJ file is read
+// once, and its checks and CGAL's readers read that text.
+class Text_buffer : public std::streambuf
+{
+public:
+  explicit Text_buffer(const std::string& text)
+  {
+    char* first = const_cast<char*>(text.data());  // (only read: no put area)
+    setg(first, first, first + text.size());
+  }
+
+protected:
+  pos_type seekoff(off_type offset, std::ios_base::seekdir from, std::ios_base::openmode which) override
+  {
+    char* const origin = from == std::ios_base::beg ? eback() : from == std::ios_base::cur ? gptr() : egptr();
+    if(!(which & std::ios_base::in) || offset < eback() - origin || offset > egptr() - origin)
+      return pos_type(off_type(-1));
+    setg(eback(), origin + offset, egptr());
+    return pos_type(gptr() - eback());
+  }
+  pos_type seekpos(pos_type position, std::ios_base::openmode which) override
+  {
+    return seekoff(off_type(position), std::ios_base::beg, which);
+  }
+};
+
+// The text of the file at `path` (of `file_size` bytes), less the UTF-8 byte
+// order mark that some editors put at its start (CGAL's readers, finding no
+// "OFF" or "v" there, said they could not parse the file).
+inline std::string read_text(const std::string& path, std::uintmax_t file_size)
+{
+  std::string text(std::size_t(file_size), '\0');
+  std::ifstream in(path, std::ios::binary);
+  if(!in.read(&text[0], std::streamsize(file_size)))
+    throw Input_error(path + ": cannot read the file (" + std::strerror(errno) + ")");
+  if(text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+    text.erase(0, 3);
+  return text;
+}
+
 // CGAL's OFF reader allocates every vertex and face that the header declares
 // before it reads one: a 50-byte file declaring 10^9 of each would take 23 GB.
 // A vertex takes at least 6 bytes in ASCII ("0 0 0" and a separator) and 12
@@ -103,9 +167,10 @@ inline Input_error header_too_large(const std::string& path, std::uintmax_t vert
                      " bytes can hold");
 }
 
-inline void check_off_header(const std::string& path, std::uintmax_t file_size)
+inline void check_off_header(const std::string& path, const std::string& text, std::uintmax_t file_size)
 {
-  std::ifstream in(path, std::ios::binary);
+  Text_buffer buffer(text);
+  std::istream in(&buffer);
   CGAL::File_header_OFF header(false);
   in >> header;
   const std::streamoff end_of_header = in ? std::streamoff(in.tellg()) : -1;
@@ -120,7 +185,7 @@ inline void check_off_header(const std::string& path, std::uintmax_t file_size)
   const std::uintmax_t coordinates = std::uintmax_t((std::max)(header.dimension(), 1));
   const std::uintmax_t vertex_bytes = header.binary() ? 4 * coordinates : 2 * coordinates;
   const std::uintmax_t face_bytes = header.binary() ? 4 : 2;
-  const std::uintmax_t body = file_size - std::uintmax_t(end_of_header);
+  const std::uintmax_t body = text.size() - std::uintmax_t(end_of_header);
   if(v * vertex_bytes + f * face_bytes > body)
     throw header_too_large(path, v, f, file_size);
 }
@@ -291,15 +356,48 @@ inline void check_ply_counts(const std::string& path, std::uintmax_t file_size)
 // scanned for it before reading, and the vertices for coordinates that are
 // no finite numbers ("nan", "inf"), of which CGAL's reader said only that it
 // could not parse the file.
-inline void check_obj_lines(const std::string& path)
+//
+// The lines of other elements (points 'p', lines 'l', curves, surfaces) and
+// of keywords that OBJ does not have are blanked in `text`, the file's text:
+// CGAL's reader refused some of them (a valid OBJ with a line element, or
+// with a keyword of another program, could not be parsed, as most readers
+// skip them). What was blanked, other than the lines of attributes a surface
+// can go without (texture coordinates, normals, groups, materials), is
+// returned: each keyword with its number of lines, in the order they come.
+inline std::vector<std::pair<std::string, std::size_t>> check_obj_lines(const std::string& path, std::string& text)
 {
   static const char* const axis[] = {"x", "y", "z"};
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  std::size_t face = 0, vertex = 0, largest_face = 0;
+  static const char* const attributes[] = {"vt", "vn", "vp", "o", "g", "s", "mg", "usemtl", "mtllib", "usemap",
+                                           "maplib", "bevel", "c_interp", "d_interp", "lod", "shadow_obj",
+                                           "trace_obj", "ctech", "stech"};
+  std::vector<std::pair<std::string, std::size_t>> ignored;
+  Text_buffer buffer(text);
+  std::istream in(&buffer);
+  std::string line, keyword;
+  std::size_t face = 0, vertex = 0, largest_face = 0, line_start = 0, next_start = 0;
   unsigned long long largest_index = 0;
-  while(std::getline(in, line)) {
-    if(line.size() < 2 || (line[1] != ' ' && line[1] != '\t'))
+  for(; std::getline(in, line); line_start = next_start) {
+    next_start = line_start + line.size() + 1;
+    const std::size_t start = line.find_first_not_of(" \t\r");
+    if(start == std::string::npos || line[start] == '#')
+      continue;
+    const std::size_t keyword_end = (std::min)(line.size(), line.find_first_of(" \t\r", start));
+    const bool vertex_or_face =
+      keyword_end == start + 1 && (line[start] == 'v' || line[start] == 'f');
+    if(!vertex_or_face) {
+      keyword.assign(line, start, keyword_end - start);
+      std::fill(text.begin() + std::ptrdiff_t(line_start), text.begin() + std::ptrdiff_t(line_start + line.size()), ' ');
+      if(std::find(std::begin(attributes), std::end(attributes), keyword) != std::end(attributes))
+        continue;
+      auto known = std::find_if(ignored.begin(), ignored.end(), [&](const auto& i) { return i.first == keyword; });
+      if(known == ignored.end())
+        ignored.emplace_back(keyword, 1);
+      else
+        ++known->second;
+      continue;
+    }
+    line.erase(0, start);
+    if(line.size() < 2)
       continue;
     if(line[0] == 'v') {
       ++vertex;
@@ -360,9 +458,65 @@ inline void check_obj_lines(const std::string& path)
   if(largest_index > vertex)
     throw Input_error(path + ": face " + std::to_string(largest_face) + " uses vertex " +
                       std::to_string(largest_index) + ", but the vertices are numbered 1 to " + std::to_string(vertex));
+  return ignored;
 }
 
-// Reads `path` if it is an OFF file in its plain form: the line "OFF", the
+// The lines of a text that are neither blank nor comments, in order: after
+// next(), [begin, finish) is the line from its first character that is no
+// blank, without its end, and `rest` the text after it.
+struct Content_lines
+{
+  explicit Content_lines(const std::string& text) : rest(text.data()), end(text.data() + text.size()) {}
+
+  bool next()
+  {
+    while(rest < end) {
+      begin = rest;
+      const void* newline = std::memchr(rest, '\n', std::size_t(end - rest));
+      rest = newline == nullptr ? end : static_cast<const char*>(newline);
+      finish = rest;
+      if(rest < end)
+        ++rest;
+      while(begin < finish && (*begin == ' ' || *begin == '\t' || *begin == '\r'))
+        ++begin;
+      if(begin < finish && *begin != '#')
+        return true;
+    }
+    return false;
+  }
+
+  const char* rest;
+  const char* const end;
+  const char *begin = nullptr, *finish = nullptr;
+};
+
+// The faces of a mesh as they are read: triangles until a face is not one,
+// from there on polygons (most meshes are all triangles: no allocation a
+// face).
+struct Faces_read
+{
+  explicit Faces_read(std::size_t expected) { triangles.reserve(expected); }
+
+  void add(const std::size_t* first, const std::size_t* last)
+  {
+    if(last - first == 3 && polygons.empty()) {
+      triangles.push_back({{first[0], first[1], first[2]}});
+      return;
+    }
+    if(polygons.empty()) {
+      polygons.reserve(triangles.capacity());
+      for(const Triangle& t : triangles)
+        polygons.emplace_back(t.begin(), t.end());
+      triangles = std::vector<Triangle>();
+    }
+    polygons.emplace_back(first, last);
+  }
+
+  std::vector<Triangle> triangles;
+  std::vector<std::vector<std::size_t>> polygons;
+};
+
+// Reads `text`, an OFF file's, if it is in its plain form: the line "OFF", the
 // counts, one line of three numbers per vertex, one line per face with its
 // size and exactly that many indices, and otherwise only blank lines and
 // lines of comments; any other form (a keyword such as COFF, colours, binary,
@@ -373,40 +527,17 @@ inline void check_obj_lines(const std::string& path)
 // The faces are given as `triangles` when all of them are triangles (as most
 // meshes' are: no allocation a face; with one vector a face, the reading took
 // 0.56 s), as `polygons` otherwise.
-inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, std::vector<Point_3>& points,
-                           std::vector<Triangle>& triangles, std::vector<std::vector<std::size_t>>& polygons,
-                           std::size_t& faces_past_header, std::size_t& text_after_faces)
+inline bool read_plain_off(const std::string& path, const std::string& text, std::uintmax_t file_size,
+                           std::vector<Point_3>& points, std::vector<Triangle>& triangles,
+                           std::vector<std::vector<std::size_t>>& polygons, std::size_t& faces_past_header,
+                           std::size_t& text_after_faces)
 {
   faces_past_header = 0;
   text_after_faces = 0;
-  std::string text(std::size_t(file_size), '\0');
-  {
-    std::ifstream in(path, std::ios::binary);
-    if(!in.read(&text[0], std::streamsize(file_size)))
-      return false;
-  }
-  const char* p = text.data();
-  const char* const end = p + text.size();
-  // The next line that is neither blank nor a comment, as [begin, finish).
-  const char *begin = p, *finish = p;
-  auto next_line = [&]() {
-    while(p < end) {
-      begin = p;
-      const void* newline = std::memchr(p, '\n', std::size_t(end - p));
-      p = newline == nullptr ? end : static_cast<const char*>(newline);
-      finish = p;
-      if(p < end)
-        ++p;
-      const char* q = begin;
-      while(q < finish && (*q == ' ' || *q == '\t' || *q == '\r'))
-        ++q;
-      if(q < finish && *q != '#') {
-        begin = q;
-        return true;
-      }
-    }
-    return false;
-  };
+  Content_lines lines(text);
+  const char *&begin = lines.begin, *&finish = lines.finish;
+  const char* const end = lines.end;
+  auto next_line = [&]() { return lines.next(); };
   // The numbers of the current line, all of them or nothing.
   auto numbers = [&](auto* out, std::size_t count) {
     const char* q = begin;
@@ -433,21 +564,25 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
   // As check_off_header(), on the counts as this reader reads them (CGAL's
   // header keeps 32 bits of them: 2^32 + 1 vertices passed as one, and the
   // reservation below then failed for want of memory).
-  const std::uintmax_t body = std::uintmax_t(end - p);
+  const std::uintmax_t body = std::uintmax_t(end - lines.rest);
   if(counts[0] > body / 6 || counts[1] > body / 2 || 6 * counts[0] + 2 * counts[1] > body)
     throw header_too_large(path, counts[0], counts[1], file_size);
   std::vector<Point_3> read_points;
   read_points.reserve(counts[0]);
   for(std::size_t v = 0; v < counts[0]; ++v) {
     double x[3];
-    if(!next_line() || !numbers(x, 3))
+    if(!next_line())
       return false;
+    if(!numbers(x, 3)) {
+      // A number beyond double precision's range (1e400), which CGAL's
+      // reader could not parse either.
+      if(first_number_out_of_range(begin, finish))
+        throw coordinate_too_large(path, v);
+      return false;
+    }
     read_points.emplace_back(x[0], x[1], x[2]);
   }
-  // Triangles until a face is not one; from there on, polygons.
-  std::vector<Triangle> read_triangles;
-  read_triangles.reserve(counts[1]);
-  std::vector<std::vector<std::size_t>> read_polygons;
+  Faces_read read_faces(counts[1]);
   std::vector<std::size_t> face;
   for(std::size_t f = 0; f < counts[1]; ++f) {
     std::size_t size = 0;
@@ -484,17 +619,7 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
       }
       return false;
     }
-    if(size == 3 && read_polygons.empty()) {
-      read_triangles.push_back({{face[1], face[2], face[3]}});
-      continue;
-    }
-    if(read_polygons.empty()) {
-      read_polygons.reserve(counts[1]);
-      for(const Triangle& t : read_triangles)
-        read_polygons.emplace_back(t.begin(), t.end());
-      read_triangles = std::vector<Triangle>();
-    }
-    read_polygons.emplace_back(face.begin() + 1, face.end());
+    read_faces.add(face.data() + 1, face.data() + face.size());
   }
   if(next_line()) {
     // Faces past those the header declares: CGAL's reader, which reads the
@@ -523,8 +648,77 @@ inline bool read_plain_off(const std::string& path, std::uintmax_t file_size, st
     return false;
   }
   points = std::move(read_points);
-  triangles = std::move(read_triangles);
-  polygons = std::move(read_polygons);
+  triangles = std::move(read_faces.triangles);
+  polygons = std::move(read_faces.polygons);
+  return true;
+}
+
+// Reads `text`, an OBJ file's (after check_obj_lines(), which checked its
+// indices and blanked its other lines), if it is in its plain form: lines
+// of a vertex ("v" and three or four numbers) or of a face ("f" and three
+// indices or more, each with what follows its '/'), and otherwise only blank
+// lines and comments; any other form returns false, and CGAL's reader reads
+// the text instead, with its rules. The same points and faces (a negative
+// index counts back from the vertex before it), sooner: gsa read the 1.2
+// million faces of the subdivided bunny as OBJ (with the checks and repairs)
+// in 1.2 s instead of 2.0 s.
+inline bool read_plain_obj(const std::string& text, std::vector<Point_3>& points, std::vector<Triangle>& triangles,
+                           std::vector<std::vector<std::size_t>>& polygons)
+{
+  auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  Content_lines lines(text);
+  std::vector<Point_3> read_points;
+  Faces_read read_faces(0);
+  std::vector<std::size_t> face;
+  while(lines.next()) {
+    const char* q = lines.begin + 1;
+    const char* const finish = lines.finish;
+    const char kind = *lines.begin;
+    if(q == finish || !blank(*q) || (kind != 'v' && kind != 'f'))
+      return false;
+    // The next token, from q on: false at the line's end or its comment.
+    auto token = [&]() {
+      while(q < finish && blank(*q))
+        ++q;
+      return q < finish && *q != '#';
+    };
+    if(kind == 'v') {
+      double x[4];
+      int count = 0;
+      for(; token(); ++count) {
+        if(count == 4)
+          return false;
+        const auto r = std::from_chars(q, finish, x[count]);
+        if(r.ptr == q || r.ec != std::errc() || (r.ptr < finish && !blank(*r.ptr) && *r.ptr != '#'))
+          return false;
+        q = r.ptr;
+      }
+      if(count < 3)
+        return false;
+      read_points.emplace_back(x[0], x[1], x[2]);
+      continue;
+    }
+    face.clear();
+    while(token()) {
+      long long index = 0;
+      const auto r = std::from_chars(q, finish, index);
+      if(r.ptr == q || r.ec != std::errc() || index == 0 ||
+         (index < 0 && static_cast<unsigned long long>(-index) > read_points.size()))
+        return false;
+      face.push_back(index > 0 ? std::size_t(index - 1) : read_points.size() - std::size_t(-index));
+      q = r.ptr;
+      if(q < finish && *q == '/')
+        q = std::find_if(q, finish, blank);
+      else if(q < finish && !blank(*q) && *q != '#')
+        return false;
+    }
+    if(face.size() < 3)
+      return false;
+    read_faces.add(face.data(), face.data() + face.size());
+  }
+  points = std::move(read_points);
+  triangles = std::move(read_faces.triangles);
+  polygons = std::move(read_faces.polygons);
   return true;
 }
 
@@ -554,12 +748,24 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
       throw Input_error(path + ": cannot open the file (" + std::strerror(errno) + ")");
   }
   const std::string extension = extension_of(path);
+  // OFF and OBJ are read from their text, the other formats from the file.
+  std::string text;
+  if(extension == ".off" || extension == ".obj")
+    text = read_text(path, file_size);
   if(extension == ".off")
-    check_off_header(path, file_size);
+    check_off_header(path, text, file_size);
   if(extension == ".ply")
     check_ply_counts(path, file_size);
-  if(extension == ".obj")
-    check_obj_lines(path);
+  if(extension == ".obj") {
+    const std::vector<std::pair<std::string, std::size_t>> ignored = check_obj_lines(path, text);
+    if(!ignored.empty() && note) {
+      std::string what;
+      for(std::size_t i = 0; i < ignored.size(); ++i)
+        what += (i == 0 ? "" : i + 1 == ignored.size() ? " and " : ", ") + std::to_string(ignored[i].second) +
+                " '" + ignored[i].first + (ignored[i].second == 1 ? "' line" : "' lines");
+      note("ignored " + what + ": gsa reads the vertices and faces of an OBJ file, no other element or keyword");
+    }
+  }
   if(extension == ".stl") {
     const std::uintmax_t unread = check_stl_coordinates(path, file_size);
     if(unread > 0 && note)
@@ -568,8 +774,9 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
   }
 
   std::size_t faces_past_header = 0, text_after_faces = 0;
-  bool read = extension == ".off" &&
-              read_plain_off(path, file_size, points, triangles, polygons, faces_past_header, text_after_faces);
+  bool read = extension == ".off" ? read_plain_off(path, text, file_size, points, triangles, polygons,
+                                                   faces_past_header, text_after_faces)
+                                  : extension == ".obj" && read_plain_obj(text, points, triangles, polygons);
   if(faces_past_header > 0 && note)
     note("ignored " + std::to_string(faces_past_header) + (faces_past_header == 1 ? " face" : " faces") +
          " after the ones the header declares, as OFF readers do: the header's counts are wrong");
@@ -581,7 +788,14 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
     triangles.clear();
     polygons.clear();
     try {
-      read = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
+      Text_buffer buffer(text);
+      std::istream in(&buffer);
+      if(extension == ".off")
+        read = CGAL::IO::read_OFF(in, points, polygons, CGAL::parameters::verbose(false));
+      else if(extension == ".obj")
+        read = CGAL::IO::read_OBJ(in, points, polygons, CGAL::parameters::verbose(false));
+      else
+        read = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
     } catch(const std::exception&) {
       read = false;
     }
@@ -590,6 +804,21 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
       for(std::size_t f = 0; f < polygons.size(); ++f)
         triangles[f] = {{polygons[f][0], polygons[f][1], polygons[f][2]}};
       polygons = std::vector<std::vector<std::size_t>>();
+    }
+  }
+  if(!read && extension == ".obj") {
+    // A coordinate beyond double precision's range (1e400)
+    Text_buffer buffer(text);
+    std::istream in(&buffer);
+    std::string line;
+    for(std::size_t vertex = 0; std::getline(in, line);) {
+      const std::size_t start = line.find_first_not_of(" \t");
+      if(start == std::string::npos || line[start] != 'v' || line.size() == start + 1 ||
+         (line[start + 1] != ' ' && line[start + 1] != '\t'))
+        continue;
+      ++vertex;
+      if(first_number_out_of_range(line.data() + start + 1, line.data() + line.size()))
+        throw coordinate_too_large(path, vertex);
     }
   }
   if(!read)
@@ -619,9 +848,7 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
       if(!std::isfinite(x))
         throw non_finite_coordinate(path, v + std::size_t(first), axis[c], x);
       if(std::abs(x) > largest_coordinate)
-        throw Input_error(path + ": vertex " + std::to_string(v + std::size_t(first)) +
-                          " has a coordinate exceeding 1e150 in magnitude, " +
-                          "too large for double precision geometry");
+        throw coordinate_too_large(path, v + std::size_t(first));
     }
 }
 

@@ -352,6 +352,37 @@ printf 'v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n' > back.obj
 expect 2 "face 1 uses vertex -3, but only 2 vertices come before it" o.off -- "$gsa" approximate back.obj o.off
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/0 2/1 3/1\n' > texture.obj
 ok "$gsa" approximate texture.obj texture.off --quiet
+# an OBJ's other elements (points, lines) and keywords of other programs:
+# ignored and said (CGAL's reader could not parse a file with a line element
+# or an unknown keyword)
+tet_obj='v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n'
+printf "${tet_obj}l 1 2\np 3\nfoo bar\n  l 2 3\nvn 0 0 1\n" > elements.obj
+repaired "ignored 2 'l' lines, 1 'p' line and 1 'foo' line" elements.off -- "$gsa" approximate elements.obj elements.off
+ok grep -qx "4 4 0" elements.off
+# the forms of vertices and faces that the plain reader reads (a weight,
+# tabs, texture and normal indices, indices back from the last vertex,
+# comments) give the same mesh as the simplest form
+printf "$tet_obj" > plain.obj
+printf 'v 0 0 0 1\nv\t1 0 0\n  v 0 1 0 # c\nv 0 0 1\nvt 0 0\nf 1/1 3/1 2/1\nf 1//1 2//1 4//1\nf\t-3/1/1\t-2/1/1\t-1/1/1\nf 1 4 3 # c\n' > forms.obj
+ok "$gsa" approximate plain.obj plain.off --quiet
+ok "$gsa" approximate forms.obj forms.off --quiet
+ok cmp plain.off forms.off
+# a UTF-8 byte order mark at the start of a text file, as some editors
+# write: skipped (CGAL's readers could not parse the file)
+printf "\xef\xbb\xbf${tet_obj}" > bom.obj
+ok "$gsa" approximate bom.obj bom_obj.off --quiet
+ok grep -qx "4 4 0" bom_obj.off
+printf '\xef\xbb\xbfOFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > bom.off
+ok "$gsa" approximate bom.off bom_off.off --quiet
+ok grep -qx "4 4 0" bom_off.off
+printf '\xef\xbb\xbfCOFF\n4 4 0\n0 0 0 1 0 0 1\n1 0 0 1 0 0 1\n0 1 0 1 0 0 1\n0 0 1 1 0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > bom_coff.off
+ok "$gsa" approximate bom_coff.off bom_coff_out.off --quiet
+# a coordinate beyond double precision's range, said as one beyond 1e150
+# (CGAL's readers said they could not parse the file)
+printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1e400\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > overflow.off
+expect 2 "vertex 3 has a coordinate exceeding 1e150" o.off -- "$gsa" approximate overflow.off o.off
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 -1e400\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n' > overflow.obj
+expect 2 "vertex 4 has a coordinate exceeding 1e150" o.off -- "$gsa" approximate overflow.obj o.off
 # coordinates that are no finite numbers in OBJ and ASCII PLY, said as in
 # OFF (CGAL's readers said they could not parse the file)
 printf 'v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n' > nan.obj
