@@ -371,6 +371,16 @@ inline std::vector<std::pair<std::string, std::size_t>> check_obj_lines(const st
                                            "maplib", "bevel", "c_interp", "d_interp", "lod", "shadow_obj",
                                            "trace_obj", "ctech", "stech"};
   std::vector<std::pair<std::string, std::size_t>> ignored;
+  // A line that ends with a backslash goes on in the next one, as OBJ has
+  // it: both are made one line, in place (the face was refused, its
+  // backslash read as a vertex index).
+  for(std::size_t i = text.find('\\'); i != std::string::npos; i = text.find('\\', i + 1)) {
+    std::size_t end = i + 1;
+    while(end < text.size() && (text[end] == ' ' || text[end] == '\t' || text[end] == '\r'))
+      ++end;
+    if(end == text.size() || text[end] == '\n')
+      std::fill(text.begin() + std::ptrdiff_t(i), text.begin() + std::ptrdiff_t((std::min)(end + 1, text.size())), ' ');
+  }
   Text_buffer buffer(text);
   std::istream in(&buffer);
   std::string line, keyword;

@@ -367,6 +367,11 @@ printf 'v 0 0 0 1\nv\t1 0 0\n  v 0 1 0 # c\nv 0 0 1\nvt 0 0\nf 1/1 3/1 2/1\nf 1/
 ok "$gsa" approximate plain.obj plain.off --quiet
 ok "$gsa" approximate forms.obj forms.off --quiet
 ok cmp plain.off forms.off
+# a line that ends with a backslash goes on in the next one (a face was
+# refused, its backslash read as a vertex index)
+printf 'v 0 0 0\nv 1 0 \\\n 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 \\  \r\n 3\n' > continued.obj
+ok "$gsa" approximate continued.obj continued.off --quiet
+ok cmp plain.off continued.off
 # a UTF-8 byte order mark at the start of a text file, as some editors
 # write: skipped (CGAL's readers could not parse the file)
 printf "\xef\xbb\xbf${tet_obj}" > bom.obj
