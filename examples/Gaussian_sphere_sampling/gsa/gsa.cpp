@@ -51,8 +51,9 @@ const char* usage_text =
   "kept), non-manifold vertices split, polygons triangulated, and faces\n"
   "reoriented so that the orientation is consistent and closed components face\n"
   "outward. An input whose faces all have zero area is refused.\n"
-  "Outputs appear all together or not at all; an interrupted run (SIGINT,\n"
-  "SIGTERM, SIGHUP, SIGXFSZ) leaves none and ends as the signal ends it.\n"
+  "Outputs appear all together or not at all; a run that a signal ends\n"
+  "(SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGXFSZ, ...; not SIGKILL) leaves none\n"
+  "and ends as the signal ends it.\n"
   "Exit codes: 0 success, 1 bad arguments, 2 unreadable or unsuitable input,\n"
   "3 output not written, 4 the approximation is not a valid surface, 5 out of memory.\n";
 
@@ -291,7 +292,11 @@ int approximate(const Arguments& args)
     if(!quiet)
       std::cerr << "measuring the Hausdorff and mean distances ...\n";
     measuring.start();
-    d = distances(mesh, out);
+    try {
+      d = distances(mesh, out, input, "the output");
+    } catch(const Input_error& e) {
+      throw Input_error(std::string(e.what()) + "; nothing is written: run without --measure");
+    }
     measuring.stop();
   }
 
@@ -445,9 +450,15 @@ int distance(const Arguments& args)
   if(gap > std::ldexp((std::max)(ea, eb), 30))
     throw Input_error(args.positional[0] + " and " + args.positional[1] +
                       " are farther apart than 2^30 times their size: their distance is not measured");
-  const Distances d = distances(a, b);
+  const Distances d = distances(a, b, args.positional[0], args.positional[1]);
   std::cout << "Hausdorff: " << d.hausdorff_percent << " % of the diagonal of " << args.positional[0] << within(d) << "\n"
             << "mean:      " << d.mean_percent << " %\n";
+  // The distances are this command's output (it said nothing, exit 0, into
+  // a full disk or a closed standard output).
+  errno = 0;
+  if(!std::cout.flush())
+    throw Output_error(std::string("cannot write the distances to the standard output") +
+                       (errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : std::string()));
   return success;
 }
 

@@ -71,6 +71,25 @@ struct Output_error : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
+// Text of an input file as a message shows it: bytes that are not printable
+// ASCII as \xNN, and no more than `longest` characters (a keyword of an OBJ
+// file of random bytes was a line of 2 kB, its terminal escapes obeyed).
+inline std::string shown(const std::string& text, std::size_t longest = 24)
+{
+  static const char* const digits = "0123456789abcdef";
+  std::string s;
+  for(std::size_t i = 0; i < text.size(); ++i) {
+    if(i == longest)
+      return s + "...";
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if(c >= 0x20 && c < 0x7f)
+      s += char(c);
+    else
+      s += std::string("\\x") + digits[c >> 4] + digits[c & 15];
+  }
+  return s;
+}
+
 inline std::string extension_of(const std::string& path)
 {
   std::string e = fs::path(path).extension().string();
@@ -327,23 +346,23 @@ inline void check_ply_counts(const std::string& path, std::uintmax_t file_size)
   if(c.what == Ply_check::too_many_records) {
     if(c.element == "vertex" || c.element == "face")
       throw header_too_large(path, c.vertices, c.faces, file_size);
-    throw Input_error(path + ": the header declares " + std::to_string(c.count) + " elements '" + c.element +
+    throw Input_error(path + ": the header declares " + std::to_string(c.count) + " elements '" + shown(c.element) +
                       "', more than the file's " + std::to_string(file_size) + " bytes can hold");
   }
   if(c.what == Ply_check::non_finite)
     throw non_finite_coordinate(path, std::size_t(c.record), c.axis.c_str(), c.value);
   if(c.what == Ply_check::list_too_long)
-    throw Input_error(path + ": " + c.element + " " + std::to_string(c.record) + " declares " +
+    throw Input_error(path + ": " + shown(c.element) + " " + std::to_string(c.record) + " declares " +
                       std::to_string(c.count) + (c.element == "face" ? " vertices" : " values") +
                       ", more than the rest of the file can hold");
   if(c.what == Ply_check::missing_coordinate)
     throw Input_error(path + ": its vertices have no property " + c.axis + " (a vertex needs x, y and z)");
   if(c.what == Ply_check::long_line)
-    throw Input_error(path + ": the line of " + c.element + " " + std::to_string(c.record) +
-                      " holds more values than the header's properties of " + c.element + " (the header declares " +
+    throw Input_error(path + ": the line of " + shown(c.element) + " " + std::to_string(c.record) +
+                      " holds more values than the header's properties of " + shown(c.element) + " (the header declares " +
                       std::to_string(c.vertices) + " vertices and " + std::to_string(c.faces) + " faces)");
   if(c.what == Ply_check::ends_early)
-    throw Input_error(path + ": the file ends within " + c.element + " " + std::to_string(c.record) + " of the " +
+    throw Input_error(path + ": the file ends within " + shown(c.element) + " " + std::to_string(c.record) + " of the " +
                       std::to_string(c.count) + " that the header declares (the header declares " +
                       std::to_string(c.vertices) + " vertices and " + std::to_string(c.faces) +
                       " faces, more than the file holds)");
@@ -438,7 +457,7 @@ inline std::vector<std::pair<std::string, std::size_t>> check_obj_lines(const st
       // three million of them)
       auto refused = [&](const std::string& why) {
         return Input_error(path + ": face " + std::to_string(face) + " uses vertex " +
-                           line.substr(k, index_end - k) + why);
+                           shown(line.substr(k, index_end - k)) + why);
       };
       const bool negative = line[k] == '-';
       const std::size_t first_digit = negative || line[k] == '+' ? k + 1 : k;
@@ -619,12 +638,12 @@ inline bool read_plain_off(const std::string& path, const std::string& text, std
         const auto x = std::from_chars(q, finish, index);
         const std::string token(q, std::find_if(q, finish, [](char c) { return c == ' ' || c == '\t' || c == '\r'; }));
         if(x.ec == std::errc::result_out_of_range)
-          throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " + token + ", beyond any vertex");
+          throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " + shown(token) + ", beyond any vertex");
         if(x.ec != std::errc() || x.ptr == q)
           break;
         // (0x2 was read as 0)
         if(x.ptr < finish && *x.ptr != ' ' && *x.ptr != '\t' && *x.ptr != '\r' && *x.ptr != '\n' && *x.ptr != '#')
-          throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " + token + ", not an integer");
+          throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " + shown(token) + ", not an integer");
         q = x.ptr;
       }
       return false;
@@ -772,7 +791,7 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
       std::string what;
       for(std::size_t i = 0; i < ignored.size(); ++i)
         what += (i == 0 ? "" : i + 1 == ignored.size() ? " and " : ", ") + std::to_string(ignored[i].second) +
-                " '" + ignored[i].first + (ignored[i].second == 1 ? "' line" : "' lines");
+                " '" + shown(ignored[i].first) + (ignored[i].second == 1 ? "' line" : "' lines");
       note("ignored " + what + ": gsa reads the vertices and faces of an OBJ file, no other element or keyword");
     }
   }
@@ -1164,9 +1183,9 @@ inline void check_output_path(const std::string& role, const std::string& output
 
 // The temporary files of the outputs (class Outputs, below) that exist, for
 // a signal handler to remove: an interrupted run (SIGINT, SIGTERM, SIGHUP),
-// as a long --measure invites, or one that reached a limit of the file size
-// (SIGXFSZ), leaves no file behind, then ends as the signal would have ended
-// it. Fixed buffers, filled before the count says they are there, since the
+// as a long --measure invites, one that reached a limit of the file size
+// (SIGXFSZ), or any other that a signal ends, leaves no file behind, then
+// ends as the signal would have ended it. Fixed buffers, filled before the count says they are there, since the
 // handler may run at any point.
 namespace partial_files {
 constexpr std::size_t capacity = 8, length = 4096;
@@ -1188,14 +1207,14 @@ inline void install_handlers()
   if(installed)
     return;
   installed = true;
-  for(int signal : {SIGINT, SIGTERM
-#ifdef SIGHUP
-                    , SIGHUP
-#endif
-#ifdef SIGXFSZ
-                    , SIGXFSZ  // a file size limit (ulimit -f) reached while writing
-#endif
-       }) {
+  // Every signal whose default action ends the process, but SIGKILL and
+  // SIGSTOP, which no handler sees: those a user sends (INT, TERM, HUP,
+  // QUIT, USR1, USR2), the limits (XFSZ: a file size limit, ulimit -f,
+  // reached while writing; XCPU), the timers, a closed pipe, and the faults
+  // of a defect (SEGV, FPE, BUS, ILL, ABRT), which left the finished output
+  // as a temporary file.
+  for(int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGXFSZ, SIGXCPU, SIGALRM, SIGVTALRM, SIGPROF,
+                    SIGPIPE, SIGSEGV, SIGFPE, SIGBUS, SIGILL, SIGABRT, SIGSYS, SIGTRAP}) {
     if(std::signal(signal, remove_and_reraise) == SIG_IGN)
       std::signal(signal, SIG_IGN);
   }

@@ -482,8 +482,32 @@ struct Distances
 // benchmarks ask of CGAL's bounded-error Hausdorff distance, coarser by
 // factors of 4 where that would split more than 32 pieces a face (a flat
 // output over a flat input of 1M faces: 4e-4); the mean distance both ways.
-inline Distances distances_as_they_are(const Mesh& a, const Mesh& b)
+// Whether a face of m is so thin that the square of its normal's length
+// (twice its area, squared) is no normal double, on the mesh at the size that
+// it is measured at, although its corners are not collinear: the nearest
+// points on it are then projections divided by nothing (a triangle of height
+// 1e-165 and width 1 crashed the measures, an exact comparison of points not
+// finite). A face of exactly collinear corners is measured as the segments it
+// is.
+inline bool has_face_too_thin_to_measure(const Mesh& m)
 {
+  for(auto f : faces(m)) {
+    const auto h = m.halfedge(f);
+    const Point_3 &p = m.point(m.source(h)), &q = m.point(m.target(h)), &r = m.point(m.target(m.next(h)));
+    if(!(CGAL::cross_product(q - p, r - p).squared_length() >= (std::numeric_limits<double>::min)()) &&
+       !CGAL::collinear(p, q, r))
+      return true;
+  }
+  return false;
+}
+
+inline Distances distances_as_they_are(const Mesh& a, const Mesh& b, const std::string& name_a,
+                                       const std::string& name_b)
+{
+  for(const auto& [m, name] : {std::pair<const Mesh*, const std::string*>(&a, &name_a), {&b, &name_b}})
+    if(has_face_too_thin_to_measure(*m))
+      throw Input_error(*name + " has a face too thin for distances to be measured in double precision (twice "
+                        "its area, over the mesh's size squared, is below 1e-154): they are not measured");
   const double d = diagonal(a);
   const Surface_distance to_a(a), to_b(b);
   const Sampled_distances ab = sampled_distances(a, to_b), ba = sampled_distances(b, to_a);
@@ -574,7 +598,10 @@ inline Mesh translated(const Mesh& m, const K::Vector_3& t)
 // Hausdorff distance are squared lengths there, whose digits below the
 // coordinates' were lost (a sphere of diameter 2 at 1e8 from the origin was
 // measured to within 10 % of its diagonal instead of 1e-4 of it).
-inline Distances distances(const Mesh& a, const Mesh& b)
+//
+// `name_a` and `name_b` name the meshes in the error of a mesh that cannot be
+// measured.
+inline Distances distances(const Mesh& a, const Mesh& b, const std::string& name_a, const std::string& name_b)
 {
   const K::Vector_3 shift = far_shift(a);
   const bool far = shift != K::Vector_3(0, 0, 0);
@@ -589,8 +616,8 @@ inline Distances distances(const Mesh& a, const Mesh& b)
   }
   const int k = unit_exponent(*x);
   if(k == 0)
-    return distances_as_they_are(*x, *y);
-  return distances_as_they_are(scaled(*x, k), scaled(*y, k));
+    return distances_as_they_are(*x, *y, name_a, name_b);
+  return distances_as_they_are(scaled(*x, k), scaled(*y, k), name_a, name_b);
 }
 
 // A perceptual colour map (viridis, by linear interpolation of five of its

@@ -367,6 +367,10 @@ printf 'v 0 0 0 1\nv\t1 0 0\n  v 0 1 0 # c\nv 0 0 1\nvt 0 0\nf 1/1 3/1 2/1\nf 1/
 ok "$gsa" approximate plain.obj plain.off --quiet
 ok "$gsa" approximate forms.obj forms.off --quiet
 ok cmp plain.off forms.off
+# bytes of the file that a message shows, printable (an unknown keyword's
+# terminal escapes reached the terminal)
+printf "${tet_obj}\033]0;title\007\033[2J\n" > escape.obj
+repaired "ignored 1 '.x1b]0;title.x07.x1b\[2J' line" escape.off -- "$gsa" approximate escape.obj escape.off
 # a line that ends with a backslash goes on in the next one (a face was
 # refused, its backslash read as a vertex index)
 printf 'v 0 0 0\nv 1 0 \\\n 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 \\  \r\n 3\n' > continued.obj
@@ -398,6 +402,15 @@ expect 2 "vertex 2 has z = -infinity" o.off -- "$gsa" approximate inf.ply o.off
 # and said with its line (it was dropped without a word)
 { cat "$data/prim.off"; printf 'hello world\n'; } > trailing.off
 repaired "ignored the text from line [0-9]+ on, after the faces" trailing.o.off -- "$gsa" approximate trailing.off trailing.o.off --quiet
+# a face so thin that twice its area, squared, is no normal double: its
+# distances are not measured, said (the measures crashed, SIGFPE, and left
+# the staged output); one of height 1e-100 is measured
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0.5 1e-200 0\n3 0 1 2\n' > sliver.off
+expect 2 "sliver.off has a face too thin for distances to be measured" - -- "$gsa" distance sliver.off sliver.off
+expect 2 "too thin for distances to be measured.*run without --measure" sliver_out.off -- "$gsa" approximate sliver.off sliver_out.off --measure
+ok "$gsa" approximate sliver.off sliver_out.off --quiet
+sed 's/1e-200/1e-100/' sliver.off > thin.off
+ok "$gsa" distance thin.off thin.off --quiet
 # zero area everywhere: refused, not a hang (approximate wrote its output
 # and then sampled the surface forever, as did distance)
 # a polygon of zero area among other faces: split into triangles of zero
@@ -575,16 +588,27 @@ for factor in "$big" "$tiny"; do
   ok "$gsa" distance scaled_in.off scaled_out.off --quiet
 done
 
-# --- an interrupted run leaves no file: SIGTERM while --measure runs, after
-# the output was staged (a temporary file exists)
-"$gsa" approximate "$data/bunny00.off" cut.off --quiet --measure & pid=$!
-for _ in $(seq 1 1200); do ls -a | grep -q "gsa-partial" && break; sleep 0.05; done
-if ls -a | grep -q "gsa-partial"; then
-  kill -TERM "$pid"; wait "$pid"; rc=$?
-  if [ "$rc" -eq 143 ] && [ ! -e cut.off ] && ! ls -a | grep -q "gsa-partial"; then pass
-  else fail "interrupted run: exit $rc, left $(ls -a | grep -E 'cut.off|gsa-partial' | tr '\n' ' ')"; fi
-else
-  wait "$pid"; fail "no temporary output seen while measuring"
+# --- an interrupted run leaves no file: a signal while --measure runs, after
+# the output was staged (a temporary file exists); SIGQUIT and SIGUSR1 left
+# the temporary file
+# (a shell's background job ignores SIGQUIT unless the job resets it)
+for signal in TERM:143 QUIT:131 USR1:138; do
+  rm -f cut.off
+  (trap - QUIT; exec "$gsa" approximate "$data/bunny00.off" cut.off --quiet --measure) & pid=$!
+  for _ in $(seq 1 1200); do ls -a | grep -q "gsa-partial" && break; sleep 0.05; done
+  if ls -a | grep -q "gsa-partial"; then
+    kill -"${signal%:*}" "$pid"; wait "$pid"; rc=$?
+    if [ "$rc" -eq "${signal#*:}" ] && [ ! -e cut.off ] && ! ls -a | grep -q "gsa-partial"; then pass
+    else fail "run ended by SIG${signal%:*}: exit $rc, left $(ls -a | grep -E 'cut.off|gsa-partial' | tr '\n' ' ')"; fi
+  else
+    wait "$pid"; fail "no temporary output seen while measuring"
+  fi
+  rm -f core core.*
+done
+# the distances that cannot be written are an output not written (exit 0
+# before, the result lost)
+if [ -w /dev/full ]; then
+  expect 3 "cannot write the distances to the standard output" - -- sh -c "'$gsa' distance in.off in.off > /dev/full"
 fi
 
 # the input is never modified
