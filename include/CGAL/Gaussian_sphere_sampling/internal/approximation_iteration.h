@@ -24,6 +24,7 @@
 #include <CGAL/Gaussian_sphere_sampling/internal/clean_feature_graph.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/contract_partitions.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/flood_anchors.h>
+#include <CGAL/Gaussian_sphere_sampling/internal/parallel_for.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/partition_faces.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/repair_self_intersections.h>
 #include <CGAL/Gaussian_sphere_sampling/internal/select_anchors.h>
@@ -118,18 +119,25 @@ Iteration_statistics approximate_once(Working_mesh<Point>& w, const Gauss_sphere
   Feature_graph<Point> g(w);
   {
     stats.cleanup = clean_feature_graph(g);
-    std::vector<Index> partition;
     // The faces' partitions are read by the rule after Figure 7 only.
-    stats.partitions = options.merge_single_face_partitions ? partition_faces(w, partition) : number_of_partitions(w);
-    if(options.merge_single_face_partitions &&
-       merge_single_face_partitions(g, partition, stats.partitions, options.merge_angle * sphere.epsilon()) > 0) {
-      const Cleanup_statistics again = clean_feature_graph(g);
-      stats.cleanup.dangling_edges += again.dangling_edges;
-      stats.cleanup.loop_edges += again.loop_edges;
-      stats.cleanup.digon_edges += again.digon_edges;
+    if(options.merge_single_face_partitions) {
+      std::vector<Index> partition;
       stats.partitions = partition_faces(w, partition);
+      if(merge_single_face_partitions(g, partition, stats.partitions, options.merge_angle * sphere.epsilon()) > 0) {
+        const Cleanup_statistics again = clean_feature_graph(g);
+        stats.cleanup.dangling_edges += again.dangling_edges;
+        stats.cleanup.loop_edges += again.loop_edges;
+        stats.cleanup.digon_edges += again.digon_edges;
+        stats.partitions = partition_faces(w, partition);
+      }
     }
-    stats.anchors = select_anchors(g, is_anchor, sphere.epsilon());
+    // (the count of partitions, for the statistics, and the anchors only
+    // read the cleaned graph)
+    invoke_both<ConcurrencyTag>([&]() { stats.anchors = select_anchors(g, is_anchor, sphere.epsilon()); },
+                                [&]() {
+                                  if(!options.merge_single_face_partitions)
+                                    stats.partitions = number_of_partitions(w);
+                                });
   }
   stats.seconds_cleanup = timer.time();
 

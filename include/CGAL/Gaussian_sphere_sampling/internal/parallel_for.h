@@ -21,6 +21,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #  include <tbb/blocked_range.h>
 #  include <tbb/parallel_for.h>
+#  include <tbb/parallel_invoke.h>
 #endif
 
 namespace CGAL {
@@ -48,6 +49,21 @@ void for_each_index(std::size_t n, const F& f, std::size_t grain = 4096)
 #endif
   for(std::size_t i = 0; i < n; ++i)
     f(i);
+}
+
+// Calls f() and g(), at the same time with CGAL::Parallel_tag: two stages
+// that only read what they share.
+template <typename ConcurrencyTag, typename F, typename G>
+void invoke_both(const F& f, const G& g)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+    tbb::parallel_invoke(f, g);
+    return;
+  }
+#endif
+  f();
+  g();
 }
 
 } // namespace internal

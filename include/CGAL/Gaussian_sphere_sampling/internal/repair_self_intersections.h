@@ -413,12 +413,17 @@ std::size_t contract_without_new_intersections(Working_mesh<Point>& w, std::vect
     contract(engine);
     timer.start();
     auto is_fresh = [&](Index f) { return tested.fresh(engine, f); };
-    std::vector<Index> defective =
-      new_intersections<ConcurrencyTag>(w, [&](Index f) { return engine.changed(f); }, is_fresh);
-    if(surface != nullptr) {
-      const std::vector<Index> against = faces_against_input<ConcurrencyTag>(engine, *surface, is_fresh);
-      defective.insert(defective.end(), against.begin(), against.end());
-    }
+    // The two tests only read the mesh: with Parallel_tag, the sequential
+    // parts of each (the grid of the changed faces, the list of those to
+    // test) overlap the other's.
+    std::vector<Index> defective, against;
+    invoke_both<ConcurrencyTag>(
+      [&]() { defective = new_intersections<ConcurrencyTag>(w, [&](Index f) { return engine.changed(f); }, is_fresh); },
+      [&]() {
+        if(surface != nullptr)
+          against = faces_against_input<ConcurrencyTag>(engine, *surface, is_fresh);
+      });
+    defective.insert(defective.end(), against.begin(), against.end());
     const bool found = !defective.empty();
     std::size_t added = 0;
     if(found) {
