@@ -67,8 +67,10 @@ const char* approximate_help =
   "  --min-removed F  the vertex set has converged after an iteration that removes fewer than\n"
   "                   this fraction of the vertices, 0 <= F < 1 (default 0.001; 0: until an\n"
   "                   iteration removes no vertex, as the paper)\n"
-  "  --vertices N     the error-driven mode: the vertices that the paper's mode converges to at\n"
-  "                   the level kept (the skeleton), the others chosen from the input by\n"
+  "  --vertices N     the error-driven mode: the vertices that the paper's mode keeps at the\n"
+  "                   level kept, in at most 8 iterations and without its test against the\n"
+  "                   input (the skeleton: with --level, often more than the paper's mode\n"
+  "                   gives there), the others chosen from the input by\n"
   "                   quadric-ordered collapses down to N vertices (without --level: level 2, or\n"
   "                   coarser until the skeleton has at most N/4 vertices, and of it only the\n"
   "                   vertices at a crease of the input, over 60 degrees; below what level 0\n"
@@ -255,12 +257,25 @@ int approximate(const Arguments& args)
       std::cerr << "gsa: notice: with the Gauss sphere's skeleton kept, --max-error refused no collapse: its "
                    "vertices were released to the quadric collapses\n";
   }
+  // Where the collapses went on until faces crossed or pointed against the
+  // input, the vertices that the repairs kept are in the output, and may be
+  // more than a larger target leaves (fandisk to 4 vertices: 44, to 5: 5;
+  // with --max-error 0.2: 6, with 0.3: 44): said so, not that the surface
+  // allows no fewer.
+  const bool repaired_collapses = error_driven && !reports.empty() && reports.back().repair_rounds > 0;
   if(error_driven && !reports.empty() && !reports.back().target_reached)
     std::cerr << "gsa: notice: " << reports.back().vertices << " vertices, not the " << target << " asked for: "
-              << (given_level ? "the Gauss sphere's skeleton at this level allows no fewer (try a coarser --level, or none)"
-                  : args.has("--max-error") ? "--max-error, the boundaries and the validity of the surface allow no fewer"
-                                            : "the boundaries and the validity of the surface allow no fewer")
+              << (repaired_collapses
+                    ? "the collapses toward it made faces cross or point against the input, and the vertices kept to "
+                      "repair them are in the output (a larger --vertices may leave fewer)"
+                    : given_level ? "the Gauss sphere's skeleton at this level allows no fewer (try a coarser --level, or none)"
+                    : args.has("--max-error") ? "--max-error, the boundaries and the validity of the surface allow no fewer"
+                                              : "the boundaries and the validity of the surface allow no fewer")
               << "\n";
+  else if(repaired_collapses && target == 0 && reports.back().skeleton_released)
+    std::cerr << "gsa: notice: the collapses, which --max-error did not stop, went on until faces crossed or pointed "
+                 "against the input, and the vertices kept to repair them are in the output (a lower --max-error "
+                 "may leave fewer)\n";
   // (The error-driven mode says why it stopped above its target, above.)
   if(!error_driven && num_vertices(out) == num_vertices(mesh))
     std::cerr << "gsa: notice: no vertex was removed: the validity checks refused every collapse (as on faces "

@@ -472,9 +472,13 @@ among the ones listed below
                           number of output vertices}
     \cgalParamType{`std::size_t`, positive}
     \cgalParamDefault{unused: the paper's mode}
-    \cgalParamExtra{the skeleton's level is `gauss_sphere_level` or
+    \cgalParamExtra{the skeleton is the vertex set of at most 8 iterations
+                    of the paper's mode per level, without its test of faces
+                    against the input (at a level given, often more vertices
+                    than the paper's mode converges to there). Its level is
+                    `gauss_sphere_level` or
                     `max_normal_deviation` if one is given; otherwise level 2,
-                    and while its converged vertices are more than a quarter
+                    and while its vertices are more than a quarter
                     of the target, the iterations go on from them at the next
                     coarser level, down to level 0, and of the converged
                     vertices only those at a crease of the input (two faces

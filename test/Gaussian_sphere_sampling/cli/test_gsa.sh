@@ -544,6 +544,15 @@ grep -q "its vertices were released" v20.err && pass || fail "no notice when the
 [ "$(counts v20.off)" -eq 20 ] && pass || fail "--vertices 20 gave $(counts v20.off) vertices"
 grep -q '"skeleton_released": true' v20.json && pass || fail "--stats does not say the skeleton was released"
 ok "$gsa" approximate in.off err.off --max-error 0.01 --quiet
+# a target below what the collapses can reach without crossing faces: the
+# notice says that the repairs kept vertices (it said that the surface allows
+# no fewer, and --vertices 5 gave 5 where 4 gave 44); likewise an error bound
+# that stops no collapse
+"$gsa" approximate in.off v4.off --vertices 4 2> v4.err >/dev/null
+grep -q "not the 4 asked for: the collapses toward it made faces cross" v4.err && ! grep -q "allow no fewer" v4.err &&
+  pass || fail "--vertices 4: '$(cat v4.err)'"
+"$gsa" approximate in.off e03.off --max-error 0.3 2> e03.err >/dev/null
+grep -q "which --max-error did not stop, went on until faces crossed" e03.err && pass || fail "--max-error 0.3: '$(cat e03.err)'"
 # an error bound that refuses nothing gives fewer vertices than the paper's
 # mode (gsa passed its level, so that knot1 kept 989 vertices of its level-2
 # skeleton, where the paper's mode gives 533)
