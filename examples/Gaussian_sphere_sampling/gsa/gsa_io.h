@@ -47,6 +47,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -1037,6 +1038,63 @@ inline Mesh clean_mesh(const std::string& path, const std::vector<Point_3>& poin
   return mesh;
 }
 
+// Whether the faces of a soup in which no edge has more than two faces
+// cannot be oriented consistently (a Moebius strip): the two faces of an
+// edge that both run it the same way must have opposite flips, union-find
+// with parity over the faces, and one edge contradicts the others. False
+// where an edge has more faces (the soup is not manifold: that is the repair).
+inline bool is_non_orientable_manifold(const std::vector<std::vector<std::size_t>>& polygons)
+{
+  struct Side
+  {
+    std::size_t low, high, face;
+    bool forward;  // the face runs the edge from low to high
+  };
+  std::vector<Side> sides;
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(std::size_t i = 0; i < polygons[f].size(); ++i) {
+      const std::size_t a = polygons[f][i], b = polygons[f][(i + 1) % polygons[f].size()];
+      sides.push_back({(std::min)(a, b), (std::max)(a, b), f, a < b});
+    }
+  std::sort(sides.begin(), sides.end(),
+            [](const Side& x, const Side& y) { return std::tie(x.low, x.high) < std::tie(y.low, y.high); });
+  // parent[f] and the parity of f against it: whether f is flipped against its root
+  std::vector<std::size_t> parent(polygons.size());
+  std::vector<char> parity(polygons.size(), 0);
+  for(std::size_t f = 0; f < parent.size(); ++f)
+    parent[f] = f;
+  auto root = [&](std::size_t f, char& flipped) {
+    flipped = 0;
+    while(parent[f] != f) {
+      flipped ^= parity[f];
+      f = parent[f];
+    }
+    return f;
+  };
+  bool contradiction = false;
+  for(std::size_t i = 0; i < sides.size();) {
+    std::size_t j = i + 1;
+    while(j < sides.size() && sides[j].low == sides[i].low && sides[j].high == sides[i].high)
+      ++j;
+    if(j - i > 2)
+      return false;
+    if(j - i == 2) {
+      char fa, fb;
+      const std::size_t ra = root(sides[i].face, fa), rb = root(sides[i + 1].face, fb);
+      // the same way: one of the two faces is flipped against the other
+      const char opposite = sides[i].forward == sides[i + 1].forward;
+      if(ra != rb) {
+        parent[ra] = rb;
+        parity[ra] = char(fa ^ fb ^ opposite);
+      } else if(char(fa ^ fb) != opposite) {
+        contradiction = true;
+      }
+    }
+    i = j;
+  }
+  return contradiction;
+}
+
 // The mesh of the soup read from `path` through CGAL's repair, orientation
 // and conversion of a soup, with a note for each repair made: the path of a
 // soup that is not clean, whose faces may be polygons.
@@ -1061,8 +1119,11 @@ inline Mesh repaired_mesh(const std::string& path, std::vector<Point_3>& points,
   std::vector<char> reversed(polygons.size(), 0);
   Reversal_visitor visitor;
   visitor.reversed = &reversed;
+  const bool non_orientable = is_non_orientable_manifold(polygons);
   if(!PMP::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor)))
-    note("repaired: vertices duplicated to make the surface manifold");
+    note(non_orientable ? "repaired: the surface is not orientable (as a Moebius strip): vertices duplicated to cut "
+                          "it open where the orientations of its faces cannot agree, which changes its topology"
+                        : "repaired: vertices duplicated to make the surface manifold");
   if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
     throw Input_error(path + ": the faces do not form an orientable 2-manifold surface, even after repair");
 

@@ -411,6 +411,14 @@ expect 2 "too thin for distances to be measured.*run without --measure" sliver_o
 ok "$gsa" approximate sliver.off sliver_out.off --quiet
 sed 's/1e-200/1e-100/' sliver.off > thin.off
 ok "$gsa" distance thin.off thin.off --quiet
+# a Moebius strip, manifold but not orientable: cut open to orient it, and
+# said so (the note said that vertices were duplicated to make it manifold)
+awk 'BEGIN { n = 8; pi = atan2(0, -1); print "OFF"; print 2 * n, 2 * n, 0
+  for(i = 0; i < n; ++i) { t = 2 * pi * i / n
+    for(s = 1; s >= -1; s -= 2) { w = 0.3 * s; print (1 + w * cos(t / 2)) * cos(t), (1 + w * cos(t / 2)) * sin(t), w * sin(t / 2) } }
+  for(i = 0; i < n; ++i) { a = 2 * i; b = i + 1 < n ? 2 * i + 2 : 1; c = i + 1 < n ? 2 * i + 3 : 0; d = 2 * i + 1
+    print 3, a, b, c; print 3, a, c, d } }' > mobius.off
+repaired "not orientable \\(as a Moebius strip\\).*which changes its topology" mobius_out.off -- "$gsa" approximate mobius.off mobius_out.off
 # zero area everywhere: refused, not a hang (approximate wrote its output
 # and then sampled the surface forever, as did distance)
 # a polygon of zero area among other faces: split into triangles of zero
