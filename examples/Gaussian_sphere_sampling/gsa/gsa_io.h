@@ -683,6 +683,95 @@ inline bool read_plain_off(const std::string& path, const std::string& text, std
   return true;
 }
 
+// Reads `text`, an OFF file's, if it is binary OFF with three coordinates a
+// vertex and nothing else (no normals, colours or texture coordinates a
+// vertex): big-endian 32-bit counts, float coordinates, each face its size,
+// its indices and the number of its colour components (0 to 4, by
+// Geomview's specification, as CGAL's writer writes it) followed by them.
+// CGAL's reader of soups reads no colour count, so that a tetrahedron came
+// out as two faces and garbage, without a word; a file without the counts,
+// as that reader reads, is read so when the faces fit it and not the
+// specification's layout. Returns false where the file is no such binary
+// OFF (CGAL's reader reads it then); throws where its faces fit neither.
+inline bool read_binary_off(const std::string& path, const std::string& text, std::vector<Point_3>& points,
+                            std::vector<Triangle>& triangles, std::vector<std::vector<std::size_t>>& polygons)
+{
+  Text_buffer buffer(text);
+  std::istream in(&buffer);
+  CGAL::File_header_OFF header(false);
+  in >> header;
+  if(!in || !header.binary() || header.has_normals() || header.has_colors() || header.has_textures() ||
+     header.is_homogeneous() || header.n_dimensional())
+    return false;
+  const std::streamoff start = in.tellg();
+  if(start < 0)
+    return false;
+  const unsigned char* const first = reinterpret_cast<const unsigned char*>(text.data());
+  const unsigned char* const end = first + text.size();
+  const std::size_t nv = header.size_of_vertices(), nf = header.size_of_facets();
+  auto big_endian_32 = [](const unsigned char* q) {
+    return std::uint32_t(q[0]) << 24 | std::uint32_t(q[1]) << 16 | std::uint32_t(q[2]) << 8 | std::uint32_t(q[3]);
+  };
+  const unsigned char* q = first + start;
+  if(std::size_t(end - q) / 12 < nv)
+    return false;  // check_off_header() said so already
+  std::vector<Point_3> read_points;
+  read_points.reserve(nv);
+  for(std::size_t v = 0; v < nv; ++v, q += 12) {
+    float x[3];
+    for(int k = 0; k < 3; ++k) {
+      const std::uint32_t bits = big_endian_32(q + 4 * k);
+      std::memcpy(&x[k], &bits, 4);
+    }
+    read_points.emplace_back(x[0], x[1], x[2]);
+  }
+  const unsigned char* const faces_start = q;
+  // The faces in one layout, or false where they do not fit it.
+  auto read_faces = [&](bool colour_counts, Faces_read& faces, bool& whole_file) {
+    const unsigned char* r = faces_start;
+    std::vector<std::size_t> face;
+    for(std::size_t f = 0; f < nf; ++f) {
+      if(end - r < 4)
+        return false;
+      const std::uint32_t size = big_endian_32(r);
+      r += 4;
+      if(size == 0 || size > nv || std::size_t(end - r) / 4 < size)
+        return false;
+      face.resize(size);
+      for(std::uint32_t i = 0; i < size; ++i, r += 4) {
+        face[i] = big_endian_32(r);
+        if(face[i] >= nv)
+          return false;
+      }
+      if(colour_counts) {
+        if(end - r < 4)
+          return false;
+        const std::uint32_t colours = big_endian_32(r);
+        r += 4;
+        if(colours > 4 || std::size_t(end - r) / 4 < colours)
+          return false;
+        r += 4 * colours;
+      }
+      faces.add(face.data(), face.data() + face.size());
+    }
+    whole_file = r == end;
+    return true;
+  };
+  Faces_read with_counts(nf), without_counts(nf);
+  bool with_whole = false, without_whole = false;
+  const bool with = read_faces(true, with_counts, with_whole);
+  const bool without = read_faces(false, without_counts, without_whole);
+  if(!with && !without)
+    throw Input_error(path + ": its binary faces fit neither the layout of OFF's specification (each face's size, "
+                      "its indices, its number of colour components and these) nor that without colours");
+  // The specification's layout, unless only the other one fits the file whole.
+  Faces_read& faces = with && (with_whole || !without_whole) ? with_counts : without_counts;
+  points = std::move(read_points);
+  triangles = std::move(faces.triangles);
+  polygons = std::move(faces.polygons);
+  return true;
+}
+
 // Reads `text`, an OBJ file's (after check_obj_lines(), which checked its
 // indices and blanked its other lines), if it is in its plain form: lines
 // of a vertex ("v" and three or four numbers) or of a face ("f" and three
@@ -807,6 +896,8 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
   bool read = extension == ".off" ? read_plain_off(path, text, file_size, points, triangles, polygons,
                                                    faces_past_header, text_after_faces)
                                   : extension == ".obj" && read_plain_obj(text, points, triangles, polygons);
+  if(!read && extension == ".off")
+    read = read_binary_off(path, text, points, triangles, polygons);
   if(faces_past_header > 0 && note)
     note("ignored " + std::to_string(faces_past_header) + (faces_past_header == 1 ? " face" : " faces") +
          " after the ones the header declares, as OFF readers do: the header's counts are wrong");

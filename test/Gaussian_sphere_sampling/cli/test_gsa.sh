@@ -411,6 +411,19 @@ expect 2 "too thin for distances to be measured.*run without --measure" sliver_o
 ok "$gsa" approximate sliver.off sliver_out.off --quiet
 sed 's/1e-200/1e-100/' sliver.off > thin.off
 ok "$gsa" distance thin.off thin.off --quiet
+# binary OFF as its specification has it (and CGAL writes it): each face
+# ends with its number of colour components; CGAL's reader of soups read none,
+# and a tetrahedron came out as 2 faces, exit 0. Without the counts, as that
+# reader read: the same tetrahedron.
+be32() { for x in "$@"; do for shift in 24 16 8 0; do printf "\\$(printf %03o $((x >> shift & 255)))"; done; done; }
+one=1065353216  # 1.0 as a float's bits
+tet_points="0 0 0 $one 0 0 0 $one 0 0 0 $one"
+{ printf 'OFF BINARY\n'; be32 4 4 0 $tet_points 3 0 2 1 0 3 0 1 3 0 3 1 2 3 0 3 0 3 2 0; } > binary.off
+{ printf 'OFF BINARY\n'; be32 4 4 0 $tet_points 3 0 2 1 3 0 1 3 3 1 2 3 3 0 3 2; } > binary_nocounts.off
+ok "$gsa" approximate binary.off binary_out.off --quiet
+ok grep -qx "4 4 0" binary_out.off
+ok "$gsa" approximate binary_nocounts.off binary_nocounts_out.off --quiet
+ok cmp binary_out.off binary_nocounts_out.off
 # a Moebius strip, manifold but not orientable: cut open to orient it, and
 # said so (the note said that vertices were duplicated to make it manifold)
 awk 'BEGIN { n = 8; pi = atan2(0, -1); print "OFF"; print 2 * n, 2 * n, 0
