@@ -52,6 +52,7 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace gsa {
@@ -1424,6 +1425,7 @@ public:
   }
 
   const fs::path& path() const { return path_; }
+  int descriptor() const { return fd_; }
 
   // Writes what is buffered and closes the file: whether every byte went
   // out. error() then tells why not (0 if no system call failed).
@@ -1497,8 +1499,24 @@ public:
   template <typename Write>
   void stage(const std::string& path, const Write& write)
   {
-    const fs::path target(path);
+    // An output that is a symbolic link is written where the link leads, as
+    // cp and a shell's > write it (the rename replaced the link by a file);
+    // one that exists keeps its mode (a 600 file came back 644), and one that
+    // is not writable is not written, as cp does not.
+    fs::path target(path);
+    std::error_code ec;
+    if(fs::is_symlink(fs::symlink_status(target, ec))) {
+      const fs::path resolved = fs::weakly_canonical(fs::absolute(target, ec), ec);
+      if(!ec)
+        target = resolved;
+    }
+    struct stat existing;
+    const bool exists = ::stat(target.c_str(), &existing) == 0 && S_ISREG(existing.st_mode);
+    if(exists && ::access(target.c_str(), W_OK) != 0)
+      throw Output_error(path + ": cannot write the output file (" + std::strerror(errno) + ")");
     auto file = std::make_unique<Fresh_file>(target.parent_path(), path);
+    if(exists)
+      ::fchmod(file->descriptor(), existing.st_mode & 07777);
     partial_files::add(file->path().string());
     staged.push_back({file->path(), target});
     bool ok = false;

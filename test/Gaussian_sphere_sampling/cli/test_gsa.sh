@@ -424,6 +424,15 @@ ok "$gsa" approximate binary.off binary_out.off --quiet
 ok grep -qx "4 4 0" binary_out.off
 ok "$gsa" approximate binary_nocounts.off binary_nocounts_out.off --quiet
 ok cmp binary_out.off binary_nocounts_out.off
+# an output that is a symbolic link is written where it leads (the link was
+# replaced by a file), and an output that exists keeps its mode (600 came
+# back 644)
+echo old > linked_target.off; ln -sf linked_target.off link.off
+ok "$gsa" approximate in.off link.off --quiet
+[ -L link.off ] && grep -qx OFF linked_target.off && pass || fail "the output link was replaced ($(ls -l link.off))"
+echo old > private.off; chmod 600 private.off
+ok "$gsa" approximate in.off private.off --quiet
+[ "$(stat -c %a private.off)" = 600 ] && pass || fail "the output's mode became $(stat -c %a private.off)"
 # a Moebius strip, manifold but not orientable: cut open to orient it, and
 # said so (the note said that vertices were duplicated to make it manifold)
 awk 'BEGIN { n = 8; pi = atan2(0, -1); print "OFF"; print 2 * n, 2 * n, 0
