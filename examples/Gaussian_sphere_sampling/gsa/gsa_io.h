@@ -172,6 +172,12 @@ inline std::string read_text(const std::string& path, std::uintmax_t file_size)
     throw Input_error(path + ": cannot read the file (" + std::strerror(errno) + ")");
   if(text.compare(0, 3, "\xEF\xBB\xBF") == 0)
     text.erase(0, 3);
+  // Lines ended by a carriage return alone (as old Mac OS wrote them) were one
+  // line, which no reader could parse: they end with a newline instead (a
+  // binary OFF file's first line ends with a newline: its data stay as they
+  // are).
+  if(text.find('\n') == std::string::npos)
+    std::replace(text.begin(), text.end(), '\r', '\n');
   return text;
 }
 
@@ -589,8 +595,10 @@ inline bool read_plain_off(const std::string& path, const std::string& text, std
   const std::string keyword(begin, finish);
   if(keyword.compare(0, 3, "OFF") != 0 || keyword.find_first_not_of(" \t\r", 3) != std::string::npos)
     return false;
-  std::size_t counts[3];
-  if(!next_line() || !numbers(counts, 3))
+  // The counts of vertices, faces and edges; the edges' is often left out
+  // (files that CGAL's reader could not parse), and is read as none.
+  std::size_t counts[3] = {0, 0, 0};
+  if(!next_line() || !(numbers(counts, 3) || numbers(counts, 2)))
     return false;
   // As check_off_header(), on the counts as this reader reads them (CGAL's
   // header keeps 32 bits of them: 2^32 + 1 vertices passed as one, and the

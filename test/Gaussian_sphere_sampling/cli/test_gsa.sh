@@ -433,6 +433,14 @@ ok "$gsa" approximate in.off link.off --quiet
 echo old > private.off; chmod 600 private.off
 ok "$gsa" approximate in.off private.off --quiet
 [ "$(stat -c %a private.off)" = 600 ] && pass || fail "the output's mode became $(stat -c %a private.off)"
+# OFF without the count of edges, and with lines ended by a carriage return
+# alone: read (neither could be parsed)
+printf 'OFF\n4 4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > no_edges.off
+ok "$gsa" approximate no_edges.off no_edges_out.off --quiet
+ok cmp no_edges_out.off binary_out.off
+tr '\n' '\r' < no_edges.off > carriage.off
+ok "$gsa" approximate carriage.off carriage_out.off --quiet
+ok cmp carriage_out.off binary_out.off
 # a Moebius strip, manifold but not orientable: cut open to orient it, and
 # said so (the note said that vertices were duplicated to make it manifold)
 awk 'BEGIN { n = 8; pi = atan2(0, -1); print "OFF"; print 2 * n, 2 * n, 0
