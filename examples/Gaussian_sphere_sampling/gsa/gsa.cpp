@@ -491,6 +491,10 @@ int main(int argc, char** argv)
     return success;
   }
   if(command == "--version") {
+    if(argc > 2) {
+      std::cerr << "gsa: error: --version takes no argument, not '" << argv[2] << "'\n";
+      return usage_error;
+    }
     std::cout << "gsa " << GSS_VERSION << "\n";
     return success;
   }

@@ -74,7 +74,8 @@ public:
     char* end = nullptr;
     errno = 0;
     const long v = std::strtol(s.c_str(), &end, 10);
-    if(s.empty() || *end != '\0' || errno != 0 || v < lo || v > hi)
+    // (strtol() skips leading blanks: ' 5' was 5, '5 ' refused)
+    if(s.empty() || std::isspace(static_cast<unsigned char>(s[0])) || *end != '\0' || errno != 0 || v < lo || v > hi)
       throw Usage_error(flag + " takes an integer " +
                         (hi == LONG_MAX ? "of at least " + std::to_string(lo)
                                         : "from " + std::to_string(lo) + " to " + std::to_string(hi)) +

@@ -599,6 +599,10 @@ grep -q "which --max-error did not stop, went on until faces crossed" e03.err &&
 [ "$(counts loose.off)" -lt "$(counts paper2.off)" ] && pass ||
   fail "--max-error 1e9 gave $(counts loose.off) vertices, the paper's mode at level 2 $(counts paper2.off)"
 expect 1 "--vertices" o.off -- "$gsa" approximate in.off o.off --vertices 2
+# a blank before an integer is refused as one after it is (' 2' was 2); an
+# argument after --version is refused (it was ignored)
+expect 1 "^gsa: error: --level takes an integer from 0 to 8, not ' 2'$" o.off -- "$gsa" approximate in.off o.off --level ' 2'
+expect 1 "^gsa: error: --version takes no argument, not 'extra'$" - -- "$gsa" --version extra
 expect 1 "^gsa: error: --max-error takes a number greater than 0, not '-1'$" o.off -- "$gsa" approximate in.off o.off --max-error -1
 expect 1 "^gsa: error: --max-angle takes a number greater than 0 and at most 90, not '100'$" o.off -- "$gsa" approximate in.off o.off --max-angle 100
 expect 1 "^gsa: error: --vertices takes an integer of at least 3, not '0'$" o.off -- "$gsa" approximate in.off o.off --vertices 0
