@@ -101,3 +101,29 @@ TEST_CASE("gsa measures a flat output over a flat input as zero", "[gsa_measures
     CHECK(from_out.splits() <= 15 * num_faces(mesh));
   }
 }
+
+TEST_CASE("gsa refuses to measure a face too thin for double precision, and measures one just thick enough",
+          "[gsa_measures]")
+{
+  // One triangle of width 1 and height h: twice its area, squared, is h^2,
+  // no normal double below about 1.5e-154 (the measures crashed, an exact
+  // comparison of a point not finite).
+  auto sliver = [](double h) {
+    Surface_mesh m;
+    const auto a = m.add_vertex(Point_3(0, 0, 0)), b = m.add_vertex(Point_3(1, 0, 0)),
+               c = m.add_vertex(Point_3(0.5, h, 0));
+    m.add_face(a, b, c);
+    return m;
+  };
+  const Surface_mesh thin = sliver(1e-200), thick = sliver(1e-100);
+  CHECK_THROWS_AS(gsa::distances(thin, thin), gsa::Input_error);
+  CHECK_THROWS_AS(gsa::distances(thick, thin), gsa::Input_error);
+  const gsa::Distances d = gsa::distances(thick, thick);
+  CHECK(d.hausdorff_percent == 0);
+  // a face whose corners are collinear is measured as the segments it is
+  Surface_mesh flat;
+  const auto a = flat.add_vertex(Point_3(0, 0, 0)), b = flat.add_vertex(Point_3(1, 0, 0)),
+             c = flat.add_vertex(Point_3(2, 0, 0));
+  flat.add_face(a, b, c);
+  CHECK_NOTHROW(gsa::distances(flat, flat));
+}

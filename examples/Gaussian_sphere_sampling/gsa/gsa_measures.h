@@ -601,7 +601,8 @@ inline Mesh translated(const Mesh& m, const K::Vector_3& t)
 //
 // `name_a` and `name_b` name the meshes in the error of a mesh that cannot be
 // measured.
-inline Distances distances(const Mesh& a, const Mesh& b, const std::string& name_a, const std::string& name_b)
+inline Distances distances(const Mesh& a, const Mesh& b, const std::string& name_a = "the first mesh",
+                           const std::string& name_b = "the second mesh")
 {
   const K::Vector_3 shift = far_shift(a);
   const bool far = shift != K::Vector_3(0, 0, 0);
