@@ -48,6 +48,7 @@
 #include <string>
 #include <system_error>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -398,6 +399,7 @@ inline std::vector<std::pair<std::string, std::size_t>> check_obj_lines(const st
                                            "maplib", "bevel", "c_interp", "d_interp", "lod", "shadow_obj",
                                            "trace_obj", "ctech", "stech"};
   std::vector<std::pair<std::string, std::size_t>> ignored;
+  std::unordered_map<std::string, std::size_t> position;  // of each keyword in `ignored`
   // A line that ends with a backslash goes on in the next one, as OBJ has
   // it: both are made one line, in place (the face was refused, its
   // backslash read as a vertex index).
@@ -426,11 +428,11 @@ inline std::vector<std::pair<std::string, std::size_t>> check_obj_lines(const st
       std::fill(text.begin() + std::ptrdiff_t(line_start), text.begin() + std::ptrdiff_t(line_start + line.size()), ' ');
       if(std::find(std::begin(attributes), std::end(attributes), keyword) != std::end(attributes))
         continue;
-      auto known = std::find_if(ignored.begin(), ignored.end(), [&](const auto& i) { return i.first == keyword; });
-      if(known == ignored.end())
-        ignored.emplace_back(keyword, 1);
-      else
-        ++known->second;
+      // (by a hash of the keywords: a file of random bytes has as many as lines)
+      const auto known = position.emplace(keyword, ignored.size());
+      if(known.second)
+        ignored.emplace_back(keyword, 0);
+      ++ignored[known.first->second].second;
       continue;
     }
     line.erase(0, start);
@@ -887,10 +889,19 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
   if(extension == ".obj") {
     const std::vector<std::pair<std::string, std::size_t>> ignored = check_obj_lines(path, text);
     if(!ignored.empty() && note) {
+      // The first four keywords by name (a file of random bytes has
+      // thousands), the others by their count of lines.
+      const std::size_t named = ignored.size() <= 5 ? ignored.size() : 4;
+      std::size_t others = 0;
+      for(std::size_t i = named; i < ignored.size(); ++i)
+        others += ignored[i].second;
       std::string what;
-      for(std::size_t i = 0; i < ignored.size(); ++i)
-        what += (i == 0 ? "" : i + 1 == ignored.size() ? " and " : ", ") + std::to_string(ignored[i].second) +
+      for(std::size_t i = 0; i < named; ++i)
+        what += (i == 0 ? "" : i + 1 == named && others == 0 ? " and " : ", ") + std::to_string(ignored[i].second) +
                 " '" + shown(ignored[i].first) + (ignored[i].second == 1 ? "' line" : "' lines");
+      if(others > 0)
+        what += " and " + std::to_string(others) + " lines of " + std::to_string(ignored.size() - named) +
+                " other keywords";
       note("ignored " + what + ": gsa reads the vertices and faces of an OBJ file, no other element or keyword");
     }
   }

@@ -371,6 +371,10 @@ ok cmp plain.off forms.off
 # terminal escapes reached the terminal)
 printf "${tet_obj}\033]0;title\007\033[2J\n" > escape.obj
 repaired "ignored 1 '.x1b]0;title.x07.x1b\[2J' line" escape.off -- "$gsa" approximate escape.obj escape.off
+# many unknown keywords: the first four named, the others counted (a file of
+# random bytes gave a note of thousands)
+printf "${tet_obj}a 1\nb 1\nc 1\nd 1\ne 1\nf1 1\nf1 2\n" > keywords.obj
+repaired "ignored 1 'a' line, 1 'b' line, 1 'c' line, 1 'd' line and 3 lines of 2 other keywords:" keywords.off -- "$gsa" approximate keywords.obj keywords.off
 # a line that ends with a backslash goes on in the next one (a face was
 # refused, its backslash read as a vertex index)
 printf 'v 0 0 0\nv 1 0 \\\n 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 \\  \r\n 3\n' > continued.obj
