@@ -694,6 +694,76 @@ inline bool read_plain_off(const std::string& path, const std::string& text, std
   return true;
 }
 
+// Reads `text`, an OFF file's, if its first line holds "OFF" and the counts
+// after it (as one writes a whole small file on one line): its numbers are
+// read as a sequence, whatever the lines, as OFF's specification allows,
+// and must be exactly the counts, the vertices and the faces (a face's
+// colour, which a sequence cannot tell from the next face, makes it false).
+// CGAL's reader, which reads the counts from the line after "OFF", could not
+// parse such a file. Returns false where the file is not so.
+inline bool read_off_on_one_line(const std::string& text, std::vector<Point_3>& points,
+                                 std::vector<Triangle>& triangles, std::vector<std::vector<std::size_t>>& polygons)
+{
+  Content_lines lines(text);
+  if(!lines.next() || std::size_t(lines.finish - lines.begin) < 5 || std::string(lines.begin, 3) != "OFF" ||
+     (lines.begin[3] != ' ' && lines.begin[3] != '\t'))
+    return false;
+  const char* q = lines.begin + 3;
+  while(q < lines.finish && (*q == ' ' || *q == '\t'))
+    ++q;
+  if(q == lines.finish || !std::isdigit(static_cast<unsigned char>(*q)))
+    return false;  // the counts on the line after: no such file
+  const char* const end = text.data() + text.size();
+  // The next number, past blanks, line ends and comments.
+  auto next = [&](auto& x) {
+    for(;;) {
+      while(q < end && (*q == ' ' || *q == '\t' || *q == '\r' || *q == '\n'))
+        ++q;
+      if(q < end && *q == '#') {
+        while(q < end && *q != '\n')
+          ++q;
+        continue;
+      }
+      break;
+    }
+    const auto r = std::from_chars(q, end, x);
+    if(r.ec != std::errc() || r.ptr == q || (r.ptr < end && !std::isspace(static_cast<unsigned char>(*r.ptr))))
+      return false;
+    q = r.ptr;
+    return true;
+  };
+  std::size_t nv = 0, nf = 0, ne = 0;
+  if(!next(nv) || !next(nf) || !next(ne) || nv > text.size() / 6 || nf > text.size() / 2)
+    return false;
+  std::vector<Point_3> read_points;
+  read_points.reserve(nv);
+  for(std::size_t v = 0; v < nv; ++v) {
+    double x[3];
+    if(!next(x[0]) || !next(x[1]) || !next(x[2]))
+      return false;
+    read_points.emplace_back(x[0], x[1], x[2]);
+  }
+  Faces_read faces(nf);
+  std::vector<std::size_t> face;
+  for(std::size_t f = 0; f < nf; ++f) {
+    std::size_t size = 0;
+    if(!next(size) || size == 0 || size > nv)
+      return false;
+    face.resize(size);
+    for(std::size_t& i : face)
+      if(!next(i) || i >= nv)
+        return false;
+    faces.add(face.data(), face.data() + face.size());
+  }
+  double more = 0;
+  if(next(more))
+    return false;  // numbers past the faces: colours, or counts that are wrong
+  points = std::move(read_points);
+  triangles = std::move(faces.triangles);
+  polygons = std::move(faces.polygons);
+  return true;
+}
+
 // Reads `text`, an OFF file's, if it is binary OFF with three coordinates a
 // vertex and nothing else (no normals, colours or texture coordinates a
 // vertex): big-endian 32-bit counts, float coordinates, each face its size,
@@ -917,7 +987,8 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
                                                    faces_past_header, text_after_faces)
                                   : extension == ".obj" && read_plain_obj(text, points, triangles, polygons);
   if(!read && extension == ".off")
-    read = read_binary_off(path, text, points, triangles, polygons);
+    read = read_binary_off(path, text, points, triangles, polygons) ||
+           read_off_on_one_line(text, points, triangles, polygons);
   if(faces_past_header > 0 && note)
     note("ignored " + std::to_string(faces_past_header) + (faces_past_header == 1 ? " face" : " faces") +
          " after the ones the header declares, as OFF readers do: the header's counts are wrong");

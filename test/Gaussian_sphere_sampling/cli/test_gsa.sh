@@ -445,6 +445,11 @@ ok cmp no_edges_out.off binary_out.off
 tr '\n' '\r' < no_edges.off > carriage.off
 ok "$gsa" approximate carriage.off carriage_out.off --quiet
 ok cmp carriage_out.off binary_out.off
+# a whole OFF file on one line, as its specification allows: read (it could
+# not be parsed)
+tr '\n' ' ' < no_edges.off | sed 's/^OFF 4 4 /OFF 4 4 0 /' > one_line.off
+ok "$gsa" approximate one_line.off one_line_out.off --quiet
+ok cmp one_line_out.off binary_out.off
 # a Moebius strip, manifold but not orientable: cut open to orient it, and
 # said so (the note said that vertices were duplicated to make it manifold)
 awk 'BEGIN { n = 8; pi = atan2(0, -1); print "OFF"; print 2 * n, 2 * n, 0
