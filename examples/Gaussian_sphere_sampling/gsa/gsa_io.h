@@ -1020,16 +1020,12 @@ inline void read_checked_soup(const std::string& path, std::vector<Point_3>& poi
   }
   if(!read && extension == ".obj") {
     // A coordinate beyond double precision's range (1e400)
-    Text_buffer buffer(text);
-    std::istream in(&buffer);
-    std::string line;
-    for(std::size_t vertex = 0; std::getline(in, line);) {
-      const std::size_t start = line.find_first_not_of(" \t");
-      if(start == std::string::npos || line[start] != 'v' || line.size() == start + 1 ||
-         (line[start + 1] != ' ' && line[start + 1] != '\t'))
+    Content_lines lines(text);
+    for(std::size_t vertex = 0; lines.next();) {
+      if(lines.finish - lines.begin < 2 || lines.begin[0] != 'v' || (lines.begin[1] != ' ' && lines.begin[1] != '\t'))
         continue;
       ++vertex;
-      if(first_number_out_of_range(line.data() + start + 1, line.data() + line.size()))
+      if(first_number_out_of_range(lines.begin + 1, lines.finish))
         throw coordinate_too_large(path, vertex);
     }
   }
