@@ -144,12 +144,10 @@ public:
     for(std::size_t i = 0; i < count.size(); ++i)
       begin_[i + 1] = begin_[i] + count[i];
     faces_.resize(begin_.back());
-    Large_array<Index> next(begin_.begin(), begin_.end() - 1);
-    normals_.assign(count.size(), Normal_box());
     quantized_normals_.assign(m.number_of_faces(), Quantized_normal{{0, 0, 0, 0}});
+    Large_array<Index> next(begin_.begin(), begin_.end() - 1);
     for(Index f = 0; f < m.number_of_faces(); ++f)
       if(!m.face_removed[f]) {
-        const std::array<Vec3, 3> t = triangle(f);
         std::array<float, 3> n;
         if(unit_normals != nullptr) {
           n = (*unit_normals)[f];
@@ -160,12 +158,37 @@ public:
         }
         for(int k = 0; k < 3; ++k)
           quantized_normals_[f][k] = std::int8_t(std::lround(127 * (std::max)(-1.f, (std::min)(1.f, n[k]))));
-        for_each_cell(cells_of_triangle(t), [&](const Cell& c) {
-          const Index id = number(c, false);
-          faces_[next[id]++] = f;
-          normals_[id].add(n);
-        });
+        for_each_cell(cells_of_face(f), [&](const Cell& c) { faces_[next[number(c, false)]++] = f; });
       }
+    // The faces of each cell then in the order of the octants of their
+    // normals, those of an octant in the faces' order, with the box of their
+    // rounded normals (a group): a counting sort of each cell's faces.
+    group_begin_.assign(count.size() + 1, 0);
+    std::vector<Index> sorted;
+    for(std::size_t id = 0; id < count.size(); ++id) {
+      std::array<Index, 9> start{};
+      for(Index i = begin_[id]; i < begin_[id + 1]; ++i)
+        ++start[octant(faces_[i]) + 1];
+      group_begin_[id + 1] = group_begin_[id];
+      for(Index o = 0; o < 8; ++o) {
+        if(start[o + 1] > 0) {
+          groups_.push_back(Normal_group());
+          groups_.back().end = begin_[id] + start[o] + start[o + 1];
+          ++group_begin_[id + 1];
+        }
+        start[o + 1] += start[o];
+      }
+      sorted.resize(begin_[id + 1] - begin_[id]);
+      for(Index i = begin_[id]; i < begin_[id + 1]; ++i) {
+        const Index f = faces_[i];
+        sorted[start[octant(f)]++] = f;
+      }
+      std::copy(sorted.begin(), sorted.end(), faces_.begin() + begin_[id]);
+      Index i = begin_[id];
+      for(Index g = group_begin_[id]; g < group_begin_[id + 1]; ++g)
+        for(; i < groups_[g].end; ++i)
+          groups_[g].add(quantized_normals_[faces_[i]]);
+    }
   }
 
   // Calls visit(f) once for each live face f whose bounding box is within r
@@ -186,8 +209,11 @@ public:
       query.low[k] = coordinate(p[k] - r, k);
       query.high[k] = coordinate(p[k] + r, k);
     }
-    auto in_cell = [&](const Cell& c, Index id) {
-      for(Index i = begin_[id]; i < begin_[id + 1]; ++i) {
+    // The faces of a group, in a cell c (number id): with `facing`, the
+    // groups that surely face its way are passed over, as each of their faces
+    // would be (most faces of a cell face the way of a face above them).
+    auto in_group = [&](const Cell& c, Index first, Index last) {
+      for(Index i = first; i < last; ++i) {
         const Index f = faces_[i];
         if(facing != nullptr && surely_facing(f, *facing))
           continue;
@@ -206,6 +232,15 @@ public:
         }
         if(own_cell && squared <= r * r)
           visit(f);
+      }
+    };
+    auto in_cell = [&](const Cell& c, Index id) {
+      Index first = begin_[id];
+      for(Index g = group_begin_[id]; g < group_begin_[id + 1]; ++g) {
+        const Normal_group& group = groups_[g];
+        if(facing == nullptr || !group.surely_facing(*facing))
+          in_group(c, first, group.end);
+        first = group.end;
       }
     };
     const std::size_t cells = std::size_t(query.high[0] - query.low[0] + 1) *
@@ -234,7 +269,7 @@ public:
         if(!meets_ball(c))
           return;
         const Index id = cell_number(c);
-        if(id != nil && (facing == nullptr || !normals_[id].all_facing(*facing)))
+        if(id != nil)
           in_cell(c, id);
       });
       return;
@@ -246,7 +281,7 @@ public:
         for(Index i = 0; i < block_cells; ++i) {
           const Index id = cell_ids_[std::size_t(block_cells) * ids_[s] + i];
           const Cell c{{4 * b[0] + (i & 3), 4 * b[1] + ((i >> 2) & 3), 4 * b[2] + (i >> 4)}};
-          if(id != nil && (facing == nullptr || !normals_[id].all_facing(*facing)) && c[0] >= query.low[0] && c[0] <= query.high[0] && c[1] >= query.low[1] &&
+          if(id != nil && c[0] >= query.low[0] && c[0] <= query.high[0] && c[1] >= query.low[1] &&
              c[1] <= query.high[1] && c[2] >= query.low[2] && c[2] <= query.high[2] && meets_ball(c))
             in_cell(c, id);
         }
@@ -255,28 +290,6 @@ public:
 
 private:
   typedef Grid_cell Cell;
-  // The box of the unit normals of a cell's faces (zero for a degenerate
-  // face), in floats: a margin in all_facing() covers their rounding.
-  struct Normal_box
-  {
-    std::array<float, 3> low{{2, 2, 2}}, high{{-2, -2, -2}};
-    void add(const std::array<float, 3>& n)
-    {
-      for(int k = 0; k < 3; ++k) {
-        low[k] = (std::min)(low[k], n[k]);
-        high[k] = (std::max)(high[k], n[k]);
-      }
-    }
-    // Whether every normal in the box is at less than 90 degrees from d, a
-    // unit vector.
-    bool all_facing(const Vec3& d) const
-    {
-      double least = 0;
-      for(int k = 0; k < 3; ++k)
-        least += d[k] * (d[k] > 0 ? double(low[k]) : double(high[k]));
-      return least > 1e-5;
-    }
-  };
   struct Box
   {
     Cell low, high;
@@ -285,19 +298,50 @@ private:
   // bytes a face, read in place of its three points to leave out most faces
   // of a search with `facing`. Most faces of a cell face the way of a face
   // above them: on triceratops at level 1, the searches read 100 faces each
-  // and were a fifth of the call. (The normal boxes of the cells leave out
-  // none there: a cell of four edges holds faces of many directions.)
+  // and were a fifth of the call.
   typedef std::array<std::int8_t, 4> Quantized_normal;
-  // Whether face f's normal is surely at less than 90 degrees from d, a unit
-  // vector: each rounded component is within 1/254 of the float normal,
+  // Whether a rounded normal q is surely at less than 90 degrees from d, a
+  // unit vector: each rounded component is within 1/254 of the float normal,
   // which is within 1e-6 of the face's, so that the dot product of the
   // rounded normal with d is within 0.007 of the face's; a margin of 0.01
   // covers it. (A degenerate face, of zero normal, is never left out.)
-  bool surely_facing(Index f, const Vec3& d) const
+  static bool surely_facing(const Quantized_normal& q, const Vec3& d)
   {
-    const Quantized_normal& q = quantized_normals_[f];
     return d[0] * q[0] + d[1] * q[1] + d[2] * q[2] > 0.01 * 127;
   }
+  bool surely_facing(Index f, const Vec3& d) const { return surely_facing(quantized_normals_[f], d); }
+  // The octant of face f's rounded normal: the signs of its components.
+  Index octant(Index f) const
+  {
+    const Quantized_normal& q = quantized_normals_[f];
+    return Index(q[0] < 0) | Index(q[1] < 0) << 1 | Index(q[2] < 0) << 2;
+  }
+  // The faces of a cell of one octant, which end at faces_[end], and the box
+  // of their rounded normals. (A box of the normals of a whole cell, as
+  // before, left out none on triceratops at level 1: a cell of four edges
+  // holds faces of many directions.)
+  struct Normal_group
+  {
+    Quantized_normal low{{127, 127, 127, 0}}, high{{-127, -127, -127, 0}};
+    Index end = 0;
+    void add(const Quantized_normal& q)
+    {
+      for(int k = 0; k < 3; ++k) {
+        low[k] = (std::min)(low[k], q[k]);
+        high[k] = (std::max)(high[k], q[k]);
+      }
+    }
+    // Whether every rounded normal in the box surely faces the way of d (a
+    // unit vector), as Face_grid::surely_facing() tells of one: then so
+    // does each of the group's faces.
+    bool surely_facing(const Vec3& d) const
+    {
+      Quantized_normal least;
+      for(int k = 0; k < 3; ++k)
+        least[k] = d[k] > 0 ? low[k] : high[k];
+      return Face_grid::surely_facing(least, d);
+    }
+  };
   static constexpr std::uint64_t empty_key = ~std::uint64_t(0);
 
   std::array<Vec3, 3> triangle(Index f) const
@@ -421,9 +465,9 @@ private:
   std::uint64_t last_key_ = empty_key;
   Index last_block_ = nil;
   // The faces of cell i are faces_[begin_[i]] to faces_[begin_[i + 1] - 1],
-  // their normals in normals_[i].
-  Large_array<Index> begin_, faces_;
-  Large_array<Normal_box> normals_;
+  // in the groups groups_[group_begin_[i]] to groups_[group_begin_[i + 1] - 1].
+  Large_array<Index> begin_, faces_, group_begin_;
+  Large_array<Normal_group> groups_;
   Large_array<Quantized_normal> quantized_normals_;
 };
 

@@ -271,46 +271,88 @@ private:
     // choice is the same, the nearest face and the first in rank among the
     // nearest, since a face is passed over only when farther than a distance
     // reached. (On the subdivided bunny, this pass was a fifth of the paper
-    // mode's call.) nearest() returns that face of the ring of v for sample
-    // i, its rank and distance in best_rank and best_distance; a hint comes
-    // with its rank in best_rank.
-    auto nearest = [&](Index i, Index v, Index hint, Index& best_rank, double& best_distance) {
-      Index best = nil;
-      best_distance = 0;
-      const Vec3 p = sample(i);
-      if(hint != nil)
-        best_distance = distance_to_face(i, best = hint);
-      for(const Ring_face& r : rings[v]) {
-        const Index f = r.face;
-        if(f == hint)
-          continue;
-        if(best != nil) {
-          const Bounds& x = bounds[f];
-          const Vec3 d = sub3(p, x.centroid);
-          const double reach = best_distance + x.radius;
-          // the margins cover the rounding of both sides
-          if(dot3(d, d) > reach * reach * (1 + 1e-9) ||
-             std::abs(dot3(x.normal, d) + x.offset) > best_distance * (1 + 1e-9) + 1e-9 * x.radius)
-            continue;
-        }
-        const double d = distance_to_face(i, f);
-        if(best == nil || d < best_distance || (d == best_distance && r.rank < best_rank)) {
-          best = f;
-          best_rank = r.rank;
-          best_distance = d;
-        }
-      }
-      return best;
+    // mode's call.) nearest() sets `best` to that face's place in the ring
+    // (on entry, the hint's, or nil) and best_distance to its distance.
+    //
+    // The ring of a vertex is copied, each face with its bounds and corners,
+    // before its samples are searched, which then read it in place of the
+    // faces' and points' arrays; and it is read in chunks: first the bounds
+    // of a whole chunk against the best distance at its start, without a
+    // branch, into a list of the faces they leave; then those faces, measured
+    // where their bounds pass the best distance so far. Since the best
+    // distance only falls, a face passed over in either step is farther than
+    // the result, and the choice is the same as one face at a time. (On
+    // triceratops at level 1, 31 ring faces a sample of which 2.7 measured,
+    // the choice took 3.6 ms of the 6.8 ms flip pass.)
+    struct Near_face
+    {
+      Bounds bounds;
+      std::array<Vec3, 3> corners;
+      Index face, rank;
     };
-    // The output vertices apart: each writes the choices of its own samples
-    // only, in the same order whatever the schedule.
-    for_each_index<ConcurrencyTag>(m_.number_of_vertices(), [&](std::size_t v) {
-      Index hint = nil, rank = 0;
-      for(Index k = first[v]; k < first[v + 1]; ++k) {
-        const Index i = by_source[k];
-        hint = chosen[i] = nearest(i, Index(v), hint, rank, distance_[i]);
+    auto nearest = [&](Index i, const std::vector<Near_face>& ring, Index& best, double& best_distance) {
+      best_distance = 0;
+      if(ring.empty())
+        return;
+      const Vec3 p = sample(i);
+      auto distance = [&](Index j) {
+        const std::array<Vec3, 3>& t = ring[j].corners;
+        return point_triangle_distance(p, t[0], t[1], t[2]);
+      };
+      if(best == nil)
+        best = 0;
+      best_distance = distance(best);
+      // Whether face j of the ring may be nearer than `bound` (the margins
+      // cover the rounding of both sides).
+      auto may_be_nearer = [&](Index j, double bound) {
+        const Bounds& x = ring[j].bounds;
+        const Vec3 d = sub3(p, x.centroid);
+        const double reach = bound + x.radius;
+        return !(dot3(d, d) > reach * reach * (1 + 1e-9)) &
+               !(std::abs(dot3(x.normal, d) + x.offset) > bound * (1 + 1e-9) + 1e-9 * x.radius);
+      };
+      constexpr Index chunk = 32;
+      std::array<Index, chunk> left;
+      for(Index start = 0; start < ring.size(); start += chunk) {
+        const Index end = (std::min)(Index(ring.size()), start + chunk);
+        std::size_t count = 0;
+        for(Index j = start; j < end; ++j) {
+          left[count] = j;
+          count += std::size_t(may_be_nearer(j, best_distance) & (j != best));
+        }
+        for(std::size_t k = 0; k < count; ++k) {
+          const Index j = left[k];
+          if(j == best || !may_be_nearer(j, best_distance))
+            continue;
+          const double d = distance(j);
+          if(d < best_distance || (d == best_distance && ring[j].rank < ring[best].rank)) {
+            best = j;
+            best_distance = d;
+          }
+        }
       }
-    });
+    };
+    // The output vertices apart, by ranges: each writes the choices of its
+    // own samples only, in the same order whatever the schedule.
+    constexpr std::size_t range = 256;
+    for_each_index<ConcurrencyTag>((m_.number_of_vertices() + range - 1) / range, [&](std::size_t r) {
+      std::vector<Near_face> ring;
+      for(std::size_t v = r * range; v < (std::min)(std::size_t(m_.number_of_vertices()), (r + 1) * range); ++v) {
+        if(first[v] == first[v + 1])
+          continue;
+        ring.clear();
+        for(const Ring_face& x : rings[v]) {
+          const Index* c = &m_.corner_vertex[3 * x.face];
+          ring.push_back({bounds[x.face], {{P(c[0]), P(c[1]), P(c[2])}}, x.face, x.rank});
+        }
+        Index best = nil;
+        for(Index k = first[v]; k < first[v + 1]; ++k) {
+          const Index i = by_source[k];
+          nearest(i, ring, best, distance_[i]);
+          chosen[i] = best == nil ? nil : ring[best].face;
+        }
+      }
+    }, 1);
     for(Index i = 0; i < n + faces; ++i)
       if(chosen[i] != nil)
         face_points_[chosen[i]].push_back(i);
