@@ -613,6 +613,7 @@ TEST_CASE("Face grid: the faces near a point, each once", "[stages][input_surfac
     const GSS::internal::Working_mesh<Point_3> w = slab(t, input, shape.second);
     const GSS::internal::Face_grid<Point_3> grid(w);
     CGAL::Random rng(7);
+    std::size_t facing_checks = 0;  // faces that a facing search passed over
     for(int trial = 0; trial < 200; ++trial) {
       const std::array<double, 3> p{{rng.get_double(-2, 12), rng.get_double(-2, 12), rng.get_double(-2, 12)}};
       const double r = trial < 100 ? rng.get_double(0, 1.5) : rng.get_double(0, 20);
@@ -635,7 +636,40 @@ TEST_CASE("Face grid: the faces near a point, each once", "[stages][input_surfac
       INFO("t " << t << ", n " << shape.second << ", trial " << trial << ", r " << r);
       CHECK(std::adjacent_find(visited.begin(), visited.end()) == visited.end());  // each once
       CHECK(visited == expected);
+      // Facing a direction: among those, each face that points against it
+      // (its normal at more than 90 degrees), each once; the faces that
+      // point its way may be passed over.
+      std::array<double, 3> d{{rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1)}};
+      if(trial % 4 == 0)
+        d = {{0, 0, trial % 8 == 0 ? 1. : -1.}};  // the slab's sheets: half its faces against, half along
+      const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      if(!(length > 0))
+        continue;
+      for(double& x : d)
+        x /= length;
+      // (and those within 60 degrees of it are passed over: the filter works)
+      std::vector<Index> facing_visited, against, along;
+      grid.for_each_face_near(p, r, [&](Index f) { facing_visited.push_back(f); }, &d);
+      for(Index f : expected) {
+        const auto n = CGAL::cross_product(w.point[w.corner_vertex[3 * f + 1]] - w.point[w.corner_vertex[3 * f]],
+                                           w.point[w.corner_vertex[3 * f + 2]] - w.point[w.corner_vertex[3 * f]]);
+        const double dot = n.x() * d[0] + n.y() * d[1] + n.z() * d[2];
+        if(dot < 0)
+          against.push_back(f);
+        if(dot > 0.5 * std::sqrt(n.squared_length()))
+          along.push_back(f);
+      }
+      std::sort(facing_visited.begin(), facing_visited.end());
+      CHECK(std::adjacent_find(facing_visited.begin(), facing_visited.end()) == facing_visited.end());
+      CHECK(std::includes(expected.begin(), expected.end(), facing_visited.begin(), facing_visited.end()));
+      CHECK(std::includes(facing_visited.begin(), facing_visited.end(), against.begin(), against.end()));
+      std::vector<Index> along_visited;
+      std::set_intersection(along.begin(), along.end(), facing_visited.begin(), facing_visited.end(),
+                            std::back_inserter(along_visited));
+      CHECK(along_visited.empty());
+      facing_checks += along.size();
     }
+    CHECK(facing_checks > 0);
   }
 }
 
