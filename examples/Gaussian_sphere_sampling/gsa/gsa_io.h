@@ -764,16 +764,20 @@ inline bool read_off_on_one_line(const std::string& text, std::vector<Point_3>& 
   return true;
 }
 
-// Reads `text`, an OFF file's, if it is binary OFF with three coordinates a
-// vertex and nothing else (no normals, colours or texture coordinates a
-// vertex): big-endian 32-bit counts, float coordinates, each face its size,
-// its indices and the number of its colour components (0 to 4, by
-// Geomview's specification, as CGAL's writer writes it) followed by them.
-// CGAL's reader of soups reads no colour count, so that a tetrahedron came
-// out as two faces and garbage, without a word; a file without the counts,
-// as that reader reads, is read so when the faces fit it and not the
-// specification's layout. Returns false where the file is no such binary
-// OFF (CGAL's reader reads it then); throws where its faces fit neither.
+// Reads `text`, an OFF file's, if it is binary OFF of three coordinates a
+// vertex: big-endian 32-bit counts; each vertex its float coordinates, then
+// the normal (NOFF), the colour (COFF) and the texture coordinates (STOFF)
+// that the keyword announces, which are skipped; each face its size, its
+// indices and the number of its colour components (0 to 4, by Geomview's
+// specification, as CGAL's writer writes it) followed by them. A vertex's
+// colour is four floats by the specification, three as CGAL's writer writes
+// it. CGAL's reader of soups reads no colour count, so that a tetrahedron came
+// out as two faces and garbage, without a word (a binary NOFF too, and it
+// could not parse a binary COFF); a file without the counts, as that reader
+// reads, is read so when the faces fit it. Of the layouts that fit, the first
+// that fits the whole file, or else the first: the specification's before
+// CGAL's. Returns false where the file is no such binary OFF (CGAL's reader
+// reads it then); throws where its faces fit no layout.
 inline bool read_binary_off(const std::string& path, const std::string& text, std::vector<Point_3>& points,
                             std::vector<Triangle>& triangles, std::vector<std::vector<std::size_t>>& polygons)
 {
@@ -781,8 +785,7 @@ inline bool read_binary_off(const std::string& path, const std::string& text, st
   std::istream in(&buffer);
   CGAL::File_header_OFF header(false);
   in >> header;
-  if(!in || !header.binary() || header.has_normals() || header.has_colors() || header.has_textures() ||
-     header.is_homogeneous() || header.n_dimensional())
+  if(!in || !header.binary() || header.is_homogeneous() || header.n_dimensional())
     return false;
   const std::streamoff start = in.tellg();
   if(start < 0)
@@ -793,23 +796,16 @@ inline bool read_binary_off(const std::string& path, const std::string& text, st
   auto big_endian_32 = [](const unsigned char* q) {
     return std::uint32_t(q[0]) << 24 | std::uint32_t(q[1]) << 16 | std::uint32_t(q[2]) << 8 | std::uint32_t(q[3]);
   };
-  const unsigned char* q = first + start;
-  if(std::size_t(end - q) / 12 < nv)
+  const unsigned char* const vertices_start = first + start;
+  if(std::size_t(end - vertices_start) / 12 < nv)
     return false;  // check_off_header() said so already
-  std::vector<Point_3> read_points;
-  read_points.reserve(nv);
-  for(std::size_t v = 0; v < nv; ++v, q += 12) {
-    float x[3];
-    for(int k = 0; k < 3; ++k) {
-      const std::uint32_t bits = big_endian_32(q + 4 * k);
-      std::memcpy(&x[k], &bits, 4);
-    }
-    read_points.emplace_back(x[0], x[1], x[2]);
-  }
-  const unsigned char* const faces_start = q;
-  // The faces in one layout, or false where they do not fit it.
-  auto read_faces = [&](bool colour_counts, Faces_read& faces, bool& whole_file) {
-    const unsigned char* r = faces_start;
+  // The floats a vertex has after its coordinates: its normal and texture
+  // coordinates, and its colour of `colour` floats.
+  auto floats_after = [&](std::size_t colour) {
+    return (header.has_normals() ? 3 : 0) + (header.has_colors() ? colour : 0) + (header.has_textures() ? 2 : 0);
+  };
+  // The faces from r on in one layout, or false where they do not fit it.
+  auto read_faces = [&](const unsigned char* r, bool colour_counts, Faces_read& faces, bool& whole_file) {
     std::vector<std::size_t> face;
     for(std::size_t f = 0; f < nf; ++f) {
       if(end - r < 4)
@@ -838,15 +834,49 @@ inline bool read_binary_off(const std::string& path, const std::string& text, st
     whole_file = r == end;
     return true;
   };
-  Faces_read with_counts(nf), without_counts(nf);
-  bool with_whole = false, without_whole = false;
-  const bool with = read_faces(true, with_counts, with_whole);
-  const bool without = read_faces(false, without_counts, without_whole);
-  if(!with && !without)
+  // The layouts: a vertex's colour of four floats or three (only with a
+  // colour), faces with their colour counts or without.
+  struct Layout
+  {
+    std::size_t colour;
+    bool colour_counts;
+  };
+  std::vector<Layout> layouts;
+  for(std::size_t colour : {std::size_t(4), std::size_t(3)})
+    if(colour == 4 || header.has_colors())
+      for(bool counts : {true, false})
+        layouts.push_back({colour, counts});
+  std::size_t chosen = layouts.size();
+  Faces_read faces(nf);
+  for(std::size_t l = 0; l < layouts.size(); ++l) {
+    const std::size_t stride = 4 * (3 + floats_after(layouts[l].colour));
+    if(std::size_t(end - vertices_start) / stride < nv)
+      continue;
+    Faces_read read(nf);
+    bool whole = false;
+    if(!read_faces(vertices_start + nv * stride, layouts[l].colour_counts, read, whole))
+      continue;
+    if(chosen == layouts.size() || whole) {
+      chosen = l;
+      faces = std::move(read);
+    }
+    if(whole)
+      break;
+  }
+  if(chosen == layouts.size())
     throw Input_error(path + ": its binary faces fit neither the layout of OFF's specification (each face's size, "
                       "its indices, its number of colour components and these) nor that without colours");
-  // The specification's layout, unless only the other one fits the file whole.
-  Faces_read& faces = with && (with_whole || !without_whole) ? with_counts : without_counts;
+  const std::size_t stride = 4 * (3 + floats_after(layouts[chosen].colour));
+  std::vector<Point_3> read_points;
+  read_points.reserve(nv);
+  for(const unsigned char* q = vertices_start; q != vertices_start + nv * stride; q += stride) {
+    float x[3];
+    for(int k = 0; k < 3; ++k) {
+      const std::uint32_t bits = big_endian_32(q + 4 * k);
+      std::memcpy(&x[k], &bits, 4);
+    }
+    read_points.emplace_back(x[0], x[1], x[2]);
+  }
   points = std::move(read_points);
   triangles = std::move(faces.triangles);
   polygons = std::move(faces.polygons);

@@ -428,6 +428,25 @@ ok "$gsa" approximate binary.off binary_out.off --quiet
 ok grep -qx "4 4 0" binary_out.off
 ok "$gsa" approximate binary_nocounts.off binary_nocounts_out.off --quiet
 ok cmp binary_out.off binary_nocounts_out.off
+# binary OFF whose vertices carry a normal (NOFF), a colour (COFF: four
+# floats by the specification, three as CGAL writes it), both (CNOFF) or
+# texture coordinates (STOFF): the same tetrahedron (NOFF came out as 2
+# faces, exit 0; COFF and CNOFF could not be parsed)
+half=1056964608  # 0.5
+tet_with() {  # the floats after each vertex's coordinates
+  local extra=$*; set -- $tet_points
+  while [ $# -gt 0 ]; do be32 $1 $2 $3 $extra; shift 3; done
+}
+tet_faces() { be32 3 0 2 1 0 3 0 1 3 0 3 1 2 3 0 3 0 3 2 0; }
+{ printf 'NOFF BINARY\n'; be32 4 4 0; tet_with 0 0 $one; tet_faces; } > binary_noff.off
+{ printf 'COFF BINARY\n'; be32 4 4 0; tet_with $half $half $half $one; tet_faces; } > binary_coff.off
+{ printf 'COFF BINARY\n'; be32 4 4 0; tet_with $half $half $half; tet_faces; } > binary_coff3.off
+{ printf 'CNOFF BINARY\n'; be32 4 4 0; tet_with 0 0 $one $half $half $half $one; tet_faces; } > binary_cnoff.off
+{ printf 'STOFF BINARY\n'; be32 4 4 0; tet_with $half $half; tet_faces; } > binary_stoff.off
+for f in noff coff coff3 cnoff stoff; do
+  ok "$gsa" approximate binary_$f.off binary_${f}_out.off --quiet
+  ok cmp binary_out.off binary_${f}_out.off
+done
 # an output that is a symbolic link is written where it leads (the link was
 # replaced by a file), and an output that exists keeps its mode (600 came
 # back 644)
