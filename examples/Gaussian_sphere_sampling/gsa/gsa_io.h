@@ -1429,6 +1429,11 @@ inline void check_output_folder(const std::string& path)
     throw Output_error(path + ": folder '" + folder.string() + "' does not exist");
   if(fs::is_directory(path, ec))
     throw output_is_folder(path);
+  // An output that is a symbolic link is written where it leads (Outputs,
+  // below); one that leads to no file, or round in a loop, is refused, as cp
+  // refuses it (the rename replaced the link by a file).
+  if(fs::is_symlink(fs::symlink_status(path, ec)) && !fs::exists(fs::status(path, ec)))
+    throw Output_error(path + ": cannot write the output file (it is a symbolic link to a missing file, or a loop)");
 }
 
 // Refuses an output that would overwrite another file of the command (the
@@ -1596,7 +1601,12 @@ private:
 // The output files of one command. Each is first written to a file of its
 // own in the target's folder (same folder so that the rename is atomic);
 // commit() renames them all. Either every output appears or none: a failing
-// --stats must not leave a mesh that looks like a finished run.
+// --stats must not leave a mesh that looks like a finished run. An output
+// that exists and is no regular file (a device, as /dev/null, or a FIFO,
+// directly or through a symbolic link) is written into, as a shell's >
+// writes it, first in commit(): the rename replaced it by a file (as root,
+// a link to /dev/full replaced the system's /dev/full), in a temporary
+// file created in its folder, /dev.
 class Outputs
 {
 public:
@@ -1627,9 +1637,24 @@ public:
         target = resolved;
     }
     struct stat existing;
-    const bool exists = ::stat(target.c_str(), &existing) == 0 && S_ISREG(existing.st_mode);
-    if(exists && ::access(target.c_str(), W_OK) != 0)
+    const bool found = ::stat(target.c_str(), &existing) == 0;
+    const bool exists = found && S_ISREG(existing.st_mode);
+    if(found && ::access(target.c_str(), W_OK) != 0)
       throw Output_error(path + ": cannot write the output file (" + std::strerror(errno) + ")");
+    if(found && !exists && !S_ISDIR(existing.st_mode)) {
+      // (written in memory, then into the file by commit())
+      std::ostringstream os;
+      bool ok = false;
+      try {
+        ok = write(os) && bool(os);
+      } catch(const std::exception&) {
+        ok = false;
+      }
+      if(!ok)
+        throw Output_error(path + ": cannot write the output file");
+      special.push_back({target, os.str()});
+      return;
+    }
     auto file = std::make_unique<Fresh_file>(target.parent_path(), path);
     if(exists)
       ::fchmod(file->descriptor(), existing.st_mode & 07777);
@@ -1697,6 +1722,9 @@ public:
     for(const Staged& s : staged)
       if(fs::is_directory(s.target, ec))
         throw output_is_folder(s.target.string());
+    for(const Special& s : special)
+      write_into(s);
+    special.clear();
     for(std::size_t i = 0; i < staged.size(); ++i) {
       fs::rename(staged[i].temporary, staged[i].target, ec);
       if(ec) {
@@ -1715,7 +1743,37 @@ private:
   {
     fs::path temporary, target;
   };
+  struct Special
+  {
+    fs::path target;
+    std::string content;
+  };
+
+  // Writes s.content into s.target, an existing file that is no regular file.
+  static void write_into(const Special& s)
+  {
+    const int fd = ::open(s.target.c_str(), O_WRONLY | O_CLOEXEC);
+    if(fd < 0)
+      throw Output_error(s.target.string() + ": cannot write the output file (" + std::strerror(errno) + ")");
+    int error = 0;
+    for(const char* p = s.content.data(); p < s.content.data() + s.content.size();) {
+      const ssize_t n = ::write(fd, p, std::size_t(s.content.data() + s.content.size() - p));
+      if(n < 0 && errno == EINTR)
+        continue;
+      if(n <= 0) {
+        error = n < 0 ? errno : EIO;
+        break;
+      }
+      p += n;
+    }
+    if(::close(fd) != 0 && error == 0)
+      error = errno;
+    if(error != 0)
+      throw Output_error(s.target.string() + ": cannot write the output file (" + std::strerror(error) + ")");
+  }
+
   std::vector<Staged> staged;
+  std::vector<Special> special;
 };
 
 } // namespace gsa

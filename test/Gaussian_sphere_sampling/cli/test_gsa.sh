@@ -456,6 +456,22 @@ ok "$gsa" approximate in.off link.off --quiet
 echo old > private.off; chmod 600 private.off
 ok "$gsa" approximate in.off private.off --quiet
 [ "$(stat -c %a private.off)" = 600 ] && pass || fail "the output's mode became $(stat -c %a private.off)"
+# an output that exists and is no regular file (a FIFO here, as a device)
+# is written into, directly or through a link; the rename replaced it by a
+# file (as root, a link to /dev/full replaced the system's /dev/full). A link
+# that leads nowhere, or round in a loop, is refused (it was replaced).
+rm -f out_fifo.off link_fifo.off got_fifo; mkfifo out_fifo.off; ln -s out_fifo.off link_fifo.off
+for o in out_fifo.off link_fifo.off; do
+  timeout 30 cat out_fifo.off > got_fifo & reader=$!
+  ok timeout 60 "$gsa" approximate in.off $o --quiet
+  wait $reader
+  [ -p out_fifo.off ] && grep -qx OFF got_fifo && pass || fail "$o: the FIFO was replaced or not written ($(ls -l out_fifo.off))"
+done
+ln -sf missing/nothing.off dangling.off; ln -sf loop.off loop.off
+for o in dangling.off loop.off; do
+  expect 3 "symbolic link to a missing file, or a loop" - -- "$gsa" approximate in.off $o --quiet
+  [ -L $o ] && pass || fail "$o was replaced"
+done
 # OFF without the count of edges, and with lines ended by a carriage return
 # alone: read (neither could be parsed)
 printf 'OFF\n4 4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > no_edges.off
