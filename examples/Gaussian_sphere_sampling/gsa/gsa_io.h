@@ -366,6 +366,12 @@ inline void check_ply_counts(const std::string& path, std::uintmax_t file_size)
                       ", more than the rest of the file can hold");
   if(c.what == Ply_check::missing_coordinate)
     throw Input_error(path + ": its vertices have no property " + c.axis + " (a vertex needs x, y and z)");
+  if(c.what == Ply_check::integer_coordinate)
+    throw Input_error(path + ": its vertices' " + c.axis + " is of type " + shown(c.type) +
+                      ": gsa reads PLY coordinates of type float or double only");
+  if(c.what == Ply_check::narrow_indices)
+    throw Input_error(path + ": its faces' vertex indices are of type " + shown(c.type) +
+                      ": gsa reads PLY vertex indices of 32 bits only (int or uint)");
   if(c.what == Ply_check::long_line)
     throw Input_error(path + ": the line of " + shown(c.element) + " " + std::to_string(c.record) +
                       " holds more values than the header's properties of " + shown(c.element) + " (the header declares " +

@@ -33,6 +33,7 @@ struct Ply_property
   std::size_t size = 0;        // bytes of a scalar, or of a list's items
   std::size_t count_size = 0;  // bytes of a list's length; 0 for a scalar
   bool coordinate = false;     // x, y or z of a vertex
+  std::string type;            // of a scalar, or of a list's items
 };
 
 struct Ply_element
@@ -185,7 +186,13 @@ private:
 // What check_ply_structure() found.
 struct Ply_check
 {
-  enum What { fine, too_many_records, list_too_long, non_finite, missing_coordinate, ends_early, long_line } what = fine;
+  enum What {
+    fine, too_many_records, list_too_long, non_finite, missing_coordinate, ends_early, long_line,
+    integer_coordinate,  // a coordinate of an integer type, on which CGAL's reader crashes
+    narrow_indices       // faces' indices of a type other than 32 bits, which CGAL's reader cannot parse
+  } what = fine;
+  std::string type;               // the coordinate's type, or the indices'
+
   std::string element;            // the element declared too large, or the list's
   std::uintmax_t count = 0;       // its count, or the list's length
   std::uintmax_t record = 0;      // the record of the list, or of the coordinate
@@ -247,11 +254,13 @@ inline Ply_check check_ply_structure(const std::string& path, std::uintmax_t fil
         words >> count_type >> item_type;
         p.count_size = ply_type_size(count_type);
         p.size = ply_type_size(item_type);
+        p.type = item_type;
         if(p.count_size == 0)
           return check;
         words >> p.name;
       } else {
         p.size = ply_type_size(type);
+        p.type = type;
         words >> p.name;
         p.coordinate = elements.back().name == "vertex" && (p.name == "x" || p.name == "y" || p.name == "z");
       }
@@ -274,6 +283,24 @@ inline Ply_check check_ply_structure(const std::string& path, std::uintmax_t fil
       check.vertices = e.count;
     if(e.name == "face")
       check.faces = e.count;
+    // CGAL's reader of soups reads coordinates of floats or doubles (of
+    // another type, it dereferenced a null pointer: SIGSEGV), and faces'
+    // indices of 32 bits
+    for(const Ply_property& p : e.properties) {
+      const bool real = p.type == "float" || p.type == "float32" || p.type == "double" || p.type == "float64";
+      if(p.coordinate && !real) {
+        check.what = Ply_check::integer_coordinate;
+        check.axis = p.name;
+        check.type = p.type;
+        return check;
+      }
+      if(e.name == "face" && p.count_size > 0 && (p.name == "vertex_indices" || p.name == "vertex_index") &&
+         p.size != 4) {
+        check.what = Ply_check::narrow_indices;
+        check.type = p.type;
+        return check;
+      }
+    }
     // CGAL's reader took a vertex without z for one at z = 0
     if(e.name == "vertex" && e.count > 0)
       for(const char* axis : {"x", "y", "z"})

@@ -456,6 +456,22 @@ ok "$gsa" approximate in.off link.off --quiet
 echo old > private.off; chmod 600 private.off
 ok "$gsa" approximate in.off private.off --quiet
 [ "$(stat -c %a private.off)" = 600 ] && pass || fail "the output's mode became $(stat -c %a private.off)"
+# PLY of integer coordinates, on which CGAL's reader crashed (SIGSEGV), and of
+# faces' indices narrower than 32 bits, which it could not parse: refused,
+# with the type said; mixed float and double coordinates read
+tet_ply() {  # the type of the coordinates, of the indices
+  printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty %s x\nproperty %s y\nproperty %s z\n' $1 $1 $1
+  printf 'element face 4\nproperty list uchar %s vertex_indices\nend_header\n' $2
+  printf '0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n'
+}
+tet_ply int int > int_coordinates.ply; tet_ply uchar int > uchar_coordinates.ply; tet_ply float ushort > short_indices.ply
+expect 2 "x is of type int: gsa reads PLY coordinates of type float or double only" o.off -- "$gsa" approximate int_coordinates.ply o.off
+expect 2 "x is of type uchar" o.off -- "$gsa" approximate uchar_coordinates.ply o.off
+expect 2 "indices are of type ushort: gsa reads PLY vertex indices of 32 bits only" o.off -- "$gsa" approximate short_indices.ply o.off
+expect 2 "x is of type int" - -- "$gsa" distance int_coordinates.ply in.off
+tet_ply double uint > double_coordinates.ply
+ok "$gsa" approximate double_coordinates.ply double_out.off --quiet
+ok cmp double_out.off binary_out.off
 # an output that exists and is no regular file (a FIFO here, as a device)
 # is written into, directly or through a link; the rename replaced it by a
 # file (as root, a link to /dev/full replaced the system's /dev/full). A link
