@@ -472,6 +472,14 @@ expect 2 "x is of type int" - -- "$gsa" distance int_coordinates.ply in.off
 tet_ply double uint > double_coordinates.ply
 ok "$gsa" approximate double_coordinates.ply double_out.off --quiet
 ok cmp double_out.off binary_out.off
+# a flat fan of 2000 triangles around one vertex, to 3 vertices: the centre,
+# which no collapse may remove while it has more than 128 faces, was refused
+# each of its targets after each collapse near it (cubic: 12.9 s at 1000
+# faces, more than 2 minutes at 5000); now it waits for its faces to be few
+awk 'BEGIN { n = 2000; pi = atan2(0, -1); print "OFF"; print n + 1, n, 0; print 0, 0, 0
+  for(i = 0; i < n; ++i) print cos(2 * pi * i / n), sin(2 * pi * i / n), 0
+  for(i = 0; i < n; ++i) print 3, 0, i + 1, (i + 1) % n + 1 }' > fan.off
+ok timeout 30 "$gsa" approximate fan.off fan_out.off --vertices 3 --quiet
 # an output that exists and is no regular file (a FIFO here, as a device)
 # is written into, directly or through a link; the rename replaced it by a
 # file (as root, a link to /dev/full replaced the system's /dev/full). A link

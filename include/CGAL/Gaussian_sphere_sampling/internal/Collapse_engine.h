@@ -361,6 +361,19 @@ public:
     }
   }
 
+  // Whether a collapse may remove v, the live vertex v: whether it has at
+  // most Collapse_bounds::max_faces_around_removed_vertex faces, without
+  // which try_collapse() refuses every target. An ordering that tries the
+  // targets one after the other asks it first: the centre of a fan of 1000
+  // faces, refused each of its 1000 targets after each collapse near it,
+  // took the error-driven mode 12.9 s (cubic in the faces of the fan).
+  bool may_remove(Index v) const
+  {
+    std::size_t faces = 0;
+    m_.for_each_corner_around(v, [&](Index) { ++faces; });
+    return faces <= max_ring_;
+  }
+
   // Collapses v into u if both predicates allow it.
   bool try_collapse(Index v, Index u)
   {

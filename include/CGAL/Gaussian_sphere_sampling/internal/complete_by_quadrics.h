@@ -309,7 +309,7 @@ Completion_statistics collapse_by_quadrics(Collapse_engine<Point>& engine, Large
   // v at its best target, or out of the heap if it has none.
   auto update = [&](Index v) {
     State& s = state[v];
-    if(s.locked || m.vertex_corner[v] == nil) {
+    if(s.locked || m.vertex_corner[v] == nil || !engine.may_remove(v)) {
       heap.remove(v);
       return;
     }

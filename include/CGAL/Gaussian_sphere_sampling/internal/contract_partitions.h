@@ -198,6 +198,10 @@ Contraction_statistics contract_partitions(Collapse_engine<Point>& engine, const
   for(int pass = 0; pass < 2 && !kept.empty(); ++pass) {
     std::vector<Index> still_kept;
     for(Index v : kept) {
+      if(!engine.may_remove(v)) {
+        still_kept.push_back(v);
+        continue;
+      }
       targets.clear();
       m.for_each_neighbor(v, [&](Index u, Index c) {
         if(is_allowed_direction(g, on_chain, v, c))
