@@ -61,7 +61,8 @@ const char* approximate_help =
   "gsa approximate INPUT OUTPUT [options]\n"
   "  Approximates INPUT (paper, Algorithm 1); the output's vertices are input vertices.\n"
   "  --level L        Gauss sphere subdivision level, 0..8 (default 2)\n"
-  "  --max-angle DEG  instead of --level: the coarsest level whose epsilon is at most DEG (0 < DEG <= 90)\n"
+  "  --max-angle DEG  instead of --level: the coarsest level whose epsilon is at most DEG, within\n"
+  "                   1e-9 degrees (0 < DEG <= 90)\n"
   "  --iterations N   at most N iterations, 1..1000 (default: the library's cap, 100; it stops\n"
   "                   earlier when the vertex set converges, and says so when the cap stops it)\n"
   "  --min-removed F  the vertex set has converged after an iteration that removes fewer than\n"
@@ -78,7 +79,8 @@ const char* approximate_help =
   "  --max-error D    the error-driven mode, up to an error D in the mesh's units (the root mean\n"
   "                   square distance to the planes of the merged input faces; not a Hausdorff bound),\n"
   "                   the skeleton as with --vertices; without --level, released where the bound\n"
-  "                   refuses no collapse\n"
+  "                   refuses no collapse. With either, --iterations, --min-removed and\n"
+  "                   --merge-single-faces act on the skeleton's iterations\n"
   "  --no-flip        no error-reducing edge flips after the triangulation (on by default)\n"
   "  --merge-single-faces  merges one-face partitions into their closest neighbour (a rule the\n"
   "                   paper does not have; brings the counts of its Figure 8 within 1.3 times)\n"
@@ -200,9 +202,11 @@ int approximate(const Arguments& args)
   const std::size_t used_level = max_angle > 0 ? GSS::internal::approximation_level<K>(
                                                    CGAL::parameters::max_normal_deviation(max_angle))
                                                : level;
-  if(max_angle > 0 && GSS::Gauss_sphere<K>::epsilon(used_level) > max_angle)
-    std::cerr << "gsa: notice: no level's epsilon is at most " << max_angle << " degrees: level " << used_level
-              << ", the finest, is used (epsilon " << GSS::Gauss_sphere<K>::epsilon(used_level) << " degrees)\n";
+  // (within 1e-9 degrees, as the library chooses; the digits that tell them apart)
+  if(max_angle > 0 && GSS::Gauss_sphere<K>::epsilon(used_level) > max_angle + 1e-9)
+    std::cerr << std::setprecision(12) << "gsa: notice: no level's epsilon is at most " << max_angle
+              << " degrees: level " << used_level << ", the finest, is used (epsilon "
+              << GSS::Gauss_sphere<K>::epsilon(used_level) << " degrees)\n" << std::setprecision(6);
   const auto np = CGAL::parameters::gauss_sphere_level(used_level).random_seed(seed).visitor(visitor)
                     .min_removed_fraction(min_removed)
                     .merge_single_face_partitions(args.has("--merge-single-faces"))
@@ -227,7 +231,13 @@ int approximate(const Arguments& args)
   const bool error_driven = target > 0 || args.has("--max-error");
   const bool given_level = args.has("--level") || args.has("--max-angle");
   if(error_driven) {
-    const auto base = CGAL::parameters::random_seed(seed).visitor(visitor).flip_edges(!args.has("--no-flip"));
+    // (--iterations, --min-removed and --merge-single-faces act on the
+    // skeleton's iterations, at most 8; they were dropped, without a word)
+    const auto base = CGAL::parameters::random_seed(seed).visitor(visitor).flip_edges(!args.has("--no-flip"))
+                        .min_removed_fraction(min_removed)
+                        .merge_single_face_partitions(args.has("--merge-single-faces"))
+                        .number_of_iterations(args.has("--iterations") ? iterations
+                                                                       : GSS::internal::default_max_iterations);
     if(target > 0 && args.has("--max-error"))
       given_level ? run(base.gauss_sphere_level(used_level).target_number_of_vertices(target).max_error(max_error))
                   : run(base.target_number_of_vertices(target).max_error(max_error));
@@ -245,6 +255,9 @@ int approximate(const Arguments& args)
   }
   if(!valid)
     throw std::runtime_error("the approximation is not a valid 2-manifold surface");
+  // The level the library used: in the error-driven mode without --level,
+  // the skeleton's, chosen from the target (gsa said 2, the default).
+  const std::size_t run_level = reports.empty() ? used_level : reports.back().level;
   const bool converged = !reports.empty() && reports.back().converged;
   if(target >= num_vertices(mesh))
     std::cerr << "gsa: notice: --vertices " << target << " is not below the input's " << num_vertices(mesh)
@@ -294,7 +307,7 @@ int approximate(const Arguments& args)
   if(!patches_path.empty()) {
     Mesh patches = out;
     auto is_feature = patches.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
-    GSS::detect_feature_edges(patches, is_feature, CGAL::parameters::gauss_sphere_level(used_level).random_seed(seed));
+    GSS::detect_feature_edges(patches, is_feature, CGAL::parameters::gauss_sphere_level(run_level).random_seed(seed));
     color_partitions(patches, is_feature);
     patches.remove_property_map(is_feature);
     outputs.mesh(patches_path, patches);
@@ -315,17 +328,18 @@ int approximate(const Arguments& args)
     measuring.stop();
   }
 
-  const double epsilon = GSS::Gauss_sphere<K>::epsilon(used_level);
+  const double epsilon = GSS::Gauss_sphere<K>::epsilon(run_level);
   if(!stats_path.empty()) {
     std::ostringstream json;
     double classification = 0, cleanup = 0, triangulation = 0, repair = 0;
     json << "{\n  \"input\": {\"vertices\": " << num_vertices(mesh) << ", \"faces\": " << num_faces(mesh) << "},\n"
          << "  \"output\": {\"vertices\": " << num_vertices(out) << ", \"faces\": " << num_faces(out) << "},\n"
-         << "  \"level\": " << used_level << ",\n  \"epsilon_degrees\": " << std::setprecision(17) << epsilon << ",\n"
+         << "  \"level\": " << run_level << ",\n  \"epsilon_degrees\": " << std::setprecision(17) << epsilon << ",\n"
          << "  \"seed\": " << seed << ",\n  \"converged\": " << (converged ? "true" : "false") << ",\n";
     if(error_driven && !reports.empty())
       json << "  \"target_reached\": " << (reports.back().target_reached ? "true" : "false")
-           << ",\n  \"skeleton_released\": " << (reports.back().skeleton_released ? "true" : "false") << ",\n";
+           << ",\n  \"skeleton_released\": " << (reports.back().skeleton_released ? "true" : "false")
+           << ",\n  \"skeleton_iterations\": " << reports.back().skeleton_iterations << ",\n";
     json << "  \"iterations\": [";
     for(std::size_t i = 0; i < reports.size(); ++i) {
       const auto& r = reports[i];
@@ -360,9 +374,13 @@ int approximate(const Arguments& args)
 
   std::cout << "input:      " << input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n"
             << "output:     " << output << ": " << num_vertices(out) << " vertices, " << num_faces(out) << " faces\n"
-            << "level:      " << used_level << " (epsilon " << std::setprecision(4) << epsilon << " degrees), seed "
-            << seed << "\n"
-            << "iterations: " << reports.size() << "\n";
+            << "level:      " << run_level << " (epsilon " << std::setprecision(4) << epsilon << " degrees), seed "
+            << seed << (error_driven ? ", of the skeleton" : "") << "\n";
+  if(error_driven)
+    std::cout << "iterations: " << (reports.empty() ? 0 : reports.back().skeleton_iterations)
+              << " (of the paper's mode, for the skeleton), then the quadric collapses\n";
+  else
+    std::cout << "iterations: " << reports.size() << "\n";
   if(measure)
     std::cout << "Hausdorff:  " << d.hausdorff_percent << " % of the diagonal (mean " << d.mean_percent << " %)"
               << within(d) << "\n";

@@ -78,6 +78,11 @@ struct Approximation_iteration
                                   ///< target with the skeleton kept (with `max_error` alone: refused none
                                   ///< for its error), so that they were redone with no vertex locked (see
                                   ///< `target_number_of_vertices` and `max_error`)
+  std::size_t level = 0;          ///< the level of the Gauss sphere; in the error-driven mode, the level
+                                  ///< whose vertices are the skeleton (without `gauss_sphere_level`, the
+                                  ///< one chosen from the target)
+  std::size_t skeleton_iterations = 0; ///< in the error-driven mode: the iterations of the paper's mode, over
+                                       ///< the levels tried, that chose the skeleton (0 in the paper's mode)
 };
 
 /*!
@@ -118,8 +123,10 @@ std::size_t approximation_level(const NamedParameters& np)
     const double degrees = get_parameter(np, internal_np::max_normal_deviation);
     if(!(degrees > 0))
       throw std::invalid_argument("max_normal_deviation must be a positive angle in degrees");
+    // (within 1e-9 degrees: the epsilons are measured on the triangulation,
+    // level 1's as 60.000000000000007, which skipped it for 60)
     for(std::size_t level = 0; level < Gauss_sphere<GeomTraits>::max_level; ++level)
-      if(Gauss_sphere<GeomTraits>::epsilon(level) <= degrees)
+      if(Gauss_sphere<GeomTraits>::epsilon(level) <= degrees + 1e-9)
         return level;
     return Gauss_sphere<GeomTraits>::max_level;
   } else {
@@ -267,7 +274,8 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
                                          s.anchors.boundary_corners + s.anchors.promoted + s.contraction.unreached,
                                          s.contraction.kept_for_validity, c.repair_rounds, timer.time(), 0,
                                          seconds_skeleton, c.seconds_collapses, c.seconds_repair, s.partitions,
-                                         true, true, c.target_reached, c.skeleton_released};
+                                         true, true, c.target_reached, c.skeleton_released, skeleton.level,
+                                         skeleton.iterations};
     visitor(report);
     if(verbose > 0)
       std::cerr << "error-driven: skeleton of " << skeleton.vertices << " vertices (level " << skeleton.level << ", "
@@ -300,7 +308,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
                                          s.anchors.boundary_corners + s.anchors.promoted + s.contraction.unreached,
                                          s.contraction.kept_for_validity, s.repair_rounds, timer.time(),
                                          s.seconds_classification, s.seconds_cleanup, s.seconds_triangulation,
-                                         s.seconds_repair, s.partitions, last, converged, true};
+                                         s.seconds_repair, s.partitions, last, converged, true, false, level};
     visitor(report);
     if(verbose > 0)
       std::cerr << "iteration " << i << ": " << report.vertices << " vertices, " << report.faces << " faces, "
@@ -420,7 +428,7 @@ among the ones listed below
     \cgalParamDescription{instead of the level, the largest angle in degrees
                           between two normals of one Gauss triangle: the
                           coarsest level whose \f$ \epsilon \f$ is at most this
-                          angle is used (level 8 when none is)}
+                          angle (within \f$ 10^{-9} \f$ degrees) is used (level 8 when none is)}
     \cgalParamType{`double`, positive}
     \cgalParamDefault{unused: the level is `gauss_sphere_level`}
   \cgalParamNEnd

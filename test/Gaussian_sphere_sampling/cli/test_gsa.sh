@@ -472,6 +472,19 @@ expect 2 "x is of type int" - -- "$gsa" distance int_coordinates.ply in.off
 tet_ply double uint > double_coordinates.ply
 ok "$gsa" approximate double_coordinates.ply double_out.off --quiet
 ok cmp double_out.off binary_out.off
+# the error-driven mode without --level reports the skeleton's level, chosen
+# from the target (coarser than 2: fandisk's level-2 skeleton has more than
+# 50 / 4 vertices), in its output and its --stats (gsa said 2, the default);
+# and --iterations, --min-removed and --merge-single-faces act on the
+# skeleton (they were dropped: the same output)
+out=$("$gsa" approximate "$data/fandisk.off" ed50.off --vertices 50 --stats ed50.json --quiet)
+level=$(sed -n 's/^level: *\([0-9]*\) .*of the skeleton$/\1/p' <<<"$out")
+[ -n "$level" ] && [ "$level" -lt 2 ] && grep -q "\"level\": $level," ed50.json && pass || fail "error-driven level: '$out'"
+grep -qE '^iterations: [1-9][0-9]* \(of the paper.s mode, for the skeleton\)' <<<"$out" && pass || fail "error-driven iterations: '$out'"
+for option in "--iterations 1" "--min-removed 0.5" "--merge-single-faces"; do
+  ok "$gsa" approximate "$data/fandisk.off" ed50_option.off --vertices 50 $option --quiet
+  cmp -s ed50.off ed50_option.off && fail "--vertices 50 $option: the same output as without it" || pass
+done
 # a flat fan of 2000 triangles around one vertex, to 3 vertices: the centre,
 # which no collapse may remove while it has more than 128 faces, was refused
 # each of its targets after each collapse near it (cubic: 12.9 s at 1000
@@ -682,6 +695,13 @@ grep -q "refused no collapse" <<<"$err" && ! grep -q "above 0 vertices" <<<"$err
 expect 1 "^gsa: error: --max-angle takes a number greater than 0 and at most 90, not '0x10'$" o.off -- "$gsa" approximate in.off o.off --max-angle 0x10
 expect 1 "unknown option -q" o.off -- "$gsa" approximate in.off o.off -q
 # an angle finer than the finest level's epsilon: said, not silently level 8
+# --max-angle 60 is level 1's epsilon, as the table gives it (measured
+# 60.000000000000007, it chose level 2), and 90 level 0's
+for angle_level in "60 1" "90 0" "59.999 2"; do
+  set -- $angle_level
+  out=$("$gsa" approximate in.off angle.off --max-angle $1 --quiet --iterations 1)
+  grep -q "^level: *$2 " <<<"$out" && pass || fail "--max-angle $1: '$out', expected level $2"
+done
 err=$("$gsa" approximate in.off fine.off --max-angle 0.01 --quiet --iterations 1 2>&1 >/dev/null); rc=$?
 [ "$rc" -eq 0 ] && grep -q "no level's epsilon is at most 0.01 degrees: level 8" <<<"$err" && pass || fail "--max-angle 0.01: exit $rc, '$err'"
 
