@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ int main(int argc, char** argv)
   std::size_t level = 2;
   unsigned int seed = 0;
   try {
+    for(int i = 2; i < argc; ++i)  // (std::stoul takes "-1" for the largest number)
+      if(argv[i][0] == '-')
+        throw std::invalid_argument(argv[i]);
     if(argc > 2) level = std::stoul(argv[2]);
     if(argc > 3) seed = unsigned(std::stoul(argv[3]));
   } catch(const std::exception&) {

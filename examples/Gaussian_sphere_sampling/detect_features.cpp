@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -32,6 +33,9 @@ int main(int argc, char** argv)
   std::size_t level = 2;
   unsigned int seed = 0;
   try {
+    for(int i = 2; i < argc; ++i)  // (std::stoul takes "-1" for the largest number)
+      if(argv[i][0] == '-')
+        throw std::invalid_argument(argv[i]);
     if(argc > 2) level = std::stoul(argv[2]);
     if(argc > 3) seed = unsigned(std::stoul(argv[3]));
   } catch(const std::exception&) {

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -26,6 +27,9 @@ int main(int argc, char** argv)
   const std::string path = argc > 1 ? argv[1] : std::string(GSS_DATA_DIR) + "/triceratops.off";
   std::size_t level = 3, orientations = 100;
   try {
+    for(int i = 2; i < argc; ++i)  // (std::stoul takes "-1" for the largest number)
+      if(argv[i][0] == '-')
+        throw std::invalid_argument(argv[i]);
     if(argc > 2) level = std::stoul(argv[2]);
     if(argc > 3) orientations = std::stoul(argv[3]);
   } catch(const std::exception&) {

@@ -103,6 +103,10 @@ example="$(dirname "$gsa")/approximate_surface_mesh"
 lib=$("$example" "$data/fandisk.off" 4 0 | sed -n 's/^iterations: \([0-9]*\).*/\1/p')
 ours=$("$gsa" approximate in.off it.off --level 4 --quiet | sed -n 's/^iterations: \([0-9]*\)$/\1/p')
 [ -n "$lib" ] && [ "$lib" = "$ours" ] && pass || fail "gsa did $ours iterations, the library $lib"
+# the examples refuse a negative level or seed (std::stoul took -1 for the
+# largest number: "level 18446744073709551615 exceeds 8")
+expect 1 "level and seed must be non-negative integers" - -- "$example" "$data/fandisk.off" -1
+expect 1 "level and seed must be non-negative integers" - -- "$example" "$data/fandisk.off" 2 -3
 
 # --- orientation: one reversed face does not turn the output inside out
 # volume FILE: signed volume of an OFF triangle mesh
