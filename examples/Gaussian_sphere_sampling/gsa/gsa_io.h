@@ -1544,6 +1544,21 @@ inline bool add(const std::string& path)
 }
 } // namespace partial_files
 
+// Writes the n bytes from p to the file of descriptor fd: 0, or the error
+// that stopped it (EIO where write() wrote nothing and said no error).
+inline int write_all(int fd, const char* p, std::size_t n)
+{
+  for(const char* const end = p + n; p < end;) {
+    const ssize_t written = ::write(fd, p, std::size_t(end - p));
+    if(written < 0 && errno == EINTR)
+      continue;
+    if(written <= 0)
+      return written < 0 ? errno : EIO;
+    p += written;
+  }
+  return 0;
+}
+
 // A file that this run made, and a stream buffer that writes to it. It is
 // created with O_EXCL under a random name, so that it is never a file that
 // was there, nor one behind a symbolic link planted at a name known in
@@ -1614,17 +1629,9 @@ protected:
 private:
   bool flush_buffer()
   {
-    for(const char* p = pbase(); p < pptr();) {
-      const ssize_t n = ::write(fd_, p, std::size_t(pptr() - p));
-      if(n < 0 && errno == EINTR)
-        continue;
-      if(n <= 0) {
-        error_ = n < 0 ? errno : EIO;
-        setp(buffer_, buffer_ + sizeof buffer_);
-        return false;
-      }
-      p += n;
-    }
+    const int error = write_all(fd_, pbase(), std::size_t(pptr() - pbase()));
+    if(error != 0)
+      error_ = error;
     setp(buffer_, buffer_ + sizeof buffer_);
     return error_ == 0;
   }
@@ -1689,7 +1696,7 @@ public:
       }
       if(!ok)
         throw Output_error(path + ": cannot write the output file");
-      special.push_back({target, os.str()});
+      special.push_back({path, target, os.str()});
       return;
     }
     std::unique_ptr<Fresh_file> file;
@@ -1787,7 +1794,8 @@ private:
   };
   struct Special
   {
-    fs::path target;
+    std::string path;  // as the user named it
+    fs::path target;   // where it leads
     std::string content;
   };
 
@@ -1796,22 +1804,12 @@ private:
   {
     const int fd = ::open(s.target.c_str(), O_WRONLY | O_CLOEXEC);
     if(fd < 0)
-      throw Output_error(s.target.string() + ": cannot write the output file (" + std::strerror(errno) + ")");
-    int error = 0;
-    for(const char* p = s.content.data(); p < s.content.data() + s.content.size();) {
-      const ssize_t n = ::write(fd, p, std::size_t(s.content.data() + s.content.size() - p));
-      if(n < 0 && errno == EINTR)
-        continue;
-      if(n <= 0) {
-        error = n < 0 ? errno : EIO;
-        break;
-      }
-      p += n;
-    }
+      throw Output_error(s.path + ": cannot write the output file (" + std::strerror(errno) + ")");
+    int error = write_all(fd, s.content.data(), s.content.size());
     if(::close(fd) != 0 && error == 0)
       error = errno;
     if(error != 0)
-      throw Output_error(s.target.string() + ": cannot write the output file (" + std::strerror(error) + ")");
+      throw Output_error(s.path + ": cannot write the output file (" + std::strerror(error) + ")");
   }
 
   std::vector<Staged> staged;
