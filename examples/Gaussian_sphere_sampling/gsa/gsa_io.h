@@ -616,12 +616,20 @@ inline bool read_plain_off(const std::string& path, const std::string& text, std
   const std::uintmax_t body = std::uintmax_t(end - lines.rest);
   if(counts[0] > body / 6 || counts[1] > body / 2 || 6 * counts[0] + 2 * counts[1] > body)
     throw header_too_large(path, counts[0], counts[1], file_size);
+  // The file ends within what its header declares: said so (CGAL's reader,
+  // which cannot read it either, said only that it could not parse it).
+  auto ends_within = [&](const char* what, std::size_t i, std::size_t count) {
+    return Input_error(path + ": the file ends within " + what + " " + std::to_string(i) + " of the " +
+                       std::to_string(count) + " that the header declares (the header declares " +
+                       std::to_string(counts[0]) + " vertices and " + std::to_string(counts[1]) +
+                       " faces, more than the file holds)");
+  };
   std::vector<Point_3> read_points;
   read_points.reserve(counts[0]);
   for(std::size_t v = 0; v < counts[0]; ++v) {
     double x[3];
     if(!next_line())
-      return false;
+      throw ends_within("vertex", v, counts[0]);
     if(!numbers(x, 3)) {
       // A number beyond double precision's range (1e400), which CGAL's
       // reader could not parse either.
@@ -636,7 +644,7 @@ inline bool read_plain_off(const std::string& path, const std::string& text, std
   for(std::size_t f = 0; f < counts[1]; ++f) {
     std::size_t size = 0;
     if(!next_line())
-      return false;
+      throw ends_within("face", f, counts[1]);
     const auto r = std::from_chars(begin, finish, size);
     // A face whose size the rest of the file cannot hold is refused here:
     // CGAL's reader, which reads faces over several lines, would first
@@ -659,6 +667,9 @@ inline bool read_plain_off(const std::string& path, const std::string& text, std
         const std::string token(q, std::find_if(q, finish, [](char c) { return c == ' ' || c == '\t' || c == '\r'; }));
         if(x.ec == std::errc::result_out_of_range)
           throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " + shown(token) + ", beyond any vertex");
+        if(q < finish && *q == '-')
+          throw Input_error(path + ": face " + std::to_string(f) + " uses vertex " + shown(token) +
+                            ", a negative index (OFF numbers its vertices from 0)");
         if(x.ec != std::errc() || x.ptr == q)
           break;
         // (0x2 was read as 0)

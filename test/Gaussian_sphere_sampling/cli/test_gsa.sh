@@ -460,6 +460,12 @@ ok "$gsa" approximate in.off link.off --quiet
 echo old > private.off; chmod 600 private.off
 ok "$gsa" approximate in.off private.off --quiet
 [ "$(stat -c %a private.off)" = 600 ] && pass || fail "the output's mode became $(stat -c %a private.off)"
+# OFF that ends before the faces its header declares, and a negative index:
+# said (both were "cannot parse it")
+printf 'OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' > fewer_faces.off
+expect 2 "the file ends within face 4 of the 5 that the header declares" o.off -- "$gsa" approximate fewer_faces.off o.off
+printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 -1\n' > negative_index.off
+expect 2 "face 3 uses vertex -1, a negative index" o.off -- "$gsa" approximate negative_index.off o.off
 # PLY of integer coordinates, on which CGAL's reader crashed (SIGSEGV), and of
 # faces' indices narrower than 32 bits, which it could not parse: refused,
 # with the type said; mixed float and double coordinates read
