@@ -202,8 +202,8 @@ int approximate(const Arguments& args)
   const std::size_t used_level = max_angle > 0 ? GSS::internal::approximation_level<K>(
                                                    CGAL::parameters::max_normal_deviation(max_angle))
                                                : level;
-  // (within 1e-9 degrees, as the library chooses; the digits that tell them apart)
-  if(max_angle > 0 && GSS::Gauss_sphere<K>::epsilon(used_level) > max_angle + 1e-9)
+  // (within the library's tolerance; the digits that tell them apart)
+  if(max_angle > 0 && GSS::Gauss_sphere<K>::epsilon(used_level) > max_angle + GSS::internal::level_angle_tolerance)
     std::cerr << std::setprecision(12) << "gsa: notice: no level's epsilon is at most " << max_angle
               << " degrees: level " << used_level << ", the finest, is used (epsilon "
               << GSS::Gauss_sphere<K>::epsilon(used_level) << " degrees)\n" << std::setprecision(6);

@@ -1285,8 +1285,11 @@ inline bool is_non_orientable_manifold(const std::vector<std::vector<std::size_t
     }
   std::sort(sides.begin(), sides.end(),
             [](const Side& x, const Side& y) { return std::tie(x.low, x.high) < std::tie(y.low, y.high); });
-  // parent[f] and the parity of f against it: whether f is flipped against its root
-  std::vector<std::size_t> parent(polygons.size());
+  // parent[f] and the parity of f against it: whether f is flipped against
+  // its root; the smaller tree goes under the larger, so that a root is at
+  // most log2 of the faces steps away (attached one way only, a chain could
+  // grow with the faces)
+  std::vector<std::size_t> parent(polygons.size()), size(polygons.size(), 1);
   std::vector<char> parity(polygons.size(), 0);
   for(std::size_t f = 0; f < parent.size(); ++f)
     parent[f] = f;
@@ -1311,8 +1314,10 @@ inline bool is_non_orientable_manifold(const std::vector<std::vector<std::size_t
       // the same way: one of the two faces is flipped against the other
       const char opposite = sides[i].forward == sides[i + 1].forward;
       if(ra != rb) {
-        parent[ra] = rb;
-        parity[ra] = char(fa ^ fb ^ opposite);
+        const std::size_t under = size[ra] < size[rb] ? ra : rb, over = under == ra ? rb : ra;
+        parent[under] = over;
+        parity[under] = char(fa ^ fb ^ opposite);  // the same either way
+        size[over] += size[under];
       } else if(char(fa ^ fb) != opposite) {
         contradiction = true;
       }
@@ -1494,6 +1499,13 @@ inline void remove_and_reraise(int signal)
 }
 
 // Not where the signal is ignored (a background job of a shell, nohup).
+// The signals that come from outside the process and end it: those a user
+// sends (INT, TERM, HUP, QUIT, USR1, USR2), the limits (XFSZ: a file size
+// limit, ulimit -f, reached while writing; XCPU), the timers and a closed
+// pipe.
+constexpr int outside_signals[] = {SIGINT,  SIGTERM, SIGHUP,  SIGQUIT,   SIGUSR1, SIGUSR2,
+                                   SIGXFSZ, SIGXCPU, SIGALRM, SIGVTALRM, SIGPROF, SIGPIPE};
+
 inline void install_handlers()
 {
   static bool installed = false;
@@ -1501,19 +1513,20 @@ inline void install_handlers()
     return;
   installed = true;
   // Every signal whose default action ends the process, but SIGKILL and
-  // SIGSTOP, which no handler sees: those a user sends (INT, TERM, HUP,
-  // QUIT, USR1, USR2), the limits (XFSZ: a file size limit, ulimit -f,
-  // reached while writing; XCPU), the timers, a closed pipe, and the faults
-  // of a defect (SEGV, FPE, BUS, ILL, ABRT), which left the finished output
-  // as a temporary file.
-  for(int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGXFSZ, SIGXCPU, SIGALRM, SIGVTALRM, SIGPROF,
-                    SIGPIPE, SIGSEGV, SIGFPE, SIGBUS, SIGILL, SIGABRT, SIGSYS, SIGTRAP}) {
+  // SIGSTOP, which no handler sees: those from outside, and the faults of a
+  // defect (SEGV, FPE, BUS, ILL, ABRT), which left the finished output as a
+  // temporary file.
+  auto install = [](int signal) {
     if(std::signal(signal, remove_and_reraise) == SIG_IGN)
       std::signal(signal, SIG_IGN);
-  }
+  };
+  for(int signal : outside_signals)
+    install(signal);
+  for(int signal : {SIGSEGV, SIGFPE, SIGBUS, SIGILL, SIGABRT, SIGSYS, SIGTRAP})
+    install(signal);
 }
 
-// The signals that come from outside the process, held back (blocked in
+// The signals from outside the process, held back (blocked in
 // the thread that makes the temporary files and renames them) while a file
 // is made and registered, and while the outputs are renamed: a signal in
 // between left the file made but not registered (in 5 of 1300 runs killed
@@ -1529,8 +1542,7 @@ public:
   {
     sigset_t held;
     sigemptyset(&held);
-    for(int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGXFSZ, SIGXCPU, SIGALRM, SIGVTALRM,
-                      SIGPROF, SIGPIPE})
+    for(int signal : outside_signals)
       sigaddset(&held, signal);
     pthread_sigmask(SIG_BLOCK, &held, &before_);
   }
@@ -1696,16 +1708,18 @@ public:
     const bool exists = found && S_ISREG(existing.st_mode);
     if(found && ::access(target.c_str(), W_OK) != 0)
       throw Output_error(path + ": cannot write the output file (" + std::strerror(errno) + ")");
+    // Whether write(os) wrote all, flushed (an exception is a failure).
+    auto written = [&](std::ostream& os) {
+      try {
+        return write(os) && bool(os.flush());
+      } catch(const std::exception&) {
+        return false;
+      }
+    };
     if(found && !exists && !S_ISDIR(existing.st_mode)) {
       // (written in memory, then into the file by commit())
       std::ostringstream os;
-      bool ok = false;
-      try {
-        ok = write(os) && bool(os);
-      } catch(const std::exception&) {
-        ok = false;
-      }
-      if(!ok)
+      if(!written(os))
         throw Output_error(path + ": cannot write the output file");
       special.push_back({path, target, os.str()});
       return;
@@ -1719,13 +1733,8 @@ public:
     if(exists)
       ::fchmod(file->descriptor(), existing.st_mode & 07777);
     staged.push_back({file->path(), target});
-    bool ok = false;
-    try {
-      std::ostream os(file.get());
-      ok = write(os) && bool(os.flush());
-    } catch(const std::exception&) {
-      ok = false;
-    }
+    std::ostream os(file.get());
+    bool ok = written(os);
     ok = file->close() && ok;
     if(!ok)
       throw Output_error(path + ": cannot write the output file" +

@@ -105,6 +105,12 @@ constexpr std::size_t default_max_iterations = 100;
 
 constexpr double default_min_removed_fraction = 0.001;
 
+// How far above an angle a level's epsilon may be and the level still be the
+// one max_normal_deviation chooses for it, in degrees: the epsilons are
+// measured on the triangulation, level 1's as 60.000000000000007, which
+// skipped it for 60.
+constexpr double level_angle_tolerance = 1e-9;
+
 template <typename TriangleMesh, typename GeomTraits>
 struct Approximation
 {
@@ -123,10 +129,8 @@ std::size_t approximation_level(const NamedParameters& np)
     const double degrees = get_parameter(np, internal_np::max_normal_deviation);
     if(!(degrees > 0))
       throw std::invalid_argument("max_normal_deviation must be a positive angle in degrees");
-    // (within 1e-9 degrees: the epsilons are measured on the triangulation,
-    // level 1's as 60.000000000000007, which skipped it for 60)
     for(std::size_t level = 0; level < Gauss_sphere<GeomTraits>::max_level; ++level)
-      if(Gauss_sphere<GeomTraits>::epsilon(level) <= degrees + 1e-9)
+      if(Gauss_sphere<GeomTraits>::epsilon(level) <= degrees + level_angle_tolerance)
         return level;
     return Gauss_sphere<GeomTraits>::max_level;
   } else {
