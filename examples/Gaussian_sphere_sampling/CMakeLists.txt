@@ -38,6 +38,14 @@ if(GSS_BUILD_TESTS)
            COMMAND approximate_to_vertex_count ${GSS_DATA_DIR}/fandisk.off 200)
   set_tests_properties(example_approximate_to_vertex_count PROPERTIES
     PASS_REGULAR_EXPRESSION "output: 200 vertices, [1-9][0-9]* faces\nHausdorff distance: ")
+  # A PLY file of integer coordinates, on which CGAL 5.5's reader crashes: each
+  # example refuses it with exit code 2 and says why (read_example_mesh.h).
+  foreach(example detect_features feature_persistence approximate_surface_mesh approximate_polyhedron
+                  user_property_maps approximate_to_vertex_count)
+    add_test(NAME example_${example}_integer_ply
+             COMMAND sh -c "out=$(\"$0\" \"$1\" 3 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q \"x is of type int\""
+                     $<TARGET_FILE:${example}> ${PROJECT_SOURCE_DIR}/test/Gaussian_sphere_sampling/data/integer_coordinates.ply)
+  endforeach()
 endif()
 
 # The command-line tool, installed with the package.

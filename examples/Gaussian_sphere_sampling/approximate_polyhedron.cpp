@@ -6,6 +6,8 @@
 
 #include <CGAL/Gaussian_sphere_sampling.h>
 
+#include "read_example_mesh.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -39,10 +41,8 @@ int main(int argc, char** argv)
     return 1;
   }
   Polyhedron poly;
-  if(!CGAL::IO::read_polygon_mesh(path, poly) || is_empty(poly) || !CGAL::is_triangle_mesh(poly)) {
-    std::cerr << "error: " << path << " is not a readable, non-empty triangle mesh\n";
+  if(!read_example_mesh(path, poly))
     return 2;
-  }
   Surface_mesh out;
   bool valid = false;
   try {

@@ -6,6 +6,8 @@
 
 #include <CGAL/Gaussian_sphere_sampling.h>
 
+#include "read_example_mesh.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -14,7 +16,6 @@
 
 #include <array>
 #include <chrono>
-#include <cstdlib>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -44,10 +45,8 @@ int main(int argc, char** argv)
     return 1;
   }
   Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(path, mesh) || is_empty(mesh) || !CGAL::is_triangle_mesh(mesh)) {
-    std::cerr << "error: " << path << " is not a readable, non-empty triangle mesh\n";
+  if(!read_example_mesh(path, mesh))
     return 2;
-  }
 
   std::vector<K::Point_3> anchors;
   std::vector<std::array<std::size_t, 3>> triangles;
@@ -58,10 +57,6 @@ int main(int argc, char** argv)
             .anchors(std::back_inserter(anchors)).triangles(std::back_inserter(triangles))
             .visitor([&](const GSS::Approximation_iteration& it) {
               iteration_vertices.push_back(it.vertices);
-              if(std::getenv("GSS_TRACE"))
-                std::cerr << "it " << it.iteration << " v " << it.vertices << " fe " << it.feature_edges << " fv " << it.feature_vertices
-                          << " promoted " << it.promoted_vertices << " kept " << it.kept_vertices
-                          << " repairs " << it.repair_rounds << "\n";
             }));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -18,6 +18,8 @@
 
 #include <CGAL/Gaussian_sphere_sampling.h>
 
+#include "read_example_mesh.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
@@ -55,10 +57,8 @@ int main(int argc, char** argv)
     return 1;
   }
   Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(argv[1], mesh) || is_empty(mesh) || !CGAL::is_triangle_mesh(mesh)) {
-    std::cerr << "error: " << argv[1] << " is not a readable, non-empty triangle mesh\n";
+  if(!read_example_mesh(argv[1], mesh))
     return 2;
-  }
 
   std::vector<K::Point_3> points;
   std::vector<std::array<std::size_t, 3>> triangles;

@@ -7,6 +7,8 @@
 
 #include <CGAL/Gaussian_sphere_sampling.h>
 
+#include "read_example_mesh.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -48,10 +50,8 @@ int main(int argc, char** argv)
   }
 
   Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(path, mesh) || is_empty(mesh) || !CGAL::is_triangle_mesh(mesh)) {
-    std::cerr << "error: " << path << " is not a readable, non-empty triangle mesh\n";
+  if(!read_example_mesh(path, mesh))
     return 2;
-  }
 
   auto is_feature = mesh.add_property_map<edge_descriptor, bool>("e:is_feature", false).first;
   auto degree = mesh.add_property_map<vertex_descriptor, std::size_t>("v:feature_degree", 0).first;

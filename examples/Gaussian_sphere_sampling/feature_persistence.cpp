@@ -5,6 +5,8 @@
 
 #include <CGAL/Gaussian_sphere_sampling.h>
 
+#include "read_example_mesh.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -42,10 +44,8 @@ int main(int argc, char** argv)
   }
 
   Polyhedron mesh;
-  if(!CGAL::IO::read_polygon_mesh(path, mesh) || is_empty(mesh) || !CGAL::is_triangle_mesh(mesh)) {
-    std::cerr << "error: " << path << " is not a readable, non-empty triangle mesh\n";
+  if(!read_example_mesh(path, mesh))
     return 2;
-  }
 
   // Polyhedron_3 has no internal storage for these values: dynamic property maps.
   auto edge_persistence = get(CGAL::dynamic_edge_property_t<double>(), mesh);

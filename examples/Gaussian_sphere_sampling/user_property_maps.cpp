@@ -7,6 +7,8 @@
 
 #include <CGAL/Gaussian_sphere_sampling.h>
 
+#include "read_example_mesh.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -46,10 +48,8 @@ int main(int argc, char** argv)
     return 1;
   }
   Polyhedron mesh;
-  if(!CGAL::IO::read_polygon_mesh(path, mesh) || is_empty(mesh) || !CGAL::is_triangle_mesh(mesh)) {
-    std::cerr << "error: " << path << " is not a readable, non-empty triangle mesh\n";
+  if(!read_example_mesh(path, mesh))
     return 2;
-  }
 
   // The user's points: the mesh stretched by 3 along z, in a std::map keyed
   // by vertex, exposed as a vertex point map.

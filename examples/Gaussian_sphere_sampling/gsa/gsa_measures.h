@@ -93,9 +93,12 @@ public:
       const Mesh::Vertex_index v = b_.target(h);
       // around v both ways from f: first across f's edge h, then across the other one
       const Mesh::Halfedge_index ways[2] = {b_.opposite(h), b_.opposite(b_.next(h))};
+      // g's corners, not the faces around v: at the centre of a fan of 5000
+      // faces, that rotation took every split 5000 steps (17 s for one
+      // distance, 4.4 s now).
       bool shares = false;
-      for(auto k : halfedges_around_target(b_.halfedge(v), b_))
-        shares = shares || b_.face(k) == g;
+      for(auto k : halfedges_around_face(b_.halfedge(g), b_))
+        shares = shares || b_.target(k) == v;
       if(!shares)
         continue;
       std::optional<Face> best;
