@@ -219,6 +219,7 @@ int approximate(const Arguments& args)
 #ifdef CGAL_LINKED_WITH_TBB
     if(threads > 1) {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+      static partial_files::Workers_hold_signals workers_hold_signals;
       valid = GSS::approximate_triangle_mesh_into<CGAL::Parallel_tag>(mesh, out, parameters);
     } else
 #endif

@@ -27,6 +27,10 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/property_map.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#  include <tbb/task_scheduler_observer.h>
+#endif
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -1553,6 +1557,32 @@ public:
 private:
   sigset_t before_;
 };
+
+#ifdef CGAL_LINKED_WITH_TBB
+// While it lives, each of TBB's workers that joins the calling thread's
+// arena holds the signals from outside the process back for the rest of its
+// life (its threads outlive the parallel calls), so that those signals go to
+// the main thread alone, which holds them only while it makes and renames
+// its files. A signal that the kernel gave a worker while the main thread
+// held it (with --threads 2, the worker's mask was empty) ran the handler
+// there, at the same time as the main thread made a file.
+class Workers_hold_signals : public tbb::task_scheduler_observer
+{
+public:
+  Workers_hold_signals() { observe(true); }
+  ~Workers_hold_signals() { observe(false); }
+  void on_scheduler_entry(bool is_worker) override
+  {
+    if(!is_worker)
+      return;
+    sigset_t held;
+    sigemptyset(&held);
+    for(int signal : outside_signals)
+      sigaddset(&held, signal);
+    pthread_sigmask(SIG_BLOCK, &held, nullptr);
+  }
+};
+#endif
 
 // Registers `path`; false if it does not fit (it is then not removed on a
 // signal, only by Outputs).

@@ -514,6 +514,22 @@ for o in out_fifo.off link_fifo.off; do
   wait $reader
   [ -p out_fifo.off ] && grep -qx OFF got_fifo && pass || fail "$o: the FIFO was replaced or not written ($(ls -l out_fifo.off))"
 done
+# with --threads 2, TBB's workers hold the signals from outside back, so that
+# those reach the main thread alone, which holds them while it makes and
+# renames its files (a worker ran the handler meanwhile: 3 of 500 runs killed
+# at random times left a temporary file). Seen while gsa waits to write into
+# a FIFO, its approximation done: every thread but the main one blocks SIGTERM.
+rm -f threads_fifo.off; mkfifo threads_fifo.off
+"$gsa" approximate in.off threads_fifo.off --quiet --threads 2 2>/dev/null & pid=$!
+for _ in $(seq 1 200); do [ "$(cat /proc/$pid/wchan 2>/dev/null)" = wait_for_partner ] && break; sleep 0.05; done
+unheld=""
+for task in /proc/$pid/task/*; do
+  [ "${task##*/}" = "$pid" ] && continue
+  mask=$(sed -n 's/^SigBlk:[[:space:]]*//p' "$task/status")
+  [ $((0x$mask & 0x4000)) -ne 0 ] || unheld="$unheld ${task##*/} (SigBlk $mask)"
+done
+timeout 30 cat threads_fifo.off > /dev/null; wait $pid
+[ -z "$unheld" ] && pass || fail "--threads 2: threads that do not hold SIGTERM back:$unheld"
 ln -sf missing/nothing.off dangling.off; ln -sf loop.off loop.off
 for o in dangling.off loop.off; do
   expect 3 "symbolic link to a missing file, or a loop" - -- "$gsa" approximate in.off $o --quiet
