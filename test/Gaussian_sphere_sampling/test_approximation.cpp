@@ -313,6 +313,54 @@ TEST_CASE("Approximation is deterministic for a seed and generic over the mesh t
   CHECK(tq == ts);
 }
 
+TEST_CASE("approximate_triangle_mesh_into writes the points into a property map of the output", "[approximation][generic]")
+{
+  // clear() of a Surface_mesh removed the map given as np_out's
+  // vertex_point_map, which the points were then written into (freed memory)
+  const Surface_mesh sm = read_data_mesh<Surface_mesh>("fandisk.off");
+  const Output a = approximate(sm, 2, 5);
+  Surface_mesh out = sm;  // not empty
+  auto points = out.add_property_map<Surface_mesh::Vertex_index, Point_3>("v:approximated").first;
+  out.add_property_map<Surface_mesh::Face_index, int>("f:label", 7);
+  REQUIRE(GSS::approximate_triangle_mesh_into(sm, out, params::random_seed(5).gauss_sphere_level(2),
+                                              params::vertex_point_map(points)));
+  REQUIRE(num_vertices(out) == a.anchors.size());
+  CHECK(num_faces(out) == a.triangles.size());
+  CHECK(out.property_map<Surface_mesh::Vertex_index, Point_3>("v:approximated").second);
+  CHECK(out.property_map<Surface_mesh::Face_index, int>("f:label").second);
+  std::set<Point_3> written;
+  for(auto v : vertices(out))
+    written.insert(get(points, v));
+  CHECK(written == std::set<Point_3>(a.anchors.begin(), a.anchors.end()));
+}
+
+TEST_CASE("A vertex on no face changes nothing, wherever it is", "[approximation][generic]")
+{
+  // The scaling to a unit (Exact_rescaling.h), the spatial order and the grid
+  // of the input measured the box of every vertex: one at 1e100 scaled
+  // fandisk to 1e-100, and the call returned it unchanged; one at 1e5 gave 75
+  // vertices instead of 71.
+  const Surface_mesh sm = read_data_mesh<Surface_mesh>("fandisk.off");
+  const Output a = approximate(sm, 2);
+  auto to_count = [](const Surface_mesh& m) {
+    std::vector<Point_3> anchors;
+    GSS::approximate_triangle_mesh(m, params::target_number_of_vertices(200).anchors(std::back_inserter(anchors)));
+    return std::set<Point_3>(anchors.begin(), anchors.end());
+  };
+  const std::set<Point_3> a200 = to_count(sm);
+  REQUIRE(a200.size() == 200);
+  for(const Point_3& p : {Point_3(1e100, 0, 0), Point_3(1e5, -3, 2), Point_3(0.1, 0.1, 0.1)}) {
+    INFO("a vertex on no face at " << p);
+    Surface_mesh m = sm;
+    m.add_vertex(p);
+    const Output b = approximate(m, 2);
+    CHECK(b.valid);
+    CHECK(std::set<Point_3>(b.anchors.begin(), b.anchors.end()) == std::set<Point_3>(a.anchors.begin(), a.anchors.end()));
+    CHECK(b.triangles.size() == a.triangles.size());
+    CHECK(to_count(m) == a200);
+  }
+}
+
 TEST_CASE("max_normal_deviation picks the coarsest level meeting it", "[approximation][parameters]")
 {
   const Surface_mesh sm = read_data_mesh<Surface_mesh>("fandisk.off");
@@ -713,6 +761,24 @@ std::set<std::size_t> skeleton_anchors(const Surface_mesh& m, std::size_t target
 }
 
 } // namespace
+
+TEST_CASE("The cleanup removes once an edge that a partition's boundary runs along both ways",
+          "[approximation][error_driven]")
+{
+  // In the skeleton's iterations on b9_mesh, a loop's boundary ran along a
+  // dangling edge both ways, and the edge was removed twice: an assertion in
+  // Feature_graph::remove(), and its vertices' degrees wrapped round without
+  // assertions.
+  const Surface_mesh input = read_data_mesh<Surface_mesh>("b9_mesh.off");
+  for(const std::size_t target : {100, 119, 200}) {
+    INFO("b9_mesh to " << target << " vertices");
+    Run r;
+    REQUIRE_NOTHROW(r = approximate_with(input, params::target_number_of_vertices(target)));
+    CHECK(r.output.valid);
+    CHECK(r.output.anchors.size() >= target);
+    check_output(input, r.output, PMP::does_self_intersect(input));
+  }
+}
 
 TEST_CASE("The error-driven mode reaches the vertex count and keeps the surface", "[approximation][error_driven]")
 {

@@ -25,6 +25,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Random.h>
 #include <CGAL/Real_timer.h>
+#include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/tags.h>
 
@@ -340,6 +341,22 @@ bool is_valid_approximation(const Approximation& a)
   return true;
 }
 
+// Empties `m`, keeping the property maps that a user added to it: the
+// `vertex_point_map` of approximate_triangle_mesh_into()'s `np_out` may be
+// one of them, which clear() of a Surface_mesh removed (the map then wrote
+// into freed memory).
+template <typename Mesh>
+void clear_keeping_property_maps(Mesh& m)
+{
+  clear(m);
+}
+
+template <typename P>
+void clear_keeping_property_maps(CGAL::Surface_mesh<P>& m)
+{
+  m.clear_without_removing_property_maps();
+}
+
 } // namespace internal
 
 /*!
@@ -443,7 +460,8 @@ among the ones listed below
     \cgalParamDefault{100}
     \cgalParamExtra{the iterations stop earlier when the vertex set converges
                     (see `min_removed_fraction`); with 0 the output is the
-                    input; the visitor's `converged` tells which rule stopped them}
+                    input and the visitor is not called; the visitor's
+                    `converged` tells which rule stopped them}
   \cgalParamNEnd
   \cgalParamNBegin{min_removed_fraction}
     \cgalParamDescription{the vertex set is taken as converged, and the
@@ -501,9 +519,13 @@ among the ones listed below
                     with no vertex locked, in quadric order (the visitor's
                     `skeleton_released` is then `true`); with a level given,
                     the skeleton stays. When the skeleton, the boundaries and
-                    the validity checks leave more vertices, the smallest
-                    valid result is given and the visitor's `target_reached`
-                    is `false`.}
+                    the validity checks leave more vertices, the result has
+                    the vertices of the last collapses toward the target and
+                    those that the repair of crossing faces, or of faces
+                    against the input, kept; the visitor's `target_reached`
+                    is then `false`. That result is not the smallest valid
+                    one: a larger target may give fewer vertices (fandisk to
+                    4 vertices gives 44, to 5 gives 5).}
   \cgalParamNEnd
   \cgalParamNBegin{max_error}
     \cgalParamDescription{switches on the error-driven mode, which then makes
@@ -647,7 +669,9 @@ bool approximate_triangle_mesh(const TriangleMesh& tm, const CGAL_NP_CLASS& np =
 \ingroup PkgGaussianSphereSamplingRef
 
 \brief approximates `tm` as `approximate_triangle_mesh(tm, np)` does and writes
-the result into `output`, which is cleared first.
+the result into `output`, which is cleared first. The property maps of `output`
+are kept (a `Surface_mesh`'s, without their values), so that one of them may
+receive the points (`vertex_point_map` of `np_out`).
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
 \tparam TriangleMesh a model of `FaceListGraph`
@@ -659,8 +683,8 @@ the result into `output`, which is cleared first.
 \param output the mesh that receives the approximation; it may not be `tm`
 \param np an optional sequence of the named parameters of
 `approximate_triangle_mesh()`: `gauss_sphere_level`, `max_normal_deviation`,
-`number_of_iterations`, `target_number_of_vertices`, `max_error`, `flip_edges`,
-`random_seed`, `visitor`, `verbose_level`,
+`number_of_iterations`, `min_removed_fraction`, `merge_single_face_partitions`,
+`target_number_of_vertices`, `max_error`, `flip_edges`, `random_seed`, `visitor`, `verbose_level`,
 `vertex_point_map` and `geom_traits`, with the same meanings and defaults
 (`anchors`, `triangles` and `anchor_vertices` are ignored)
 \param np_out an optional sequence of named parameters among the ones listed below
@@ -702,7 +726,7 @@ bool approximate_triangle_mesh_into(const TriangleMesh& tm, OutputMesh& output,
   std::vector<std::array<std::size_t, 3>> triangles(w.number_of_faces());
   for(std::size_t f = 0; f < triangles.size(); ++f)
     triangles[f] = {{w.corner_vertex[3 * f], w.corner_vertex[3 * f + 1], w.corner_vertex[3 * f + 2]}};
-  clear(output);
+  internal::clear_keeping_property_maps(output);
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, output,
                                                               parameters::default_values(), np_out);
   return internal::is_valid_approximation(a);

@@ -58,18 +58,22 @@ public:
       low[k] = (std::numeric_limits<double>::infinity)();
       high[k] = -(std::numeric_limits<double>::infinity)();
     }
-    for(const Point& p : w.point)
+    // The extent of the vertices on faces: one on none, which an input may
+    // have, can be anywhere (a vertex at 1e100 scaled fandisk to 1e-100, and
+    // its approximation came back unchanged); every point bounds the scaling.
+    double largest = 0;
+    for(Index v = 0; v < w.number_of_vertices(); ++v)
       for(int k = 0; k < 3; ++k) {
-        const double x = CGAL::to_double(p[k]);
+        const double x = CGAL::to_double(w.point[v][k]);
+        largest = (std::max)(largest, std::abs(x));
+        if(w.vertex_corner[v] == nil)
+          continue;
         low[k] = (std::min)(low[k], x);
         high[k] = (std::max)(high[k], x);
       }
-    double half_extent = 0, largest = 0;
-    for(int k = 0; k < 3; ++k) {
-      // halved: the difference of two coordinates of 1e308 overflows
+    double half_extent = 0;
+    for(int k = 0; k < 3; ++k)  // halved: the difference of two coordinates of 1e308 overflows
       half_extent = (std::max)(half_extent, high[k] / 2 - low[k] / 2);
-      largest = (std::max)({largest, std::abs(low[k]), std::abs(high[k])});
-    }
     if(!(half_extent > 0) || !std::isfinite(half_extent))
       return;  // no point, or all on one point: nothing to measure
     int e = std::ilogb(half_extent) + 2;  // the extent is in [2^(e-1), 2^e)

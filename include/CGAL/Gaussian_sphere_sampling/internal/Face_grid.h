@@ -58,14 +58,17 @@ public:
                      double edges_a_cell = 4)
     : m_(m)
   {
-    // The bounding box of the points (those of removed vertices too: they
-    // only widen it), and the mean edge length of every eighth face.
+    // The bounding box of the vertices on faces (a vertex on none, which an
+    // input may have, can be anywhere: one at 1e100 made a cell of the
+    // whole surface), and the mean edge length of every eighth face.
     for(int k = 0; k < 3; ++k) {
       low_[k] = (std::numeric_limits<double>::infinity)();
       high_[k] = -(std::numeric_limits<double>::infinity)();
     }
-    for(const Point& q : m.point) {
-      const Vec3 x = to_vec3(q);
+    for(Index v = 0; v < m.number_of_vertices(); ++v) {
+      if(m.vertex_corner[v] == nil)
+        continue;
+      const Vec3 x = to_vec3(m.point[v]);
       for(int k = 0; k < 3; ++k) {
         low_[k] = (std::min)(low_[k], x[k]);
         high_[k] = (std::max)(high_[k], x[k]);

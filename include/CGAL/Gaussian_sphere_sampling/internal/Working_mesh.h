@@ -216,8 +216,10 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
     const Point& p = w.point[v];
     return CGAL::to_double(k == 0 ? p.x() : k == 1 ? p.y() : p.z());
   };
+  // The box of the vertices on faces: a vertex on none can be anywhere (one
+  // far away put the whole surface in one cell, in the input's order).
   for(Index v = 0; v < n; ++v)
-    for(int k = 0; k < 3; ++k) {
+    for(int k = 0; w.vertex_corner[v] != nil && k < 3; ++k) {
       const double x = coordinate(v, k);
       lo[k] = (std::min)(lo[k], x);
       hi[k] = (std::max)(hi[k], x);
@@ -238,9 +240,12 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
   // the keys in turn (codes read through the order, at random, took most of
   // the 0.09 s of this sort on the 600,000 vertices of the subdivided bunny).
   Large_array<std::uint64_t> key(n), sorted_key(n);
+  // A vertex on no face comes after the others, so that theirs are the
+  // numbers they would have without it.
   for(Index v = 0; v < n; ++v) {
-    std::uint32_t c = 0;
-    for(int k = 0; k < 3; ++k) {
+    const bool on_faces = w.vertex_corner[v] != nil;
+    std::uint32_t c = on_faces ? 0 : 0x3fffffff;
+    for(int k = 0; on_faces && k < 3; ++k) {
       const double extent = hi[k] - lo[k];
       const double t = extent > 0 ? (coordinate(v, k) - lo[k]) / extent : 0;
       c |= spread(std::uint32_t((std::min)((std::max)(t, 0.0), 1.0) * 1023.0)) << k;

@@ -126,9 +126,9 @@ Cleanup_statistics clean_feature_graph(Feature_graph<Point>& g)
         if(g.is_feature_vertex(m.target(cycle[i])))
           corners.push_back(Index(i));
       removed_path.clear();
+      std::size_t* removed_edges = &stats.loop_edges;
       if(corners.size() <= 1) {
         removed_path = cycle;
-        stats.loop_edges += cycle.size();
       } else if(corners.size() == 2) {
         double first = 0, second = 0;
         for(std::size_t i = 0; i < cycle.size(); ++i) {
@@ -138,7 +138,7 @@ Cleanup_statistics clean_feature_graph(Feature_graph<Point>& g)
         for(std::size_t i = 0; i < cycle.size(); ++i)
           if((i < corners[1] - corners[0]) == (first <= second))
             removed_path.push_back(cycle[(corners[0] + 1 + i) % cycle.size()]);
-        stats.digon_edges += removed_path.size();
+        removed_edges = &stats.digon_edges;
       } else {
         return;
       }
@@ -148,7 +148,15 @@ Cleanup_statistics clean_feature_graph(Feature_graph<Point>& g)
           touched[m.opposite[c]] = round;
       }
       for(Index c : removed_path) {
+        // A cycle may run along an edge both ways (an edge with the
+        // partition on both sides): its second corner's edge is gone already
+        // (removed twice, its vertices' degrees wrapped round; on b9_mesh in
+        // the error-driven mode's skeleton, which then kept 563 vertices for
+        // a target of 119).
+        if(!g.feature(c))
+          continue;
         g.remove(c);
+        ++*removed_edges;
         next_changed.push_back(m.vertex(c));
         next_changed.push_back(m.target(c));
       }

@@ -168,10 +168,11 @@ Contraction_statistics contract_partitions(Collapse_engine<Point>& engine, const
       anchor[*it] = anchor[r] != nil ? anchor[r] : r;
     }
     double low = (std::numeric_limits<double>::infinity)(), high = -low;
-    for(const Point& p : m.point) {
-      low = (std::min)(low, CGAL::to_double(p.x()));
-      high = (std::max)(high, CGAL::to_double(p.x()));
-    }
+    for(Index v = 0; v < n; ++v)
+      if(m.vertex_corner[v] != nil) {
+        low = (std::min)(low, CGAL::to_double(m.point[v].x()));
+        high = (std::max)(high, CGAL::to_double(m.point[v].x()));
+      }
     const double middle = low + (high - low) / 2;
     std::vector<Index> rest;
     for(int round = 0; round < 2; ++round) {
