@@ -85,7 +85,8 @@ const char* approximate_help =
   "  --merge-single-faces  merges one-face partitions into their closest neighbour (a rule the\n"
   "                   paper does not have; brings the counts of its Figure 8 within 1.3 times)\n"
   "  --seed S         seed of the random orientations (default 0)\n"
-  "  --threads T      threads for the classification (default 1)\n"
+  "  --threads T      threads of the parallel stages: classification, cleanup,\n"
+  "                   contraction, tests and flips (default 1)\n"
   "  --measure        measures the symmetric Hausdorff distance and the mean distance between\n"
   "                   INPUT and OUTPUT (percent of INPUT's bounding-box diagonal), printed and\n"
   "                   written to --stats; without it nothing is measured (it can take longer\n"
@@ -184,7 +185,12 @@ int approximate(const Arguments& args)
   if(!stats_path.empty()) {
     if(extension_of(stats_path) != ".json")
       throw Usage_error("--stats needs a .json file");
-    check_output_folder(stats_path);
+    // (through a link, --stats replaced the input: only the mesh outputs
+    // were checked)
+    std::vector<std::pair<std::string, std::string>> others{{input, "the input file"}, {output, "the same file as OUTPUT"}};
+    if(!patches_path.empty())
+      others.emplace_back(patches_path, "the same file as --patches");
+    check_distinct_output("--stats", stats_path, others);
   }
 
   CGAL::Real_timer total;
@@ -393,18 +399,28 @@ int approximate(const Arguments& args)
   return success;
 }
 
+// The PLY output of features and persistence (their vertices and faces carry
+// colours and values).
+void check_ply_output(const std::string& command, const std::string& output)
+{
+  if(extension_of(output) == ".ply")
+    return;
+  if(extension_of("x" + fs::path(output).filename().string()) == ".ply")  // ".ply" alone: no name
+    throw Usage_error(command + " writes a .ply file: '" + output + "' has no name before .ply");
+  throw Usage_error(command + " writes a .ply file");
+}
+
 int features(const Arguments& args)
 {
   require_positional(args, 2, features_help);
   const std::string input = args.positional[0], output = args.positional[1];
-  if(extension_of(output) != ".ply")
-    throw Usage_error("features writes a .ply file");
+  check_ply_output("features", output);
   check_output_path("output", output, {{input, "the input file"}});
   // The options and the second output checked before the input is read.
   const std::size_t level = level_option(args);
   const unsigned seed = seed_option(args);
   const std::string polylines = (fs::path(output).parent_path() / fs::path(output).stem()).string() + ".polylines.txt";
-  check_output_folder(polylines);
+  check_distinct_output("the polylines file", polylines, {{input, "the input file"}, {output, "the same file as OUTPUT"}});
   Mesh mesh = read_input(input, args.has("--quiet"));
   auto is_feature = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
   const std::size_t n =
@@ -431,8 +447,7 @@ int persistence(const Arguments& args)
 {
   require_positional(args, 2, persistence_help);
   const std::string input = args.positional[0], output = args.positional[1];
-  if(extension_of(output) != ".ply")
-    throw Usage_error("persistence writes a .ply file");
+  check_ply_output("persistence", output);
   check_output_path("output", output, {{input, "the input file"}});
   const std::size_t rotations = std::size_t(args.integer("--rotations", 100, 1, 100000));
   const std::size_t level = level_option(args);
@@ -454,7 +469,9 @@ int persistence(const Arguments& args)
   outputs.mesh(output, mesh);
   outputs.commit();
   std::cout << input << ": " << persistent << " of " << num_vertices(mesh)
-            << " vertices are feature vertices in at least 90% of " << rotations << " orientations\n"
+            << " vertices are feature vertices "
+            << (rotations == 1 ? std::string("in the one orientation") : "in at least 90% of " + std::to_string(rotations) + " orientations")
+            << "\n"
             << "wrote " << output << "\n";
   return success;
 }

@@ -1465,12 +1465,12 @@ inline void check_output_folder(const std::string& path)
 }
 
 // Refuses an output that would overwrite another file of the command (the
-// input, or another output), or land in a missing folder, before any work
-// is done. `others` pairs each such file with the words that name it.
-inline void check_output_path(const std::string& role, const std::string& output,
-                              const std::vector<std::pair<std::string, std::string>>& others)
+// input, or another output), directly or through a link, or land in a
+// missing folder, before any work is done. `others` pairs each such file
+// with the words that name it.
+inline void check_distinct_output(const std::string& role, const std::string& output,
+                                  const std::vector<std::pair<std::string, std::string>>& others)
 {
-  check_mesh_extension(output, role.c_str());
   std::error_code ec;
   // Absolute first: weakly_canonical() leaves a relative path relative when
   // nothing of it exists yet ("o.ply" and "./o.ply" would differ).
@@ -1481,6 +1481,14 @@ inline void check_output_path(const std::string& role, const std::string& output
       throw Usage_error(role + " '" + output + "' is " + other.second + ": refusing to overwrite it");
   }
   check_output_folder(output);
+}
+
+// The same for an output mesh, whose extension says its format.
+inline void check_output_path(const std::string& role, const std::string& output,
+                              const std::vector<std::pair<std::string, std::string>>& others)
+{
+  check_mesh_extension(output, role.c_str());
+  check_distinct_output(role, output, others);
 }
 
 // The temporary files of the outputs (class Outputs, below) that exist, for

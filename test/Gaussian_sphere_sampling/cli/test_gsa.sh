@@ -530,6 +530,20 @@ for task in /proc/$pid/task/*; do
 done
 timeout 30 cat threads_fifo.off > /dev/null; wait $pid
 [ -z "$unheld" ] && pass || fail "--threads 2: threads that do not hold SIGTERM back:$unheld"
+# --stats and the polylines of features, links to the input or to another
+# output, are refused as the mesh outputs are (they replaced the input's
+# contents by the JSON or the polylines)
+cp in.off alias_in.off; ln -sf alias_in.off alias_stats.json; ln -sf alias_in.off alias_f.polylines.txt
+expect 1 "is the input file" alias_o.off -- "$gsa" approximate alias_in.off alias_o.off --stats alias_stats.json --quiet
+expect 1 "the polylines file .* is the input file" alias_f.ply -- "$gsa" features alias_in.off alias_f.ply
+cmp -s alias_in.off in.off && pass || fail "an output written through a link replaced the input"
+# (to outputs that exist: a link to a missing file is refused with exit 3)
+cp in.off alias_o.off; cp in.off alias_p.ply; ln -sf alias_o.off alias_to_out.json; ln -sf alias_p.ply alias_to_patches.json
+expect 1 "same file as OUTPUT" - -- "$gsa" approximate alias_in.off alias_o.off --stats alias_to_out.json --quiet
+expect 1 "same file as --patches" - -- "$gsa" approximate alias_in.off alias_o.off --patches alias_p.ply --stats alias_to_patches.json --quiet
+cmp -s alias_o.off in.off && cmp -s alias_p.ply in.off && pass || fail "--stats written through a link replaced another output"
+# an output named ".ply" has no name (it was said to be no .ply file)
+expect 1 "no name before .ply" - -- "$gsa" features in.off .ply
 ln -sf missing/nothing.off dangling.off; ln -sf loop.off loop.off
 for o in dangling.off loop.off; do
   expect 3 "symbolic link to a missing file, or a loop" - -- "$gsa" approximate in.off $o --quiet
