@@ -6,6 +6,7 @@
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/generators.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/property_map.h>
 
@@ -361,6 +362,22 @@ TEST_CASE("User index maps in any numbering give the same features", "[features]
   for(SM_vertex v : vertices(m))
     differ += (get(degree, v) != get(d.degree, v));
   CHECK(differ == 0);
+}
+
+TEST_CASE("detect_feature_edges() and compute_feature_persistence() reject a mesh of quads", "[features][input]")
+{
+  // With assertions off, every edge of a cube of quads came out a feature.
+  Surface_mesh quads;
+  CGAL::make_hexahedron(Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(1, 1, 0), Point_3(0, 1, 0), Point_3(0, 1, 1),
+                        Point_3(0, 0, 1), Point_3(1, 0, 1), Point_3(1, 1, 1), quads);
+  REQUIRE(!CGAL::is_triangle_mesh(quads));
+  auto feature = quads.add_property_map<SM_edge, bool>("e:feature", false).first;
+  CHECK_THROWS_MATCHES(GSS::detect_feature_edges(quads, feature), std::invalid_argument,
+                       Catch::Matchers::Message("detect_feature_edges: the input is not a triangle mesh"));
+  auto ep = quads.add_property_map<SM_edge, double>("e:p", -1).first;
+  auto vp = quads.add_property_map<SM_vertex, double>("v:p", -1).first;
+  CHECK_THROWS_MATCHES(GSS::compute_feature_persistence(quads, ep, vp), std::invalid_argument,
+                       Catch::Matchers::Message("compute_feature_persistence: the input is not a triangle mesh"));
 }
 
 TEST_CASE("detect_feature_edges() rejects non-finite coordinates with std::invalid_argument", "[features][input]")

@@ -105,9 +105,7 @@ among the ones listed below
   \cgalParamNEnd
 \cgalNamedParamsEnd
 
-\pre `CGAL::is_triangle_mesh(tm)` (checked in debug builds)
-
-\throws std::invalid_argument if `number_of_iterations` is 0, if
+\throws std::invalid_argument if `tm` is not a triangle mesh, if `number_of_iterations` is 0, if
 `gauss_sphere_level` exceeds 8, or if a point of `vertex_point_map` has a NaN or
 infinite coordinate (in every build; nothing is written to the output maps then)
 
@@ -129,7 +127,7 @@ void compute_feature_persistence(const TriangleMesh& tm,
   using parameters::choose_parameter;
   using parameters::get_parameter;
   typedef typename internal::Parameter_types<TriangleMesh, CGAL_NP_CLASS>::Sphere Sphere;
-  CGAL_precondition(CGAL::is_triangle_mesh(tm));
+  internal::check_triangle_mesh(tm, "compute_feature_persistence");
 
   const std::size_t iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
                                                   internal::default_persistence_iterations);

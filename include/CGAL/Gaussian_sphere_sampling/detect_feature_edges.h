@@ -132,9 +132,7 @@ among the ones listed below
 
 \returns the number of feature edges
 
-\pre `CGAL::is_triangle_mesh(tm)` (checked in debug builds)
-
-\throws std::invalid_argument if `gauss_sphere_level` exceeds 8, or if a point of
+\throws std::invalid_argument if `tm` is not a triangle mesh, if `gauss_sphere_level` exceeds 8, or if a point of
 `vertex_point_map` has a NaN or infinite coordinate (in every build; nothing is
 written to the output maps then)
 
@@ -155,7 +153,7 @@ std::size_t detect_feature_edges(const TriangleMesh& tm,
   using parameters::get_parameter;
   using parameters::is_default_parameter;
   typedef typename internal::Parameter_types<TriangleMesh, CGAL_NP_CLASS>::Geom_traits Geom_traits;
-  CGAL_precondition(CGAL::is_triangle_mesh(tm));
+  internal::check_triangle_mesh(tm, "detect_feature_edges");
   const auto vpm = internal::point_map_from_parameters(tm, np);
   internal::check_finite_points(tm, vpm, "detect_feature_edges");
 

@@ -15,6 +15,7 @@
 #ifndef CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_CHECK_INPUT_H
 #define CGAL_GAUSSIAN_SPHERE_SAMPLING_INTERNAL_CHECK_INPUT_H
 
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/number_utils.h>
 #include <CGAL/property_map.h>
@@ -37,6 +38,16 @@ void check_finite_points(const TriangleMesh& tm, VertexPointMap vpm, const char*
     if(!(CGAL::is_finite(p.x()) && CGAL::is_finite(p.y()) && CGAL::is_finite(p.z())))
       throw std::invalid_argument(std::string(function_name) + ": the input has a non-finite coordinate");
   }
+}
+
+// A face of more or fewer than three sides has no one normal: its edges'
+// classification would mean nothing (all 12 edges of a cube of quads came out
+// features, with assertions off). One pass over the faces.
+template <class TriangleMesh>
+void check_triangle_mesh(const TriangleMesh& tm, const char* function_name)
+{
+  if(!CGAL::is_triangle_mesh(tm))
+    throw std::invalid_argument(std::string(function_name) + ": the input is not a triangle mesh");
 }
 
 } // namespace internal
