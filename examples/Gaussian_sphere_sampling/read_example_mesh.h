@@ -11,15 +11,16 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
 
-#include <algorithm>
-#include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <string>
 #include <system_error>
 
-// What CGAL's reader cannot read in a PLY file, or nothing.
+// What CGAL's reader cannot read in a PLY file, or nothing (and nothing for
+// a file that is no PLY file: check_ply_structure() looks at its first line).
+// Whatever the name: CGAL's reader takes the text after the last dot of the
+// path for the format, where a file named ".ply" has no extension.
 inline std::string unreadable_ply_structure(const std::string& path)
 {
   std::error_code error;
@@ -38,19 +39,22 @@ inline std::string unreadable_ply_structure(const std::string& path)
     return "a vertex coordinate is no finite number";
   case gsa::Ply_check::missing_coordinate:
     return "its vertices have no property " + c.axis;
-  default:
-    return "it declares more than it holds";
+  case gsa::Ply_check::long_line:
+    return "a line of " + c.element + " holds more values than the header's properties";
+  case gsa::Ply_check::ends_early:
+    return "it ends before the " + c.element + " elements that its header declares";
+  case gsa::Ply_check::too_many_records:
+  case gsa::Ply_check::list_too_long:
+    return "its header or a list declares more than the file holds";
   }
+  return std::string();
 }
 
 // Reads a non-empty triangle mesh from `path`, or says on stderr why not.
 template <typename Mesh>
 bool read_example_mesh(const std::string& path, Mesh& mesh)
 {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  const std::string why = extension == ".ply" ? unreadable_ply_structure(path) : std::string();
+  const std::string why = unreadable_ply_structure(path);
   if(!why.empty()) {
     std::cerr << "error: " << path << " is not read: " << why << "\n";
     return false;

@@ -85,7 +85,7 @@ const char* approximate_help =
   "  --merge-single-faces  merges one-face partitions into their closest neighbour (a rule the\n"
   "                   paper does not have; brings the counts of its Figure 8 within 1.3 times)\n"
   "  --seed S         seed of the random orientations (default 0)\n"
-  "  --threads T      threads of the parallel stages: classification, cleanup,\n"
+  "  --threads T      threads of the parallel stages: classification, anchors,\n"
   "                   contraction, tests and flips (default 1)\n"
   "  --measure        measures the symmetric Hausdorff distance and the mean distance between\n"
   "                   INPUT and OUTPUT (percent of INPUT's bounding-box diagonal), printed and\n"
@@ -225,7 +225,8 @@ int approximate(const Arguments& args)
 #ifdef CGAL_LINKED_WITH_TBB
     if(threads > 1) {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-      static partial_files::Workers_hold_signals workers_hold_signals;
+      // (the workers' masks outlive it)
+      const partial_files::Workers_hold_signals workers_hold_signals;
       valid = GSS::approximate_triangle_mesh_into<CGAL::Parallel_tag>(mesh, out, parameters);
     } else
 #endif

@@ -46,6 +46,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <random>
@@ -1502,15 +1503,6 @@ constexpr std::size_t capacity = 8, length = 4096;
 inline char paths[capacity][length];
 inline volatile std::sig_atomic_t count = 0;
 
-inline void remove_and_reraise(int signal)
-{
-  for(std::sig_atomic_t i = 0; i < count; ++i)
-    std::remove(paths[i]);  // unlink(), in the C libraries gsa is built with
-  std::signal(signal, SIG_DFL);
-  std::raise(signal);
-}
-
-// Not where the signal is ignored (a background job of a shell, nohup).
 // The signals that come from outside the process and end it: those a user
 // sends (INT, TERM, HUP, QUIT, USR1, USR2), the limits (XFSZ: a file size
 // limit, ulimit -f, reached while writing; XCPU), the timers and a closed
@@ -1518,12 +1510,45 @@ inline void remove_and_reraise(int signal)
 constexpr int outside_signals[] = {SIGINT,  SIGTERM, SIGHUP,  SIGQUIT,   SIGUSR1, SIGUSR2,
                                    SIGXFSZ, SIGXCPU, SIGALRM, SIGVTALRM, SIGPROF, SIGPIPE};
 
+inline sigset_t outside_signal_set()
+{
+  sigset_t set;
+  sigemptyset(&set);
+  for(int signal : outside_signals)
+    sigaddset(&set, signal);
+  return set;
+}
+
+// The thread that installed the handlers, which makes and renames the files.
+inline pthread_t main_thread;
+
+inline void remove_and_reraise(int signal)
+{
+  // A signal from outside that the kernel gave another thread (a worker of
+  // TBB's that has not held it back: Workers_hold_signals) goes on to the
+  // main thread, which holds it while it makes and renames its files: the
+  // files removed here meanwhile, one made but not yet registered was left.
+  // (pthread_self(), pthread_equal() and pthread_kill() may be called in a
+  // handler. The faults of a defect are the faulting thread's own.)
+  const bool outside = std::find(std::begin(outside_signals), std::end(outside_signals), signal) != std::end(outside_signals);
+  if(outside && !pthread_equal(pthread_self(), main_thread)) {
+    pthread_kill(main_thread, signal);
+    return;
+  }
+  for(std::sig_atomic_t i = 0; i < count; ++i)
+    std::remove(paths[i]);  // unlink(), in the C libraries gsa is built with
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+// Not where the signal is ignored (a background job of a shell, nohup).
 inline void install_handlers()
 {
   static bool installed = false;
   if(installed)
     return;
   installed = true;
+  main_thread = pthread_self();
   // Every signal whose default action ends the process, but SIGKILL and
   // SIGSTOP, which no handler sees: those from outside, and the faults of a
   // defect (SEGV, FPE, BUS, ILL, ABRT), which left the finished output as a
@@ -1552,10 +1577,7 @@ class Held_signals
 public:
   Held_signals()
   {
-    sigset_t held;
-    sigemptyset(&held);
-    for(int signal : outside_signals)
-      sigaddset(&held, signal);
+    const sigset_t held = outside_signal_set();
     pthread_sigmask(SIG_BLOCK, &held, &before_);
   }
   Held_signals(const Held_signals&) = delete;
@@ -1583,10 +1605,7 @@ public:
   {
     if(!is_worker)
       return;
-    sigset_t held;
-    sigemptyset(&held);
-    for(int signal : outside_signals)
-      sigaddset(&held, signal);
+    const sigset_t held = outside_signal_set();
     pthread_sigmask(SIG_BLOCK, &held, nullptr);
   }
 };

@@ -191,8 +191,7 @@ approximate(const TriangleMesh& tm, const NamedParameters& np)
   typedef typename Parameter_types<TriangleMesh, NamedParameters>::Geom_traits Geom_traits;
   if(faces(tm).empty())
     throw std::invalid_argument("approximate_triangle_mesh: the input has no face");
-  if(!CGAL::is_triangle_mesh(tm))
-    throw std::invalid_argument("approximate_triangle_mesh: the input must be a triangle mesh");
+  check_triangle_mesh(tm, "approximate_triangle_mesh");
 
   using parameters::is_default_parameter;
   const std::size_t level = approximation_level<Geom_traits>(np);
@@ -344,7 +343,11 @@ bool is_valid_approximation(const Approximation& a)
 // Empties `m`, keeping the property maps that a user added to it: the
 // `vertex_point_map` of approximate_triangle_mesh_into()'s `np_out` may be
 // one of them, which clear() of a Surface_mesh removed (the map then wrote
-// into freed memory).
+// into freed memory). A Surface_mesh is emptied by removing its elements and
+// collecting them: clear_without_removing_property_maps() restarts the
+// numbering of its dynamic maps, so that the next one shared the storage of
+// one given as that vertex_point_map. (clear() of a Polyhedron_3 and of an
+// OpenMesh mesh keeps them.)
 template <typename Mesh>
 void clear_keeping_property_maps(Mesh& m)
 {
@@ -354,7 +357,13 @@ void clear_keeping_property_maps(Mesh& m)
 template <typename P>
 void clear_keeping_property_maps(CGAL::Surface_mesh<P>& m)
 {
-  m.clear_without_removing_property_maps();
+  for(auto f : faces(m))
+    m.remove_face(f);
+  for(auto e : edges(m))
+    m.remove_edge(e);
+  for(auto v : vertices(m))
+    m.remove_vertex(v);
+  m.collect_garbage();
 }
 
 } // namespace internal
@@ -459,9 +468,12 @@ among the ones listed below
     \cgalParamType{`std::size_t`}
     \cgalParamDefault{100}
     \cgalParamExtra{the iterations stop earlier when the vertex set converges
-                    (see `min_removed_fraction`); with 0 the output is the
-                    input and the visitor is not called; the visitor's
-                    `converged` tells which rule stopped them}
+                    (see `min_removed_fraction`); with 0, in the paper's
+                    mode, the output is the input and the visitor is not
+                    called; the visitor's `converged` tells which rule
+                    stopped them. In the error-driven mode it bounds the
+                    iterations of each level of the skeleton (at most 8; see
+                    `target_number_of_vertices`).}
   \cgalParamNEnd
   \cgalParamNBegin{min_removed_fraction}
     \cgalParamDescription{the vertex set is taken as converged, and the
@@ -669,9 +681,10 @@ bool approximate_triangle_mesh(const TriangleMesh& tm, const CGAL_NP_CLASS& np =
 \ingroup PkgGaussianSphereSamplingRef
 
 \brief approximates `tm` as `approximate_triangle_mesh(tm, np)` does and writes
-the result into `output`, which is cleared first. The property maps of `output`
-are kept (a `Surface_mesh`'s, without their values), so that one of them may
-receive the points (`vertex_point_map` of `np_out`).
+the result into `output`, which is cleared first. The property maps of a
+`Surface_mesh`, a `Polyhedron_3` or an OpenMesh mesh are kept (without their
+values), so that one of them may receive the points (`vertex_point_map` of
+`np_out`).
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
 \tparam TriangleMesh a model of `FaceListGraph`

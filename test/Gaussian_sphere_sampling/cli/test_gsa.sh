@@ -519,17 +519,26 @@ done
 # renames its files (a worker ran the handler meanwhile: 3 of 500 runs killed
 # at random times left a temporary file). Seen while gsa waits to write into
 # a FIFO, its approximation done: every thread but the main one blocks SIGTERM.
+# (bunny00, whose 70,000 faces give the worker work; on one CPU, TBB makes no
+# worker and there is nothing to check)
 rm -f threads_fifo.off; mkfifo threads_fifo.off
-"$gsa" approximate in.off threads_fifo.off --quiet --threads 2 2>/dev/null & pid=$!
-for _ in $(seq 1 200); do [ "$(cat /proc/$pid/wchan 2>/dev/null)" = wait_for_partner ] && break; sleep 0.05; done
-unheld=""
+"$gsa" approximate "$data/bunny00.off" threads_fifo.off --quiet --threads 2 2>/dev/null & pid=$!
+for _ in $(seq 1 600); do [ "$(cat /proc/$pid/wchan 2>/dev/null)" = wait_for_partner ] && break; sleep 0.05; done
+unheld=""; workers=0
 for task in /proc/$pid/task/*; do
   [ "${task##*/}" = "$pid" ] && continue
+  workers=$((workers + 1))
   mask=$(sed -n 's/^SigBlk:[[:space:]]*//p' "$task/status")
   [ $((0x$mask & 0x4000)) -ne 0 ] || unheld="$unheld ${task##*/} (SigBlk $mask)"
 done
-timeout 30 cat threads_fifo.off > /dev/null; wait $pid
-[ -z "$unheld" ] && pass || fail "--threads 2: threads that do not hold SIGTERM back:$unheld"
+timeout 60 cat threads_fifo.off > /dev/null; wait $pid
+if [ "$(nproc)" -lt 2 ]; then
+  echo "not checked: one CPU, no worker thread"
+elif [ "$workers" -eq 0 ]; then
+  fail "--threads 2 on $(nproc) CPUs: no worker thread to check"
+else
+  [ -z "$unheld" ] && pass || fail "--threads 2: threads that do not hold SIGTERM back:$unheld"
+fi
 # --stats and the polylines of features, links to the input or to another
 # output, are refused as the mesh outputs are (they replaced the input's
 # contents by the JSON or the polylines)

@@ -58,22 +58,25 @@ public:
       low[k] = (std::numeric_limits<double>::infinity)();
       high[k] = -(std::numeric_limits<double>::infinity)();
     }
-    // The extent of the vertices on faces: one on none, which an input may
-    // have, can be anywhere (a vertex at 1e100 scaled fandisk to 1e-100, and
-    // its approximation came back unchanged); every point bounds the scaling.
-    double largest = 0;
-    for(Index v = 0; v < w.number_of_vertices(); ++v)
+    // The vertices on faces: one on none, which an input may have, can be
+    // anywhere (a vertex at 1e100 scaled fandisk to 1e-100, and its
+    // approximation came back unchanged). Those are left unscaled: nothing
+    // reads their points, and restore() gives every vertex its own.
+    for(Index v = 0; v < w.number_of_vertices(); ++v) {
+      if(w.vertex_corner[v] == nil)
+        continue;
       for(int k = 0; k < 3; ++k) {
         const double x = CGAL::to_double(w.point[v][k]);
-        largest = (std::max)(largest, std::abs(x));
-        if(w.vertex_corner[v] == nil)
-          continue;
         low[k] = (std::min)(low[k], x);
         high[k] = (std::max)(high[k], x);
       }
-    double half_extent = 0;
-    for(int k = 0; k < 3; ++k)  // halved: the difference of two coordinates of 1e308 overflows
+    }
+    double half_extent = 0, largest = 0;
+    for(int k = 0; k < 3; ++k) {
+      // halved: the difference of two coordinates of 1e308 overflows
       half_extent = (std::max)(half_extent, high[k] / 2 - low[k] / 2);
+      largest = (std::max)({largest, std::abs(low[k]), std::abs(high[k])});
+    }
     if(!(half_extent > 0) || !std::isfinite(half_extent))
       return;  // no point, or all on one point: nothing to measure
     int e = std::ilogb(half_extent) + 2;  // the extent is in [2^(e-1), 2^e)
@@ -86,9 +89,12 @@ public:
       return;
     exponent_ = -e;
     original_ = w.point;
-    for(Point& p : w.point)
-      p = Point(std::ldexp(CGAL::to_double(p.x()), exponent_), std::ldexp(CGAL::to_double(p.y()), exponent_),
-                std::ldexp(CGAL::to_double(p.z()), exponent_));
+    for(Index v = 0; v < w.number_of_vertices(); ++v) {
+      Point& p = w.point[v];
+      if(w.vertex_corner[v] != nil)
+        p = Point(std::ldexp(CGAL::to_double(p.x()), exponent_), std::ldexp(CGAL::to_double(p.y()), exponent_),
+                  std::ldexp(CGAL::to_double(p.z()), exponent_));
+    }
   }
 
   // The exponent k of the scaling by 2^k, 0 if none.

@@ -218,12 +218,15 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
   };
   // The box of the vertices on faces: a vertex on none can be anywhere (one
   // far away put the whole surface in one cell, in the input's order).
-  for(Index v = 0; v < n; ++v)
-    for(int k = 0; w.vertex_corner[v] != nil && k < 3; ++k) {
+  for(Index v = 0; v < n; ++v) {
+    if(w.vertex_corner[v] == nil)
+      continue;
+    for(int k = 0; k < 3; ++k) {
       const double x = coordinate(v, k);
       lo[k] = (std::min)(lo[k], x);
       hi[k] = (std::max)(hi[k], x);
     }
+  }
   // 10 bits per coordinate, interleaved into 30: a cell of the grid holds
   // about one vertex of a mesh of a billion, and three passes of a radix
   // sort order them (std::sort of 64-bit codes took a third of the
@@ -240,12 +243,9 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
   // the keys in turn (codes read through the order, at random, took most of
   // the 0.09 s of this sort on the 600,000 vertices of the subdivided bunny).
   Large_array<std::uint64_t> key(n), sorted_key(n);
-  // A vertex on no face comes after the others, so that theirs are the
-  // numbers they would have without it.
   for(Index v = 0; v < n; ++v) {
-    const bool on_faces = w.vertex_corner[v] != nil;
-    std::uint32_t c = on_faces ? 0 : 0x3fffffff;
-    for(int k = 0; on_faces && k < 3; ++k) {
+    std::uint32_t c = 0;
+    for(int k = 0; k < 3; ++k) {
       const double extent = hi[k] - lo[k];
       const double t = extent > 0 ? (coordinate(v, k) - lo[k]) / extent : 0;
       c |= spread(std::uint32_t((std::min)((std::max)(t, 0.0), 1.0) * 1023.0)) << k;
@@ -264,6 +264,12 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
       sorted_key[count[(k >> shift) & 0x3ff]++] = k;
     key.swap(sorted_key);
   }
+  // The vertices on no face after the others, so that theirs are the
+  // numbers they would have without them (their codes, clamped to the box,
+  // would fall among them).
+  auto on_faces = [&](std::uint64_t k) { return w.vertex_corner[Index(k)] != nil; };
+  if(!std::all_of(key.begin(), key.end(), on_faces))
+    std::stable_partition(key.begin(), key.end(), on_faces);
   Large_array<std::uint64_t>().swap(sorted_key);
   Large_array<Index> new_vertex(n);
   for(Index i = 0; i < n; ++i)

@@ -40,9 +40,11 @@ void check_finite_points(const TriangleMesh& tm, VertexPointMap vpm, const char*
   }
 }
 
-// A face of more or fewer than three sides has no one normal: its edges'
+// A face of more than three sides has no one normal: its edges'
 // classification would mean nothing (all 12 edges of a cube of quads came out
-// features, with assertions off). One pass over the faces.
+// features, with assertions off). One pass over the faces (is_triangle_mesh()
+// tests next(next(next(h))) == h: a halfedge that is its own next passes,
+// which read_working_mesh() refuses).
 template <class TriangleMesh>
 void check_triangle_mesh(const TriangleMesh& tm, const char* function_name)
 {

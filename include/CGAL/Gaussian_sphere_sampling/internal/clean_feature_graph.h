@@ -150,9 +150,8 @@ Cleanup_statistics clean_feature_graph(Feature_graph<Point>& g)
       for(Index c : removed_path) {
         // A cycle may run along an edge both ways (an edge with the
         // partition on both sides): its second corner's edge is gone already
-        // (removed twice, its vertices' degrees wrapped round; on b9_mesh in
-        // the error-driven mode's skeleton, which then kept 563 vertices for
-        // a target of 119).
+        // (it was removed twice, and its vertices' degrees wrapped round; on
+        // b9_mesh, in the error-driven mode's skeleton).
         if(!g.feature(c))
           continue;
         g.remove(c);
