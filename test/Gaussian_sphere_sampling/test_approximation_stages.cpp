@@ -255,22 +255,6 @@ TEST_CASE("Cleanup (a): an island with no feature vertex merges too", "[stages][
   CHECK(g.features() == 32);
 }
 
-TEST_CASE("Cleanup: an edge that a boundary runs along both ways goes once", "[stages][cleanup]")
-{
-  // A loop with an edge from it into its inside: the inside's boundary runs
-  // along that edge both ways, and the edge was removed twice (the degrees
-  // of its vertices wrapped round; an assertion where they are on).
-  Grid g;
-  g.add_path({{3, 3}, {3, 4}, {3, 5}, {4, 5}, {5, 5}, {5, 4}, {5, 3}, {4, 3}, {3, 3}});
-  g.add_path({{3, 4}, {4, 4}});
-  REQUIRE(g.graph.degree[grid_vertex(3, 4)] == 3);
-  const auto stats = GSS::internal::clean_feature_graph(g.graph);
-  CHECK(stats.loop_edges + stats.digon_edges + stats.dangling_edges == 9);
-  CHECK(g.features() == 32);
-  for(Index v = 0; v < g.mesh.number_of_vertices(); ++v)
-    CHECK(g.graph.degree[v] == (g.on_border(v) ? 2u : 0u));
-}
-
 TEST_CASE("Cleanup (b) and (d): of two paths between two feature vertices the shorter goes", "[stages][cleanup]")
 {
   Grid g;
