@@ -157,7 +157,13 @@ std::size_t faces_against_input(const Surface_mesh& input, const Surface_mesh& o
 // on fandisk, triceratops, elephant and armadillo (levels 0 to 4, seeds 1 to
 // 4, the error-driven mode's targets) kept such faces, at levels 0 and 1 and
 // in the error-driven mode.
-void check_output(const Surface_mesh& input, const Output& o, bool input_self_intersects)
+//
+// `vertex_normals`: also that 90 % of the faces agree with the input's vertex
+// normals at their corners, a rule of thumb for the orientation that fits no
+// output of a handful of faces (fandisk's 5 vertices, whose normals average
+// faces across sharp creases: 4 of 6 agree), where the test against the
+// nearest input face above is the one that holds.
+void check_output(const Surface_mesh& input, const Output& o, bool input_self_intersects, bool vertex_normals = true)
 {
   // No fold that the input does not have (150 degrees, the engine's bound).
   // Where the input has sharper folds, they may be kept but not sharpened.
@@ -202,7 +208,8 @@ void check_output(const Surface_mesh& input, const Output& o, bool input_self_in
       around = around + PMP::compute_vertex_normal(o.anchor_vertices[v.idx()], input);
     agree += (n * around > 0);
   }
-  CHECK(agree >= 0.9 * num_faces(o.mesh));
+  if(vertex_normals)
+    CHECK(agree >= 0.9 * num_faces(o.mesh));
 
   // the vertex count never grows
   REQUIRE(!o.vertices_per_iteration.empty());
@@ -972,6 +979,20 @@ TEST_CASE("The error-driven mode: a target below the skeleton, an error bound, b
   CHECK(released.target_reached);
   CHECK(released.output.anchors.size() == below);
   check_output(input, released.output, false);
+  // Below what the surface allows: the collapses to 4 vertices crossed the
+  // surface and their repair kept 44, where a target of 5 gives 5. The
+  // passes toward larger targets give the fewest they found: no more than
+  // the smallest target reached, and still said to miss the target.
+  const Run five = approximate_with(input, params::target_number_of_vertices(5));
+  REQUIRE(five.target_reached);
+  for(std::size_t t : {1, 4}) {
+    const Run tiny = approximate_with(input, params::target_number_of_vertices(t));
+    INFO("target " << t << ": " << tiny.output.anchors.size() << " vertices, " << five.output.anchors.size()
+                   << " for a target of 5");
+    CHECK_FALSE(tiny.target_reached);
+    CHECK(tiny.output.anchors.size() <= five.output.anchors.size());
+    check_output(input, tiny.output, false, false);
+  }
   // The error bound alone: a tighter one keeps more vertices.
   const double d = diagonal(input);
   const Run loose = approximate_with(input, params::max_error(0.01 * d));

@@ -279,16 +279,16 @@ int approximate(const Arguments& args)
                    "vertices were released to the quadric collapses\n";
   }
   // Where the collapses went on until faces crossed or pointed against the
-  // input, the vertices that the repairs kept are in the output, and may be
-  // more than a larger target leaves (fandisk to 4 vertices: 44, to 5: 5;
-  // with --max-error 0.2: 6, with 0.3: 44): said so, not that the surface
-  // allows no fewer.
+  // input, the vertices that the repairs kept are in the output: the library
+  // tried larger targets and gives the fewest it found, which is not proven
+  // the fewest the surface allows (with --max-error 0.2, fandisk keeps 6
+  // vertices, with 0.3: 44): said so.
   const bool repaired_collapses = error_driven && !reports.empty() && reports.back().repair_rounds > 0;
   if(error_driven && !reports.empty() && !reports.back().target_reached)
     std::cerr << "gsa: notice: " << reports.back().vertices << " vertices, not the " << target << " asked for: "
               << (repaired_collapses
                     ? "the collapses toward it made faces cross or point against the input, and the vertices kept to "
-                      "repair them are in the output (a larger --vertices may leave fewer)"
+                      "repair them are in the output (the fewest of passes toward it and toward larger targets)"
                     : given_level ? "the Gauss sphere's skeleton at this level allows no fewer (try a coarser --level, or none)"
                     : args.has("--max-error") ? "--max-error, the boundaries and the validity of the surface allow no fewer"
                                               : "the boundaries and the validity of the surface allow no fewer")

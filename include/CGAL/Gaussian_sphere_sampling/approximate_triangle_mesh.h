@@ -531,13 +531,17 @@ among the ones listed below
                     with no vertex locked, in quadric order (the visitor's
                     `skeleton_released` is then `true`); with a level given,
                     the skeleton stays. When the skeleton, the boundaries and
-                    the validity checks leave more vertices, the result has
-                    the vertices of the last collapses toward the target and
-                    those that the repair of crossing faces, or of faces
-                    against the input, kept; the visitor's `target_reached`
-                    is then `false`. That result is not the smallest valid
-                    one: a larger target may give fewer vertices (fandisk to
-                    4 vertices gives 44, to 5 gives 5).}
+                    the validity checks leave more vertices (the vertices of
+                    the last collapses toward the target and those that the
+                    repair of crossing faces, or of faces against the input,
+                    kept), the visitor's `target_reached` is `false`; since
+                    a larger target may then leave fewer (fandisk to 4
+                    vertices kept 44, where a target of 5 gives 5), the
+                    collapses are redone toward twice the target, four
+                    times, and so on below the vertices kept, then between
+                    the largest target missed and the smallest reached (at
+                    most 8 passes), and the result is the one of fewest
+                    vertices (fandisk to 1 to 4 vertices: 5).}
   \cgalParamNEnd
   \cgalParamNBegin{max_error}
     \cgalParamDescription{switches on the error-driven mode, which then makes

@@ -716,6 +716,65 @@ Completion_statistics collapse_without_new_intersections(Working_mesh<Point>& m,
   return stats;
 }
 
+// Where a pass stopped above its target (the validity checks kept what
+// the repair needed, `stats`), a larger target may leave fewer vertices: the
+// collapses to fandisk's 4 vertices crossed the surface, and the repair kept
+// 44, where a pass to 5 ended at 5. So passes are made from `start` (the
+// locks the last pass started from) towards twice the target, four times,
+// and so on while below the vertices kept, then halfway between the largest
+// target missed and the smallest reached, at most `max_passes` of them; m
+// receives the result of fewest vertices (the earliest among equals),
+// whose count is still above the target: `stats` keep target_reached false
+// and add up the passes' rounds and times. Measured: fandisk to 1 to 4
+// vertices 44 -> 5, bunny00 to 1 to 8 17 -> 14, armadillo to 28 124 -> 110
+// (1.3 times the time); at the error-driven report's targets, triceratops,
+// elephant, knot1 and camel missed theirs by less than twice and make no
+// pass, and elephant-with-holes (350 vertices at 28 and 84, held by its
+// boundaries) makes 3 and 2 passes for none fewer, 1.5 to 1.8 times the
+// time.
+template <typename ConcurrencyTag, typename Point>
+void search_larger_targets(Working_mesh<Point>& m, const Working_mesh_connectivity<Point>& input,
+                           const std::vector<char>& start, const Completion_settings& settings,
+                           const Input_surface<Point>* surface, Completion_statistics& stats,
+                           std::size_t max_passes = 8)
+{
+  std::size_t best_vertices = stats.vertices;
+  // the largest target missed, the smallest reached (0: none yet)
+  std::size_t missed = settings.target_vertices, reached = 0;
+  auto next_target = [&]() { return reached == 0 ? 2 * missed : missed + (reached - missed) / 2; };
+  if(next_target() >= best_vertices)
+    return;
+  Working_mesh_connectivity<Point> best(m, nullptr);
+  for(std::size_t pass = 0; pass < max_passes; ++pass) {
+    const std::size_t next = next_target();
+    if(next >= best_vertices || next <= missed)
+      break;
+    input.restore(m);
+    std::vector<char> locked = start;
+    Completion_settings larger = settings;
+    larger.target_vertices = next;
+    const Completion_statistics s = collapse_without_new_intersections<ConcurrencyTag>(m, locked, larger, surface);
+    stats.repair_rounds += s.repair_rounds;
+    stats.seconds_collapses += s.seconds_collapses;
+    stats.seconds_repair += s.seconds_repair;
+    (s.target_reached ? reached : missed) = next;
+    if(s.vertices < best_vertices) {
+      best_vertices = s.vertices;
+      best = Working_mesh_connectivity<Point>(m, nullptr);
+      const bool released = stats.skeleton_released;
+      const std::size_t rounds = stats.repair_rounds;
+      const double collapses = stats.seconds_collapses, repair = stats.seconds_repair;
+      stats = s;
+      stats.target_reached = false;
+      stats.skeleton_released = released;
+      stats.repair_rounds = rounds;
+      stats.seconds_collapses = collapses;
+      stats.seconds_repair = repair;
+    }
+  }
+  best.restore(m);
+}
+
 // The whole error-driven pass on m, the input working mesh, with the
 // skeleton's vertices in `locked` (collapse_without_new_intersections());
 // with settings.release_skeleton, a pass that stops above the target (or,
@@ -740,6 +799,7 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
   // Without a skeleton (an input with no crease, select_skeleton.h) the
   // redo would be the same pass again.
   const bool has_skeleton = std::find(locked.begin(), locked.end(), char(in_skeleton)) != locked.end();
+  std::vector<char> start = locked;  // what the last pass started from
   Completion_statistics stats =
     collapse_without_new_intersections<ConcurrencyTag>(m, locked, settings, surface);
   // What held the collapses: the skeleton, where they stopped above the
@@ -750,7 +810,8 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
   const bool held_by_skeleton = !stats.target_reached || (settings.target_vertices == 0 && !stats.error_bound_met);
   if(settings.release_skeleton && has_skeleton && held_by_skeleton) {
     input.restore(m);
-    std::fill(locked.begin(), locked.end(), char(unlocked));
+    std::fill(start.begin(), start.end(), char(unlocked));
+    locked = start;
     const Completion_statistics locked_pass = stats;
     stats = collapse_without_new_intersections<ConcurrencyTag>(m, locked, settings, surface);
     stats.skeleton_released = true;
@@ -758,6 +819,8 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
     stats.seconds_collapses += locked_pass.seconds_collapses;
     stats.seconds_repair += locked_pass.seconds_repair;
   }
+  if(settings.target_vertices > 0 && !stats.target_reached)
+    search_larger_targets<ConcurrencyTag>(m, input, start, settings, surface, stats);
   m.compact();
   return stats;
 }
