@@ -8,6 +8,9 @@
 #include <CGAL/boost/graph/properties.h>
 
 #include <cmath>
+#include <cstddef>
+#include <utility>
+#include <vector>
 
 using namespace gss_test;
 
@@ -52,8 +55,21 @@ TEST_CASE("Persistence is a frequency in [0 1] and deterministic for a seed", "[
   auto vp2 = m.add_property_map<SM_vertex, double>("v:p2", -1).first;
   const std::size_t n = 40;
   GSS::compute_feature_persistence(m, ep1, vp1, params::number_of_iterations(n).random_seed(3).gauss_sphere_level(3));
-  GSS::compute_feature_persistence<CGAL::Parallel_tag>(m, ep2, vp2,
-                                   params::random_seed(3).gauss_sphere_level(3).number_of_iterations(n));
+  // The visitor is told each orientation done, before the maps are written;
+  // it changes nothing of the result (checked below, against ep1).
+  std::vector<std::pair<std::size_t, std::size_t>> calls;
+  std::size_t written_early = 0;
+  GSS::compute_feature_persistence<CGAL::Parallel_tag>(
+    m, ep2, vp2, params::random_seed(3).gauss_sphere_level(3).number_of_iterations(n).visitor(
+                   [&](std::size_t done, std::size_t total) {
+                     calls.emplace_back(done, total);
+                     for(SM_edge e : edges(m))
+                       written_early += get(ep2, e) != -1;
+                   }));
+  REQUIRE(calls.size() == n);
+  for(std::size_t i = 0; i < n; ++i)
+    CHECK(calls[i] == std::make_pair(i + 1, n));
+  CHECK(written_early == 0);
   std::size_t strictly_between = 0;
   for(SM_edge e : edges(m)) {
     const double p = get(ep1, e);

@@ -107,7 +107,8 @@ const char* persistence_help =
   "gsa persistence INPUT OUTPUT.ply [--level L] [--rotations N] [--seed S] [--quiet]\n"
   "  Writes INPUT with the persistence of each vertex (the fraction of N random orientations,\n"
   "  default 100, in which it is a feature vertex) as the vertex property 'persistence' and\n"
-  "  as colours (viridis: dark blue 0, yellow 1).\n";
+  "  as colours (viridis: dark blue 0, yellow 1). Unless --quiet, a progress line on stderr\n"
+  "  at most once a second and after the last orientation.\n";
 
 const char* distance_help =
   "gsa distance A B [--quiet]\n"
@@ -453,12 +454,25 @@ int persistence(const Arguments& args)
   const std::size_t rotations = std::size_t(args.integer("--rotations", 100, 1, 100000));
   const std::size_t level = level_option(args);
   const unsigned seed = seed_option(args);
-  Mesh mesh = read_input(input, args.has("--quiet"));
+  const bool quiet = args.has("--quiet");
+  Mesh mesh = read_input(input, quiet);
   auto edge_persistence = mesh.add_property_map<Mesh::Edge_index, double>("e:persistence", 0).first;
   auto vertex_persistence = mesh.add_property_map<Mesh::Vertex_index, double>("v:persistence", 0).first;
+  // A progress line at most once a second, and after the last orientation:
+  // a thousand orientations of a million faces take half a minute, silent
+  // before.
+  CGAL::Real_timer clock;
+  clock.start();
+  double said = 0;
+  auto progress = [&](std::size_t done, std::size_t total) {
+    if(quiet || (done < total && clock.time() < said + 1))
+      return;
+    said = clock.time();
+    std::cerr << "orientation " << done << " of " << total << ", " << fixed_3(said) << " s\n";
+  };
   GSS::compute_feature_persistence(mesh, edge_persistence, vertex_persistence,
                                    CGAL::parameters::gauss_sphere_level(level).random_seed(seed)
-                                     .number_of_iterations(rotations));
+                                     .number_of_iterations(rotations).visitor(progress));
   mesh.remove_property_map(edge_persistence);
   auto color = mesh.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
   std::size_t persistent = 0;

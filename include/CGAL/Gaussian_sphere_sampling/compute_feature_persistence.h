@@ -30,6 +30,23 @@ namespace Gaussian_sphere_sampling {
 
 /*!
 \ingroup PkgGaussianSphereSamplingRef
+\brief The default visitor of `compute_feature_persistence()`: does nothing.
+
+A visitor is any copyable class, or lambda, with
+`void operator()(std::size_t done, std::size_t total)`; it is copied into the
+function and called after each orientation with the number of orientations
+done so far and `number_of_iterations`, so that a long computation (a
+thousand orientations of a mesh of a million faces take about half a minute)
+can report its progress.
+*/
+struct Null_persistence_visitor
+{
+  /// does nothing.
+  void operator()(std::size_t, std::size_t) const {}
+};
+
+/*!
+\ingroup PkgGaussianSphereSamplingRef
 
 \brief computes the persistence of the feature edges and feature vertices of a
 triangle mesh (paper, Section 5 and Figure 5).
@@ -80,6 +97,13 @@ among the ones listed below
     \cgalParamDescription{the seed of the sequence of random orientations}
     \cgalParamType{`unsigned int`}
     \cgalParamDefault{0; the same seed gives the same result}
+  \cgalParamNEnd
+  \cgalParamNBegin{visitor}
+    \cgalParamDescription{called after each orientation with the number of
+                          orientations done and `number_of_iterations`}
+    \cgalParamType{a class with `void operator()(std::size_t, std::size_t)`}
+    \cgalParamDefault{`Null_persistence_visitor`}
+    \cgalParamExtra{the output maps are written after the last call}
   \cgalParamNEnd
   \cgalParamNBegin{vertex_point_map}
     \cgalParamDescription{a property map associating points to the vertices of `tm`}
@@ -135,6 +159,7 @@ void compute_feature_persistence(const TriangleMesh& tm,
   if(iterations == 0)
     throw std::invalid_argument("compute_feature_persistence: number_of_iterations must be positive");
   internal::check_finite_points(tm, internal::point_map_from_parameters(tm, np), "compute_feature_persistence");
+  auto visitor = choose_parameter(get_parameter(np, internal_np::visitor), Null_persistence_visitor());
 
   const auto arrays = internal::mesh_arrays_from_parameters<ConcurrencyTag>(tm, np);
   CGAL::Random rng(internal::random_seed(np));
@@ -152,6 +177,7 @@ void compute_feature_persistence(const TriangleMesh& tm,
       edge_count[e] += edge_is_feature[e];
     for(std::size_t v = 0; v < vertex_count.size(); ++v)
       vertex_count[v] += internal::is_feature_vertex(degree[v]);
+    visitor(i + 1, iterations);
   }
 
   const double n = double(iterations);

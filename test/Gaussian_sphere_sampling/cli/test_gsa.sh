@@ -49,6 +49,11 @@ ok "$gsa" features in.off features.ply --level 2
 ok test -s features.polylines.txt
 ok "$gsa" persistence in.off persistence.ply --rotations 10
 ok grep -qa 'property double persistence' persistence.ply
+# its progress: a line after the last orientation at least, none when quiet
+if "$gsa" persistence in.off persistence.ply --rotations 10 2>&1 >/dev/null | grep -q '^orientation 10 of 10, '; then pass
+else fail "gsa persistence prints no progress line"; fi
+if [ -z "$("$gsa" persistence in.off persistence.ply --rotations 10 --quiet 2>&1 >/dev/null)" ]; then pass
+else fail "gsa persistence --quiet prints on stderr"; fi
 ok "$gsa" distance in.off out.off
 ok "$gsa" --help
 # the version of the project, from the build
