@@ -103,7 +103,9 @@ among the ones listed below
                           orientations done and `number_of_iterations`}
     \cgalParamType{a class with `void operator()(std::size_t, std::size_t)`}
     \cgalParamDefault{`Null_persistence_visitor`}
-    \cgalParamExtra{the output maps are written after the last call}
+    \cgalParamExtra{the output maps are written after the last call: a
+                    visitor that throws ends the computation with the maps
+                    as they were}
   \cgalParamNEnd
   \cgalParamNBegin{vertex_point_map}
     \cgalParamDescription{a property map associating points to the vertices of `tm`}

@@ -31,6 +31,7 @@
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -53,24 +54,12 @@ public:
   // its extent is outside that range.
   explicit Exact_rescaling(Working_mesh<Point>& w)
   {
-    double low[3], high[3];
-    for(int k = 0; k < 3; ++k) {
-      low[k] = (std::numeric_limits<double>::infinity)();
-      high[k] = -(std::numeric_limits<double>::infinity)();
-    }
     // The vertices on faces: one on none, which an input may have, can be
     // anywhere (a vertex at 1e100 scaled fandisk to 1e-100, and its
     // approximation came back unchanged). Those are left unscaled: nothing
     // reads their points, and restore() gives every vertex its own.
-    for(Index v = 0; v < w.number_of_vertices(); ++v) {
-      if(w.vertex_corner[v] == nil)
-        continue;
-      for(int k = 0; k < 3; ++k) {
-        const double x = CGAL::to_double(w.point[v][k]);
-        low[k] = (std::min)(low[k], x);
-        high[k] = (std::max)(high[k], x);
-      }
-    }
+    std::array<double, 3> low, high;
+    box_of_vertices_on_faces(w, low, high);
     double half_extent = 0, largest = 0;
     for(int k = 0; k < 3; ++k) {
       // halved: the difference of two coordinates of 1e308 overflows

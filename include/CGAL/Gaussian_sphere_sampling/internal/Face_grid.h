@@ -61,19 +61,7 @@ public:
     // The bounding box of the vertices on faces (a vertex on none, which an
     // input may have, can be anywhere: one at 1e100 made a cell of the
     // whole surface), and the mean edge length of every eighth face.
-    for(int k = 0; k < 3; ++k) {
-      low_[k] = (std::numeric_limits<double>::infinity)();
-      high_[k] = -(std::numeric_limits<double>::infinity)();
-    }
-    for(Index v = 0; v < m.number_of_vertices(); ++v) {
-      if(m.vertex_corner[v] == nil)
-        continue;
-      const Vec3 x = to_vec3(m.point[v]);
-      for(int k = 0; k < 3; ++k) {
-        low_[k] = (std::min)(low_[k], x[k]);
-        high_[k] = (std::max)(high_[k], x[k]);
-      }
-    }
+    box_of_vertices_on_faces(m, low_, high_);
     std::size_t faces = 0, sampled = 0;
     double edges = 0;
     for(Index f = 0; f < m.number_of_faces(); ++f) {

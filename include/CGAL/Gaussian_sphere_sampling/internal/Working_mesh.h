@@ -193,6 +193,29 @@ struct Working_mesh
   }
 };
 
+// The bounding box of the vertices of w on a live face (low above high, at
+// infinity, where there is none). A vertex on no face, which an input may
+// have, can be anywhere: one at 1e100 made the scaling to a unit shrink
+// fandisk to 1e-100, the input's grid one cell, and the spatial sort one
+// cell of the whole surface. The scaling, the sort, the input's grid and the
+// contraction's split read this box.
+template <typename Point>
+void box_of_vertices_on_faces(const Working_mesh<Point>& w, std::array<double, 3>& low, std::array<double, 3>& high)
+{
+  low.fill((std::numeric_limits<double>::infinity)());
+  high.fill(-(std::numeric_limits<double>::infinity)());
+  for(Index v = 0; v < w.number_of_vertices(); ++v) {
+    if(w.vertex_corner[v] == nil)
+      continue;
+    const Point& p = w.point[v];
+    const std::array<double, 3> x{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+    for(int k = 0; k < 3; ++k) {
+      low[k] = (std::min)(low[k], x[k]);
+      high[k] = (std::max)(high[k], x[k]);
+    }
+  }
+}
+
 // Renumbers the vertices of w, a working mesh before any collapse, along a
 // Morton curve of their points, and its faces by their first vertex in that
 // order, so that what is near on the surface is near in memory. The
@@ -207,26 +230,12 @@ void sort_spatially(Working_mesh<Point>& w, std::vector<VertexDescriptor>& verte
   const std::size_t n = w.number_of_vertices(), faces = w.number_of_faces();
   if(n < 2 || faces == 0)
     return;
-  double lo[3], hi[3];
-  for(int k = 0; k < 3; ++k) {
-    lo[k] = (std::numeric_limits<double>::infinity)();
-    hi[k] = -(std::numeric_limits<double>::infinity)();
-  }
   auto coordinate = [&](Index v, int k) {
     const Point& p = w.point[v];
     return CGAL::to_double(k == 0 ? p.x() : k == 1 ? p.y() : p.z());
   };
-  // The box of the vertices on faces: a vertex on none can be anywhere (one
-  // far away put the whole surface in one cell, in the input's order).
-  for(Index v = 0; v < n; ++v) {
-    if(w.vertex_corner[v] == nil)
-      continue;
-    for(int k = 0; k < 3; ++k) {
-      const double x = coordinate(v, k);
-      lo[k] = (std::min)(lo[k], x);
-      hi[k] = (std::max)(hi[k], x);
-    }
-  }
+  std::array<double, 3> lo, hi;
+  box_of_vertices_on_faces(w, lo, hi);
   // 10 bits per coordinate, interleaved into 30: a cell of the grid holds
   // about one vertex of a mesh of a billion, and three passes of a radix
   // sort order them (std::sort of 64-bit codes took a third of the

@@ -167,13 +167,9 @@ Contraction_statistics contract_partitions(Collapse_engine<Point>& engine, const
         r = flood.parent[r];
       anchor[*it] = anchor[r] != nil ? anchor[r] : r;
     }
-    double low = (std::numeric_limits<double>::infinity)(), high = -low;
-    for(Index v = 0; v < n; ++v)
-      if(m.vertex_corner[v] != nil) {
-        low = (std::min)(low, CGAL::to_double(m.point[v].x()));
-        high = (std::max)(high, CGAL::to_double(m.point[v].x()));
-      }
-    const double middle = low + (high - low) / 2;
+    std::array<double, 3> low, high;
+    box_of_vertices_on_faces(m, low, high);
+    const double middle = low[0] + (high[0] - low[0]) / 2;
     std::vector<Index> rest;
     for(int round = 0; round < 2; ++round) {
       Contraction_schedule schedule =
