@@ -69,7 +69,7 @@ const char* approximate_help =
   "                   this fraction of the vertices, 0 <= F < 1 (default 0.001; 0: until an\n"
   "                   iteration removes no vertex, as the paper)\n"
   "  --vertices N     the error-driven mode: the vertices that the paper's mode keeps at the\n"
-  "                   level kept, in at most 8 iterations and without its test against the\n"
+  "                   level kept, in at most 8 iterations a level and without its test against the\n"
   "                   input (the skeleton: with --level, often more than the paper's mode\n"
   "                   gives there), the others chosen from the input by\n"
   "                   quadric-ordered collapses down to N vertices (without --level: level 2, or\n"
@@ -105,10 +105,11 @@ const char* features_help =
 
 const char* persistence_help =
   "gsa persistence INPUT OUTPUT.ply [--level L] [--rotations N] [--seed S] [--quiet]\n"
-  "  Writes INPUT with the persistence of each vertex (the fraction of N random orientations,\n"
-  "  default 100, in which it is a feature vertex) as the vertex property 'persistence' and\n"
-  "  as colours (viridis: dark blue 0, yellow 1). Unless --quiet, a progress line on stderr\n"
-  "  at most once a second and after the last orientation.\n";
+  "  Writes INPUT (as read, after the repairs reported) with the persistence of each vertex\n"
+  "  (the fraction of N random orientations, 1 to 100000, default 100, in which it is a\n"
+  "  feature vertex) as the vertex property 'persistence' and as colours (viridis: dark\n"
+  "  blue 0, yellow 1). Unless --quiet, a progress line on stderr at most once a second and\n"
+  "  after the last orientation.\n";
 
 const char* distance_help =
   "gsa distance A B [--quiet]\n"
@@ -267,29 +268,32 @@ int approximate(const Arguments& args)
   // The level the library used: in the error-driven mode without --level,
   // the skeleton's, chosen from the target (gsa said 2, the default).
   const std::size_t run_level = reports.empty() ? used_level : reports.back().level;
+  const std::size_t skeleton_iterations = reports.empty() ? 0 : reports.back().skeleton_iterations;
   const bool converged = !reports.empty() && reports.back().converged;
   if(target >= num_vertices(mesh))
     std::cerr << "gsa: notice: --vertices " << target << " is not below the input's " << num_vertices(mesh)
               << " vertices: no vertex is removed\n";
   if(error_driven && !reports.empty() && reports.back().skeleton_released) {
     if(target > 0)
-      std::cerr << "gsa: notice: the collapses around the Gauss sphere's skeleton stopped above " << target
-                << " vertices: its vertices were released to the quadric collapses\n";
+      std::cerr << "gsa: notice: with the Gauss sphere's skeleton kept, the collapses stopped above " << target
+                << " vertices: the skeleton was released and the collapses redone from the input\n";
     else
       std::cerr << "gsa: notice: with the Gauss sphere's skeleton kept, --max-error refused no collapse: its "
                    "vertices were released to the quadric collapses\n";
   }
   // Where the collapses went on until faces crossed or pointed against the
   // input, the vertices that the repairs kept are in the output: the library
-  // tried larger targets and gives the fewest it found, which is not proven
-  // the fewest the surface allows (with --max-error 0.2, fandisk keeps 6
-  // vertices, with 0.3: 44): said so.
+  // tried larger targets and gives the fewest it found, which is not the
+  // fewest the surface allows (elephant-with-holes to 350 keeps 364, to 300
+  // 350; with --max-error 0.2, fandisk keeps 6 vertices, with 0.3: 44): said
+  // so. The boundaries may hold vertices too: what held which is not known.
   const bool repaired_collapses = error_driven && !reports.empty() && reports.back().repair_rounds > 0;
   if(error_driven && !reports.empty() && !reports.back().target_reached)
     std::cerr << "gsa: notice: " << reports.back().vertices << " vertices, not the " << target << " asked for: "
               << (repaired_collapses
                     ? "the collapses toward it made faces cross or point against the input, and the vertices kept to "
-                      "repair them are in the output (the fewest of passes toward it and toward larger targets)"
+                      "repair them (with those that a skeleton kept or the boundaries hold) are in the output: the fewest that passes "
+                      "toward it and toward larger targets left, another target may leave fewer"
                     : given_level ? "the Gauss sphere's skeleton at this level allows no fewer (try a coarser --level, or none)"
                     : args.has("--max-error") ? "--max-error, the boundaries and the validity of the surface allow no fewer"
                                               : "the boundaries and the validity of the surface allow no fewer")
@@ -384,10 +388,19 @@ int approximate(const Arguments& args)
   std::cout << "input:      " << input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n"
             << "output:     " << output << ": " << num_vertices(out) << " vertices, " << num_faces(out) << " faces\n"
             << "level:      " << run_level << " (epsilon " << std::setprecision(4) << epsilon << " degrees), seed "
-            << seed << (error_driven ? ", of the skeleton" : "") << "\n";
-  if(error_driven)
-    std::cout << "iterations: " << (reports.empty() ? 0 : reports.back().skeleton_iterations)
-              << " (of the paper's mode, for the skeleton), then the quadric collapses\n";
+            << seed << (!error_driven ? "" : skeleton_iterations > 0 ? ", of the skeleton" : ", no skeleton (no crease)")
+            << "\n";
+  // The skeleton's iterations add up over the levels tried, at most 8 each
+  // (fandisk to 8 vertices: 22, over levels 2, 1 and 0).
+  if(error_driven && skeleton_iterations == 0)
+    std::cout << "iterations: 0 (the input has no crease: no skeleton), then the quadric collapses\n";
+  else if(error_driven)
+    std::cout << "iterations: " << skeleton_iterations << " (of the paper's mode, for the skeleton, "
+              << (given_level || run_level == GSS::internal::default_gauss_sphere_level
+                    ? "at level " + std::to_string(run_level)
+                    : "over levels " + std::to_string(GSS::internal::default_gauss_sphere_level) + " to " +
+                        std::to_string(run_level) + ", at most 8 each")
+              << "), then the quadric collapses\n";
   else
     std::cout << "iterations: " << reports.size() << "\n";
   if(measure)

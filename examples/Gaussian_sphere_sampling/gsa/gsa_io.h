@@ -1224,7 +1224,7 @@ inline void check_area(const std::string& path, const Mesh& mesh)
   });
   if(!some_area)
     throw Input_error(path + ": every face has zero area (collinear or coincident vertices): " +
-                      "no surface to approximate");
+                      "the mesh has no surface");
 }
 
 // orient_components(), then the number of faces reversed against the input;
@@ -1455,7 +1455,8 @@ inline void check_output_folder(const std::string& path)
   if(folder.empty())
     folder = ".";
   if(!fs::is_directory(folder, ec))
-    throw Output_error(path + ": folder '" + folder.string() + "' does not exist");
+    throw Output_error(path + ": folder '" + folder.string() + "' " +
+                       (fs::exists(folder, ec) ? "is not a folder" : "does not exist"));
   if(fs::is_directory(path, ec))
     throw output_is_folder(path);
   // An output that is a symbolic link is written where it leads (Outputs,

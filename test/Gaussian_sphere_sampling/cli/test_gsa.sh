@@ -495,7 +495,11 @@ ok cmp double_out.off binary_out.off
 out=$("$gsa" approximate "$data/fandisk.off" ed50.off --vertices 50 --stats ed50.json --quiet)
 level=$(sed -n 's/^level: *\([0-9]*\) .*of the skeleton$/\1/p' <<<"$out")
 [ -n "$level" ] && [ "$level" -lt 2 ] && grep -q "\"level\": $level," ed50.json && pass || fail "error-driven level: '$out'"
-grep -qE '^iterations: [1-9][0-9]* \(of the paper.s mode, for the skeleton\)' <<<"$out" && pass || fail "error-driven iterations: '$out'"
+grep -qE "^iterations: [1-9][0-9]* \(of the paper.s mode, for the skeleton, over levels 2 to $level, at most 8 each\)" <<<"$out" && pass || fail "error-driven iterations: '$out'"
+# a mesh without crease has no skeleton, and says so
+out=$("$gsa" approximate "$data/bunny00.off" ed_bunny.off --vertices 100 --quiet)
+grep -q '^iterations: 0 (the input has no crease: no skeleton)' <<<"$out" && grep -q 'no skeleton (no crease)$' <<<"$out" &&
+  pass || fail "error-driven without a skeleton: '$out'"
 for option in "--iterations 1" "--min-removed 0.5" "--merge-single-faces"; do
   ok "$gsa" approximate "$data/fandisk.off" ed50_option.off --vertices 50 $option --quiet
   cmp -s ed50.off ed50_option.off && fail "--vertices 50 $option: the same output as without it" || pass
@@ -608,6 +612,7 @@ expect 1 "same file as OUTPUT" o.ply -- "$gsa" approximate in.off o.ply --patche
 # all outputs or none
 expect 3 "cannot write" o.off -- "$gsa" approximate in.off o.off --quiet --stats /proc/gsa-s.json
 expect 3 "does not exist" o.off -- "$gsa" approximate in.off o.off --quiet --stats nowhere/s.json
+expect 3 "folder 'in.off' is not a folder" o.off -- "$gsa" approximate in.off o.off --quiet --stats in.off/s.json
 expect 3 "cannot write" o.off -- "$gsa" approximate in.off o.off --quiet --patches /proc/gsa-p.ply
 # a second output that is a folder: refused before any work, nothing written
 mkdir -p s.json p.ply x.polylines.txt
@@ -713,7 +718,7 @@ cmp -s v300.off v300_noflip.off && fail "--no-flip changed nothing" || pass
 grep -q "not the 10 asked for" few.err && pass || fail "no notice when the target is below the skeleton"
 # without --level, the skeleton is released below what level 0 allows
 "$gsa" approximate in.off v20.off --vertices 20 --stats v20.json 2> v20.err >/dev/null
-grep -q "its vertices were released" v20.err && pass || fail "no notice when the skeleton is released ('$(cat v20.err)')"
+grep -q "the skeleton was released" v20.err && pass || fail "no notice when the skeleton is released ('$(cat v20.err)')"
 [ "$(counts v20.off)" -eq 20 ] && pass || fail "--vertices 20 gave $(counts v20.off) vertices"
 grep -q '"skeleton_released": true' v20.json && pass || fail "--stats does not say the skeleton was released"
 ok "$gsa" approximate in.off err.off --max-error 0.01 --quiet
