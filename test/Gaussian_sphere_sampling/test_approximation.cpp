@@ -993,6 +993,18 @@ TEST_CASE("The error-driven mode: a target below the skeleton, an error bound, b
     CHECK(tiny.output.anchors.size() <= five.output.anchors.size());
     check_output(input, tiny.output, false, false);
   }
+  // elephant-with-holes to 350 kept 364 (its holes' boundaries hold about
+  // 350 vertices, and the repair more), where a pass to 175 ends at 350:
+  // the count nearest to the target, which is then reached.
+  {
+    const Surface_mesh holes = read_data_mesh<Surface_mesh>("elephant-with-holes.off");
+    const Run r = approximate_with(holes, params::target_number_of_vertices(350));
+    INFO("elephant-with-holes to 350: " << r.output.anchors.size() << " vertices");
+    CHECK(r.output.anchors.size() <= 350);
+    CHECK(r.output.anchors.size() >= 340);
+    CHECK(r.target_reached);
+    check_output(holes, r.output, PMP::does_self_intersect(holes));
+  }
   // The error bound alone: a tighter one keeps more vertices.
   const double d = diagonal(input);
   const Run loose = approximate_with(input, params::max_error(0.01 * d));

@@ -283,17 +283,18 @@ int approximate(const Arguments& args)
   }
   // Where the collapses went on until faces crossed or pointed against the
   // input, the vertices that the repairs kept are in the output: the library
-  // tried larger targets and gives the fewest it found, which is not the
-  // fewest the surface allows (elephant-with-holes to 350 keeps 364, to 300
-  // 350; with --max-error 0.2, fandisk keeps 6 vertices, with 0.3: 44): said
-  // so. The boundaries may hold vertices too: what held which is not known.
+  // tried other targets and gives the count nearest to the target that it
+  // found, which is not the nearest the surface allows (elephant-with-holes
+  // to 400 keeps 419, to 500 500; with --max-error 0.2, fandisk keeps 6
+  // vertices, with 0.3: 44): said so. The boundaries may hold vertices too:
+  // what held which is not known.
   const bool repaired_collapses = error_driven && !reports.empty() && reports.back().repair_rounds > 0;
   if(error_driven && !reports.empty() && !reports.back().target_reached)
     std::cerr << "gsa: notice: " << reports.back().vertices << " vertices, not the " << target << " asked for: "
               << (repaired_collapses
                     ? "the collapses toward it made faces cross or point against the input, and the vertices kept to "
-                      "repair them (with those that a skeleton kept or the boundaries hold) are in the output: the fewest that passes "
-                      "toward it and toward larger targets left, another target may leave fewer"
+                      "repair them (with those that a skeleton kept or the boundaries hold) are in the output: the count nearest to "
+                      "it that passes toward it and toward other targets left, another target may come nearer"
                     : given_level ? "the Gauss sphere's skeleton at this level allows no fewer (try a coarser --level, or none)"
                     : args.has("--max-error") ? "--max-error, the boundaries and the validity of the surface allow no fewer"
                                               : "the boundaries and the validity of the surface allow no fewer")

@@ -534,14 +534,18 @@ among the ones listed below
                     the validity checks leave more vertices (the vertices of
                     the last collapses toward the target and those that the
                     repair of crossing faces, or of faces against the input,
-                    kept), the visitor's `target_reached` is `false`; since
-                    a larger target may then leave fewer (fandisk to 4
-                    vertices kept 44, where a target of 5 gives 5), the
-                    collapses are redone toward twice the target, four
-                    times, and so on below the vertices kept, then between
-                    the largest target missed and the smallest reached (at
-                    most 8 passes), and the result is the one of fewest
-                    vertices (fandisk to 1 to 4 vertices: 5).}
+                    kept), another target may leave a count nearer to it
+                    (fandisk to 4 vertices kept 44, where a target of 5
+                    gives 5; elephant-with-holes to 350 kept 364, to 175
+                    350): the collapses are then redone toward half the
+                    target, then toward twice it, four times, and so on
+                    while that could come nearer, then between the largest
+                    target missed and the smallest reached (at most 8
+                    passes), and the result is the one nearest to the target
+                    (the fewer vertices on a tie: fandisk to 1 to 4
+                    vertices gives 5, elephant-with-holes to 349 to 351
+                    gives 350). The visitor's `target_reached` tells whether
+                    it has no more vertices than the target.}
   \cgalParamNEnd
   \cgalParamNBegin{max_error}
     \cgalParamDescription{switches on the error-driven mode, which then makes

@@ -717,61 +717,70 @@ Completion_statistics collapse_without_new_intersections(Working_mesh<Point>& m,
 }
 
 // Where a pass stopped above its target (the validity checks kept what
-// the repair needed, `stats`), a larger target may leave fewer vertices: the
-// collapses to fandisk's 4 vertices crossed the surface, and the repair kept
-// 44, where a pass to 5 ended at 5. So passes are made from `start` (the
-// locks the last pass started from) towards twice the target, four times,
-// and so on while below the vertices kept, then halfway between the largest
-// target missed and the smallest reached, at most `max_passes` of them; m
-// receives the result of fewest vertices (the earliest among equals),
-// whose count is still above the target: `stats` keep target_reached false
-// and add up the passes' rounds and times. Measured: fandisk to 1 to 4
-// vertices 44 -> 5, bunny00 to 1 to 8 17 -> 14, armadillo to 28 124 -> 110
-// (1.3 times the time); at the error-driven report's targets, triceratops,
-// elephant, knot1 and camel missed theirs by less than twice and make no
-// pass, and elephant-with-holes (350 vertices at 28 and 84, held by its
-// boundaries) makes 3 and 2 passes for none fewer, 1.5 to 1.8 times the
-// time.
+// the repair needed, `stats`), another target may leave a count nearer to
+// it: the collapses to fandisk's 4 vertices crossed the surface, and the
+// repair kept 44, where a pass to 5 ends at 5; elephant-with-holes to 350
+// kept 364, where a pass to 175 ends at 350 (its holes' boundaries hold
+// them). So passes are made from `start` (the locks the last pass started
+// from): one toward half the target, then toward twice the target, four
+// times, and so on while such a pass could come nearer (a pass toward t
+// leaves t vertices or more), then halfway between the largest target missed
+// and the smallest reached above the target; at most `max_passes` of them. m
+// receives the result nearest to the target in vertices (the fewer on a
+// tie, the earliest among equals), and `stats` its statistics, with
+// target_reached if it has no more vertices than the target, adding up the
+// passes' rounds and times. Measured on CGAL's 12 meshes and b9_mesh at
+// targets 1 to 280 and 1 and 3 % (156 runs; before, no search): fandisk to
+// 1-4 44 -> 5, bunny00 to 1-8 17 -> 14, armadillo to 3 124 -> 89 and to 28
+// 124 -> 110 (1.3 times the time), elephant-with-holes to 350 364 -> 350,
+// camel to 98 139 -> 104; triceratops, elephant and knot1 at the
+// error-driven report's targets make one pass for no change (about twice
+// the time of those calls).
 template <typename ConcurrencyTag, typename Point>
-void search_larger_targets(Working_mesh<Point>& m, const Working_mesh_connectivity<Point>& input,
-                           const std::vector<char>& start, const Completion_settings& settings,
-                           const Input_surface<Point>* surface, Completion_statistics& stats,
-                           std::size_t max_passes = 8)
+void search_other_targets(Working_mesh<Point>& m, const Working_mesh_connectivity<Point>& input,
+                          const std::vector<char>& start, const Completion_settings& settings,
+                          const Input_surface<Point>* surface, Completion_statistics& stats,
+                          std::size_t max_passes = 8)
 {
+  const std::size_t target = settings.target_vertices;
+  auto off = [&](std::size_t vertices) { return vertices > target ? vertices - target : target - vertices; };
   std::size_t best_vertices = stats.vertices;
-  // the largest target missed, the smallest reached (0: none yet)
-  std::size_t missed = settings.target_vertices, reached = 0;
-  auto next_target = [&]() { return reached == 0 ? 2 * missed : missed + (reached - missed) / 2; };
-  if(next_target() >= best_vertices)
+  // the largest target missed, the smallest reached above the target (0: none yet)
+  std::size_t missed = target, reached = 0;
+  auto next_up = [&]() { return reached == 0 ? 2 * missed : missed + (reached - missed) / 2; };
+  const bool down = target >= 2;
+  if(!down && next_up() - target >= off(best_vertices))
     return;
   Working_mesh_connectivity<Point> best(m, nullptr);
   for(std::size_t pass = 0; pass < max_passes; ++pass) {
-    const std::size_t next = next_target();
-    if(next >= best_vertices || next <= missed)
+    const bool first_down = down && pass == 0;
+    const std::size_t next = first_down ? target / 2 : next_up();
+    if(!first_down && (next - target >= off(best_vertices) || next <= missed))
       break;
     input.restore(m);
     std::vector<char> locked = start;
-    Completion_settings larger = settings;
-    larger.target_vertices = next;
-    const Completion_statistics s = collapse_without_new_intersections<ConcurrencyTag>(m, locked, larger, surface);
+    Completion_settings other = settings;
+    other.target_vertices = next;
+    const Completion_statistics s = collapse_without_new_intersections<ConcurrencyTag>(m, locked, other, surface);
     stats.repair_rounds += s.repair_rounds;
     stats.seconds_collapses += s.seconds_collapses;
     stats.seconds_repair += s.seconds_repair;
-    (s.target_reached ? reached : missed) = next;
-    if(s.vertices < best_vertices) {
+    if(!first_down)
+      (s.target_reached ? reached : missed) = next;
+    if(off(s.vertices) < off(best_vertices) || (off(s.vertices) == off(best_vertices) && s.vertices < best_vertices)) {
       best_vertices = s.vertices;
       best = Working_mesh_connectivity<Point>(m, nullptr);
       const bool released = stats.skeleton_released;
       const std::size_t rounds = stats.repair_rounds;
       const double collapses = stats.seconds_collapses, repair = stats.seconds_repair;
       stats = s;
-      stats.target_reached = false;
       stats.skeleton_released = released;
       stats.repair_rounds = rounds;
       stats.seconds_collapses = collapses;
       stats.seconds_repair = repair;
     }
   }
+  stats.target_reached = best_vertices <= target;
   best.restore(m);
 }
 
@@ -820,7 +829,7 @@ Completion_statistics complete_by_quadrics(Working_mesh<Point>& m, std::vector<c
     stats.seconds_repair += locked_pass.seconds_repair;
   }
   if(settings.target_vertices > 0 && !stats.target_reached)
-    search_larger_targets<ConcurrencyTag>(m, input, start, settings, surface, stats);
+    search_other_targets<ConcurrencyTag>(m, input, start, settings, surface, stats);
   m.compact();
   return stats;
 }
