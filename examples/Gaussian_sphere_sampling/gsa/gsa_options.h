@@ -74,12 +74,14 @@ public:
     char* end = nullptr;
     errno = 0;
     const long v = std::strtol(s.c_str(), &end, 10);
+    // (an integer too large for a long: said so, not that it is below lo)
+    const bool out_of_range = errno == ERANGE;
     // (strtol() skips leading blanks: ' 5' was 5, '5 ' refused)
     if(s.empty() || std::isspace(static_cast<unsigned char>(s[0])) || *end != '\0' || errno != 0 || v < lo || v > hi)
       throw Usage_error(flag + " takes an integer " +
                         (hi == LONG_MAX ? "of at least " + std::to_string(lo)
                                         : "from " + std::to_string(lo) + " to " + std::to_string(hi)) +
-                        ", not '" + s + "'");
+                        ", not '" + s + "'" + (out_of_range ? ", which is out of range" : ""));
     return v;
   }
 
@@ -98,11 +100,13 @@ public:
         out << x;
         return out.str();
       };
+      // (1e400 overflows to infinity: said so, not that it is not above lo)
+      const bool infinite = !s.empty() && decimal && *end == '\0' && !std::isfinite(v);
       throw Usage_error(flag + " takes " +
                         (!expected.empty() ? expected
                                            : "a number greater than " + text(lo) +
                                                (std::isfinite(hi) ? " and at most " + text(hi) : std::string())) +
-                        ", not '" + s + "'");
+                        ", not '" + s + "'" + (infinite ? ", which is not finite" : ""));
     }
     return v;
   }

@@ -627,6 +627,9 @@ expect 1 "--level is given twice" o.off -- "$gsa" approximate in.off o.off --lev
 # options checked before the input is read
 expect 1 "--level" x.ply -- "$gsa" features in.off x.ply --level 9
 expect 1 "--seed" x.ply -- "$gsa" persistence in.off x.ply --seed abc
+# numbers too large for their type are said to be so
+expect 1 "out of range" o.off -- "$gsa" approximate in.off o.off --vertices 99999999999999999999
+expect 1 "not finite" o.off -- "$gsa" approximate in.off o.off --max-error 1e400
 # a file size limit reached while writing: the signal's status, no file left
 "$gsa" approximate in.off big.off --quiet --level 5 > /dev/null 2>&1 &
 wait $!
