@@ -744,43 +744,47 @@ void search_other_targets(Working_mesh<Point>& m, const Working_mesh_connectivit
 {
   const std::size_t target = settings.target_vertices;
   auto off = [&](std::size_t vertices) { return vertices > target ? vertices - target : target - vertices; };
-  std::size_t best_vertices = stats.vertices;
   // the largest target missed, the smallest reached above the target (0: none yet)
   std::size_t missed = target, reached = 0;
   auto next_up = [&]() { return reached == 0 ? 2 * missed : missed + (reached - missed) / 2; };
   const bool down = target >= 2;
-  if(!down && next_up() - target >= off(best_vertices))
+  if(!down && next_up() - target >= off(stats.vertices))
     return;
   Working_mesh_connectivity<Point> best(m, nullptr);
-  for(std::size_t pass = 0; pass < max_passes; ++pass) {
-    const bool first_down = down && pass == 0;
-    const std::size_t next = first_down ? target / 2 : next_up();
-    if(!first_down && (next - target >= off(best_vertices) || next <= missed))
-      break;
+  Completion_statistics kept = stats, total = stats;  // the result kept; the rounds and times of all passes
+  // One pass toward t, kept if nearer; whether it reached t.
+  auto pass = [&](std::size_t t) {
     input.restore(m);
     std::vector<char> locked = start;
     Completion_settings other = settings;
-    other.target_vertices = next;
+    other.target_vertices = t;
     const Completion_statistics s = collapse_without_new_intersections<ConcurrencyTag>(m, locked, other, surface);
-    stats.repair_rounds += s.repair_rounds;
-    stats.seconds_collapses += s.seconds_collapses;
-    stats.seconds_repair += s.seconds_repair;
-    if(!first_down)
-      (s.target_reached ? reached : missed) = next;
-    if(off(s.vertices) < off(best_vertices) || (off(s.vertices) == off(best_vertices) && s.vertices < best_vertices)) {
-      best_vertices = s.vertices;
+    total.repair_rounds += s.repair_rounds;
+    total.seconds_collapses += s.seconds_collapses;
+    total.seconds_repair += s.seconds_repair;
+    if(off(s.vertices) < off(kept.vertices) || (off(s.vertices) == off(kept.vertices) && s.vertices < kept.vertices)) {
+      kept = s;
       best = Working_mesh_connectivity<Point>(m, nullptr);
-      const bool released = stats.skeleton_released;
-      const std::size_t rounds = stats.repair_rounds;
-      const double collapses = stats.seconds_collapses, repair = stats.seconds_repair;
-      stats = s;
-      stats.skeleton_released = released;
-      stats.repair_rounds = rounds;
-      stats.seconds_collapses = collapses;
-      stats.seconds_repair = repair;
     }
+    return s.target_reached;
+  };
+  std::size_t passes = 0;
+  if(down) {
+    pass(target / 2);
+    ++passes;
   }
-  stats.target_reached = best_vertices <= target;
+  for(; passes < max_passes; ++passes) {
+    const std::size_t next = next_up();
+    if(next - target >= off(kept.vertices) || next <= missed)
+      break;
+    (pass(next) ? reached : missed) = next;
+  }
+  kept.skeleton_released = stats.skeleton_released;
+  kept.repair_rounds = total.repair_rounds;
+  kept.seconds_collapses = total.seconds_collapses;
+  kept.seconds_repair = total.seconds_repair;
+  kept.target_reached = kept.vertices <= target;
+  stats = kept;
   best.restore(m);
 }
 
